@@ -1,0 +1,39 @@
+#pragma once
+// The verbs of `smctune` (DESIGN.md "Command line"). Each verb lives in its own
+// <verb>_command.cpp: it declares its options on a CLI11 subcommand and calls the
+// library. Exit codes: 0 success, 1 runtime failure, 2 refused input (bad study file
+// or flag), 130 interrupted.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "study/study.hpp"
+
+namespace smctune::cli {
+
+/// Options every verb that reads a study shares.
+struct CommonOptions {
+  std::string study_path;
+  std::vector<std::string> overrides;  // --set name=value, applied in order
+  bool json = false;                   // one JSON document on stdout, nothing else
+  std::string out_dir;                 // default results/<study name>
+  int threads = 0;                     // 0: all cores
+  std::uint64_t seed = 0;              // 0 with seed_given = false: the study's seed
+  bool seed_given = false;
+  bool quiet = false;
+};
+
+/// Adds study/--set/--json/--out/--threads/--seed/--quiet to a subcommand.
+void add_common_options(CLI::App& command, CommonOptions& options, bool study_required = true);
+
+/// Loads options.study_path, applies the overrides and --seed. Throws StudyError.
+Study load_study_with_overrides(const CommonOptions& options);
+
+/// Output directory for a study: --out, else results/<study name>.
+std::string output_directory(const CommonOptions& options, const Study& study);
+
+void add_simulate_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace smctune::cli

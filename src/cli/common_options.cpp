@@ -1,0 +1,30 @@
+#include "cli/commands.hpp"
+
+namespace smctune::cli {
+
+void add_common_options(CLI::App& command, CommonOptions& o, bool study_required) {
+  auto* study = command.add_option("study", o.study_path, "study file (studies/*.toml)");
+  if (study_required) study->required();
+  command.add_option("--set", o.overrides, "override a study value by its DESIGN.md name, e.g. --set gamma1=1.2")
+      ->type_name("NAME=VALUE")
+      ->take_all();
+  command.add_flag("--json", o.json, "print exactly one JSON document on stdout");
+  command.add_option("--out", o.out_dir, "output directory (default results/<study name>)");
+  command.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  command.add_option_function<std::uint64_t>(
+      "--seed", [&o](const std::uint64_t& s) { o.seed = s; o.seed_given = true; }, "override the study's seed");
+  command.add_flag("--quiet", o.quiet, "no progress output");
+}
+
+Study load_study_with_overrides(const CommonOptions& o) {
+  Study study = load_study(o.study_path);
+  for (const auto& assignment : o.overrides) apply_override(study, assignment);
+  if (o.seed_given) study.seed = o.seed;
+  return study;
+}
+
+std::string output_directory(const CommonOptions& o, const Study& study) {
+  return o.out_dir.empty() ? "results/" + study.name : o.out_dir;
+}
+
+}  // namespace smctune::cli

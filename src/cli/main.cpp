@@ -1,0 +1,29 @@
+// smctune: command-line front end. Parses arguments with CLI11 and calls the library;
+// all logic lives in the library (STYLE 14).
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "study/study_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"smctune: tune decoupled terminal sliding-mode controllers (DTSMC + PDPRL + STDO)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", SMCTUNE_VERSION);
+  smctune::cli::add_simulate_command(app);
+  smctune::cli::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const smctune::StudyError& e) {
+    std::cerr << "smctune: refused: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "smctune: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,61 @@
+#pragma once
+// Decoupled terminal sliding-mode control (DTSMC) of form (1)-(4): the control that
+// enforces s1' = -R(s1) for the reaching law R, DESIGN.md's corrected (29):
+//
+//   s1' = c (x2 - z') + f1 + b1 u + d,           c = lambda1 gamma1 |x1 - z|^(gamma1-1)
+//   neglect:  u = -[c x2 + f1 + d_hat + R(s1)] / b1
+//   exact:    u = -[c x2 - c q g2 + f1 + d_hat + R(s1)] / (b1 - c q b2)
+//
+// (the printed (29) lacks the leading minus; (12) has it). In `exact` mode the loop
+// through z' is ill-posed when the denominator loses b1's sign or comes within
+// singular_tolerance |b1| of zero; compute() then reports `singular` and u = 0. An
+// optional actuator limit clips u to [-u_max, u_max] (u_max = inf: none).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "control/reaching_law.hpp"
+#include "control/sliding_surfaces.hpp"
+#include "control/zdot_mode.hpp"
+#include "model/affine_plant.hpp"
+
+namespace smctune {
+
+struct ControlOutput {
+  double u;
+  SurfaceValues surfaces;
+  bool singular;
+};
+
+template <ReachingLaw Law, ZdotMode Mode>
+struct DecoupledTerminalSmc {
+  static constexpr double singular_tolerance = 1e-6;
+
+  SurfaceParams surfaces;
+  Law law;
+  double u_max = std::numeric_limits<double>::infinity();
+
+  ControlOutput compute(const PlantState<double>& x, const AffineTerms<double>& terms, double d_hat) const {
+    constexpr bool exact = Mode == ZdotMode::exact;
+    ControlOutput out{};
+    out.surfaces = evaluate_surfaces<exact>(surfaces, x, terms.f2);
+    const SurfaceValues& v = out.surfaces;
+    double numerator = v.c * x[1] + terms.f1 + d_hat + law.rate(v.s1);
+    double denominator = terms.b1;
+    if constexpr (exact) {
+      const double cq = v.c * v.q;
+      numerator -= cq * v.g2;
+      denominator -= cq * terms.b2;
+      // Well-posed iff denominator / b1 >= tolerance (same sign, away from zero).
+      if (!(denominator * terms.b1 >= singular_tolerance * terms.b1 * terms.b1)) {
+        out.singular = true;
+        out.u = 0.0;
+        return out;
+      }
+    }
+    out.u = std::clamp(-numerator / denominator, -u_max, u_max);
+    return out;
+  }
+};
+
+}  // namespace smctune

@@ -1,0 +1,66 @@
+#pragma once
+// Piecewise double power reaching law (PDPRL), equations (13) and (37):
+//
+//   |s| >= 1        R = k1 |s|^alpha1 sgn s + k2 |s|^alpha2 sgn s + k s
+//   1/e <= |s| < 1  R = eps1 |s|^beta1 sgn s + eps2 |s|^beta2 sgn s      (k3 = eps1, k4 = eps2)
+//   |s| < 1/e       R = (eps1 + eps2) |s|^beta2 sgn s                    (k3 = 0, k4 = eps1+eps2)
+//
+// Continuity at |s| = 1 is the paper's constraint k + k1 + k2 = k3 + k4 = eps1 + eps2
+// (continuity_residual() below). R is NOT continuous at |s| = 1/e: there it jumps by
+//   jump_at_inv_e() = eps1 e^-beta1 + eps2 e^-beta2 - (eps1 + eps2) e^-beta2
+// (outer minus inner limit), negative whenever beta1 > beta2; reported, not hidden.
+// Fixed-time condition of Section 2.1.2: alpha1 + alpha2 = 2, beta1 + beta2 = 2.
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <span>
+
+#include "control/reaching_law.hpp"
+
+namespace smctune {
+
+struct PiecewiseDoublePowerLaw {
+  static constexpr LawKind kind = LawKind::pdprl;
+  static constexpr double inv_e = 1.0 / std::numbers::e;
+  static constexpr std::array<double, 2> switch_points = {inv_e, 1.0};
+
+  double k = 2.0;        // linear gain, |s| >= 1
+  double k1 = 2.0;       // gain of |s|^alpha1, |s| >= 1
+  double k2 = 6.0;       // gain of |s|^alpha2, |s| >= 1
+  double eps1 = 5.0;     // k3 on 1/e <= |s| < 1
+  double eps2 = 5.0;     // k4 on 1/e <= |s| < 1
+  double alpha1 = 0.3;   // 0 < alpha1 < 1
+  double alpha2 = 1.7;   // alpha2 > 1
+  double beta1 = 1.6;    // beta1 > 1
+  double beta2 = 0.4;    // 0 < beta2 < 1
+
+  template <class T>
+  T rate(const T& s) const {
+    using std::abs;
+    using std::pow;
+    const T a = abs(s);
+    T magnitude;
+    if (a >= 1.0) {
+      magnitude = k1 * pow(a, alpha1) + k2 * pow(a, alpha2) + k * a;
+    } else if (a >= inv_e) {
+      magnitude = eps1 * pow(a, beta1) + eps2 * pow(a, beta2);
+    } else if (a > 0.0) {
+      magnitude = (eps1 + eps2) * pow(a, beta2);
+    } else {
+      return T(0.0);
+    }
+    return s > 0.0 ? magnitude : T(-magnitude);
+  }
+  double small_s_exponent() const { return beta2; }
+  double large_s_exponent() const { return alpha2; }
+  std::span<const double> breakpoints() const { return switch_points; }
+
+  /// k + k1 + k2 - (eps1 + eps2): zero iff R is continuous at |s| = 1.
+  double continuity_residual() const { return k + k1 + k2 - (eps1 + eps2); }
+  /// R(1/e+) - R(1/e-), the jump where k3, k4 switch.
+  double jump_at_inv_e() const {
+    return eps1 * std::exp(-beta1) + eps2 * std::exp(-beta2) - (eps1 + eps2) * std::exp(-beta2);
+  }
+};
+
+}  // namespace smctune

@@ -1,0 +1,45 @@
+#pragma once
+// The reaching-law gains of a study under their DESIGN.md names, and the dispatch
+// from a runtime LawKind to the static law types (FastPowerLaw (35), DoublePowerLaw
+// (36), PiecewiseDoublePowerLaw (13)/(37)). FPRL and DPRL reuse k, k1, k2 as the paper
+// does; eps1, eps2, alpha*, beta* belong to the PDPRL only; r, r1 to FPRL/DPRL.
+#include <utility>
+
+#include "control/double_power_law.hpp"
+#include "control/fast_power_law.hpp"
+#include "control/piecewise_double_power_law.hpp"
+
+namespace smctune {
+
+struct ReachingGains {
+  double k = 2.0;       // FPRL, PDPRL linear gain
+  double k1 = 2.0;      // DPRL |s|^r gain; PDPRL |s|^alpha1 gain
+  double k2 = 6.0;      // FPRL/DPRL |s|^r1 gain; PDPRL |s|^alpha2 gain
+  double eps1 = 5.0;    // PDPRL k3 on 1/e <= |s| < 1
+  double eps2 = 5.0;    // PDPRL k4 on 1/e <= |s| < 1
+  double alpha1 = 0.3;  // PDPRL, (0, 1)
+  double alpha2 = 1.7;  // PDPRL, > 1
+  double beta1 = 1.6;   // PDPRL, > 1
+  double beta2 = 0.4;   // PDPRL, (0, 1)
+  double r = 2.0;       // DPRL far-field power, > 1
+  double r1 = 0.4;      // FPRL/DPRL near-field power, (0, 1)
+};
+
+inline FastPowerLaw make_fast_power_law(const ReachingGains& g) { return {g.k, g.k2, g.r1}; }
+inline DoublePowerLaw make_double_power_law(const ReachingGains& g) { return {g.k1, g.k2, g.r, g.r1}; }
+inline PiecewiseDoublePowerLaw make_piecewise_double_power_law(const ReachingGains& g) {
+  return {g.k, g.k1, g.k2, g.eps1, g.eps2, g.alpha1, g.alpha2, g.beta1, g.beta2};
+}
+
+/// Calls f(law) with the static law type selected by `kind`; returns f's result.
+template <class F>
+decltype(auto) with_reaching_law(LawKind kind, const ReachingGains& gains, F&& f) {
+  switch (kind) {
+    case LawKind::fprl: return std::forward<F>(f)(make_fast_power_law(gains));
+    case LawKind::dprl: return std::forward<F>(f)(make_double_power_law(gains));
+    case LawKind::pdprl: break;
+  }
+  return std::forward<F>(f)(make_piecewise_double_power_law(gains));
+}
+
+}  // namespace smctune

@@ -1,0 +1,48 @@
+#pragma once
+// Reaching laws s' = -R(s) of the paper. R is odd, R(0) = 0 and s R(s) > 0 for s != 0,
+// so V = s^2/2 decreases (30)-(32). Concept table (valid expressions, L a law):
+//
+//   law.rate(s)            -> T       R(s) for a scalar T (double or ceres::Jet)
+//   law.small_s_exponent() -> double  beta with R(s) ~ C |s|^beta as s -> 0
+//                                     (beta < 1: finite-time reaching)
+//   law.large_s_exponent() -> double  the largest power of |s| in R as s -> inf
+//                                     (> 1: fixed time, sup_s0 T(s0) finite)
+//   law.breakpoints()      -> array   |s| where R switches pieces (may be empty)
+//   L::kind                -> LawKind
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <span>
+#include <string_view>
+
+namespace smctune {
+
+enum class LawKind { fprl, dprl, pdprl };
+
+std::string_view to_string(LawKind kind);
+
+/// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0.
+template <class T>
+T signed_power(const T& s, double a) {
+  using std::pow;
+  if (s > 0.0) return pow(s, a);
+  if (s < 0.0) return -pow(-s, a);
+  return T(0.0);
+}
+
+template <class L>
+concept ReachingLaw = requires(const L& law, double s) {
+  { law.rate(s) } -> std::same_as<double>;
+  { law.small_s_exponent() } -> std::convertible_to<double>;
+  { law.large_s_exponent() } -> std::convertible_to<double>;
+  { law.breakpoints() } -> std::convertible_to<std::span<const double>>;
+  { L::kind } -> std::convertible_to<LawKind>;
+};
+
+/// True when T(s0) = int_0^s0 ds/R(s) stays bounded as s0 -> inf (fixed-time law).
+template <ReachingLaw L>
+bool has_finite_supremum(const L& law) {
+  return law.small_s_exponent() < 1.0 && law.large_s_exponent() > 1.0;
+}
+
+}  // namespace smctune

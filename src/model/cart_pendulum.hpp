@@ -1,0 +1,66 @@
+#pragma once
+// Cart-inverted pendulum, equation (33) of the paper (the Slotine-Li benchmark form).
+//
+//   den = (4/3)(m1 + m2) - m1 cos^2 x1
+//   f1  = [(m1 + m2) g sin x1 - m1 L sin x1 cos x1 x2^2] / (L den)
+//   b1  = cos x1 / (L den)
+//   f2  = [-(4/3) m1 L x2^2 sin x1 + m1 g sin x1 cos x1] / den
+//   b2  = 4 / (3 den)
+//
+// x1: pendulum angle from upright (rad), x2 its rate, x3 cart position (m), x4 its
+// velocity. m1 is the pendulum (a uniform rod of half-length L, inertia m1 L^2/3 about
+// its centre), m2 the cart. Sign convention: (33) is the classic model with the cart
+// axis reversed (x3 = -X) and u the opposite of the horizontal force F on the cart
+// (u = -F). In that convention the mechanical energy is
+//   E = 1/2 (m1+m2) x4^2 - m1 L cos x1 x2 x4 + 2/3 m1 L^2 x2^2 + m1 g L cos x1,
+// conserved when u = 0, d = 0 (see energy()).
+#include <cmath>
+#include <string_view>
+
+#include "model/affine_plant.hpp"
+
+namespace smctune {
+
+struct CartPendulumParams {
+  double g = 9.8;    // gravity (m/s^2)
+  double L = 0.5;    // half-length of the pendulum: pivot to centre of mass (m)
+  double m1 = 0.05;  // pendulum mass (kg)
+  double m2 = 1.0;   // cart mass (kg)
+};
+
+class CartPendulum {
+ public:
+  static constexpr std::string_view name = "cart_pendulum";
+
+  explicit CartPendulum(const CartPendulumParams& params = {}) : p_(params) {}
+  const CartPendulumParams& params() const { return p_; }
+
+  template <class T>
+  AffineTerms<T> terms(const PlantState<T>& x) const {
+    using std::cos;
+    using std::sin;
+    const T s = sin(x[0]);
+    const T c = cos(x[0]);
+    const T x2sq = x[1] * x[1];
+    const double mt = p_.m1 + p_.m2;
+    const T den = (4.0 / 3.0) * mt - p_.m1 * c * c;
+    const T inv_den = 1.0 / den;
+    const T inv_Lden = inv_den / p_.L;
+    return {(mt * p_.g * s - p_.m1 * p_.L * s * c * x2sq) * inv_Lden,
+            c * inv_Lden,
+            (-(4.0 / 3.0) * p_.m1 * p_.L * x2sq * s + p_.m1 * p_.g * s * c) * inv_den,
+            (4.0 / 3.0) * inv_den};
+  }
+
+  /// Mechanical energy (J) in the paper's sign convention (header comment).
+  double energy(const PlantState<double>& x) const {
+    const double c = std::cos(x[0]);
+    return 0.5 * (p_.m1 + p_.m2) * x[3] * x[3] - p_.m1 * p_.L * c * x[1] * x[3] +
+           (2.0 / 3.0) * p_.m1 * p_.L * p_.L * x[1] * x[1] + p_.m1 * p_.g * p_.L * c;
+  }
+
+ private:
+  CartPendulumParams p_;
+};
+
+}  // namespace smctune

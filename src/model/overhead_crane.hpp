@@ -1,0 +1,70 @@
+#pragma once
+// 2-D overhead (gantry) crane: a trolley of mass m2 driven by a horizontal force F,
+// carrying a point payload m1 on a massless rope of fixed length L. One of the
+// systems the paper names for form (1)-(4). Lagrange's equations (e.g. Y. Fang et
+// al., "Nonlinear coupling control laws for an underactuated overhead crane system",
+// IEEE/ASME Trans. Mechatronics 8(3), 2003; N. Sun, Y. Fang, "New energy analytical
+// results for the regulation of underactuated overhead cranes", IEEE TIE 59(12), 2012):
+//
+//   (m1 + m2) X'' + m1 L (th'' cos th - th'^2 sin th) = F
+//   cos th X'' + L th'' + g sin th = 0
+//
+// solved for the accelerations, with x1 = th (swing angle from the downward vertical,
+// rad), x2 = th', x3 = X (trolley position, m), x4 = X', u = F (N):
+//
+//   den = m2 + m1 sin^2 x1
+//   f1  = -[(m1 + m2) g sin x1 + m1 L x2^2 sin x1 cos x1] / (L den)
+//   b1  = -cos x1 / (L den)
+//   f2  =  m1 sin x1 (g cos x1 + L x2^2) / den
+//   b2  =  1 / den
+//
+// b1 != 0 for |x1| < pi/2. Energy E = 1/2 (m1+m2) x4^2 + m1 L cos x1 x2 x4
+// + 1/2 m1 L^2 x2^2 + m1 g L (1 - cos x1) is conserved when u = 0, d = 0.
+#include <cmath>
+#include <string_view>
+
+#include "model/affine_plant.hpp"
+
+namespace smctune {
+
+struct OverheadCraneParams {
+  double g = 9.8;   // gravity (m/s^2)
+  double L = 1.0;   // rope length (m)
+  double m1 = 1.0;  // payload mass (kg)
+  double m2 = 5.0;  // trolley mass (kg)
+};
+
+class OverheadCrane {
+ public:
+  static constexpr std::string_view name = "overhead_crane";
+
+  explicit OverheadCrane(const OverheadCraneParams& params = {}) : p_(params) {}
+  const OverheadCraneParams& params() const { return p_; }
+
+  template <class T>
+  AffineTerms<T> terms(const PlantState<T>& x) const {
+    using std::cos;
+    using std::sin;
+    const T s = sin(x[0]);
+    const T c = cos(x[0]);
+    const T x2sq = x[1] * x[1];
+    const T inv_den = 1.0 / (p_.m2 + p_.m1 * s * s);
+    const T inv_Lden = inv_den / p_.L;
+    return {-((p_.m1 + p_.m2) * p_.g * s + p_.m1 * p_.L * x2sq * s * c) * inv_Lden,
+            -c * inv_Lden,
+            p_.m1 * s * (p_.g * c + p_.L * x2sq) * inv_den,
+            inv_den};
+  }
+
+  /// Mechanical energy (J), zero at rest with the payload hanging straight down.
+  double energy(const PlantState<double>& x) const {
+    const double c = std::cos(x[0]);
+    return 0.5 * (p_.m1 + p_.m2) * x[3] * x[3] + p_.m1 * p_.L * c * x[1] * x[3] +
+           0.5 * p_.m1 * p_.L * p_.L * x[1] * x[1] + p_.m1 * p_.g * p_.L * (1.0 - c);
+  }
+
+ private:
+  OverheadCraneParams p_;
+};
+
+}  // namespace smctune

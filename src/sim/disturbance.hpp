@@ -1,0 +1,55 @@
+#pragma once
+// Lumped disturbance d(t) of (25), entering x2' (rad/s^2). A sum of terms:
+//
+//   constant   d = value
+//   step       d = value for t >= t_step, 0 before
+//   sine       d = amplitude sin(omega t + phase)      (omega rad/s, phase rad)
+//   noise      seeded band-limited noise: sum_{j=1..M} A sin(omega_j t + phi_j), omega_j
+//              uniform in (0, omega_c], phi_j uniform in [0, 2 pi), A = rms sqrt(2/M),
+//              so its mean square over long windows is rms^2; smooth and defined at any
+//              t (RK4 stages need that). The draws come from a SplitMix64 stream of
+//              `seed` (bit-identical on every platform).
+//
+// The paper's case is one sine, amplitude 0.2, omega 1. Built once per scenario; evaluate()
+// allocates nothing.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace smctune {
+
+struct DisturbanceTerm {
+  enum class Kind { constant, step, sine, noise };
+  Kind kind = Kind::sine;
+  double value = 0.0;       // constant / step level
+  double t_step = 0.0;      // step time (s)
+  double amplitude = 0.0;   // sine amplitude
+  double omega = 1.0;       // sine angular frequency (rad/s)
+  double phase = 0.0;       // sine phase (rad)
+  double rms = 0.0;         // noise RMS
+  double omega_c = 10.0;    // noise cut-off (rad/s)
+  int components = 32;      // noise: number of sines M
+  std::uint64_t seed = 0;   // noise stream
+};
+
+std::string to_string(DisturbanceTerm::Kind kind);
+
+class Disturbance {
+ public:
+  Disturbance() = default;
+  explicit Disturbance(const std::vector<DisturbanceTerm>& terms);
+
+  double evaluate(double t) const;
+  bool empty() const { return constant_ == 0.0 && steps_.empty() && sines_.empty(); }
+  const std::vector<DisturbanceTerm>& terms() const { return terms_; }
+
+ private:
+  struct Step { double t, value; };
+  struct Sine { double amplitude, omega, phase; };
+  std::vector<DisturbanceTerm> terms_;
+  double constant_ = 0.0;
+  std::vector<Step> steps_;
+  std::vector<Sine> sines_;
+};
+
+}  // namespace smctune

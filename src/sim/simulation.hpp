@@ -1,0 +1,37 @@
+#pragma once
+// One closed-loop simulation from runtime choices (plant, law, z' mode, observer): the
+// entry point of everything above the simulator. The choices are dispatched once to the
+// statically composed loop of sim/closed_loop.hpp, so the hot loop has no virtual calls.
+#include <limits>
+
+#include "control/observer.hpp"
+#include "control/reaching_gains.hpp"
+#include "control/sliding_surfaces.hpp"
+#include "control/zdot_mode.hpp"
+#include "model/plant_model.hpp"
+#include "sim/disturbance.hpp"
+#include "sim/simulation_types.hpp"
+
+namespace smctune {
+
+struct ControllerSpec {
+  LawKind law = LawKind::pdprl;
+  ReachingGains gains;
+  SurfaceParams surfaces;
+  ZdotMode zdot = ZdotMode::neglect;
+  ObserverKind observer = ObserverKind::standard;
+  ObserverGains observer_gains;
+  double u_max = std::numeric_limits<double>::infinity();  // actuator limit (units of u)
+};
+
+struct ClosedLoopSpec {
+  PlantParams plant;
+  ControllerSpec controller;
+  PlantState<double> x0{};
+  Disturbance disturbance;
+  SimulationOptions options;
+};
+
+SimulationResult simulate(const ClosedLoopSpec& spec);
+
+}  // namespace smctune

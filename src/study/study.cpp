@@ -1,0 +1,495 @@
+#include "study/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <variant>
+
+#include "study/study_error.hpp"
+#include "study/study_sections.hpp"
+
+namespace smctune {
+namespace {
+
+using Value = std::variant<double, std::int64_t, std::string, bool, std::vector<std::string>>;
+enum class ValueType { real, integer, text, boolean, text_list };
+
+std::string describe(const Value& v) {
+  std::ostringstream os;
+  os.precision(17);
+  std::visit(
+      [&](const auto& x) {
+        using X = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<X, std::string>) os << '"' << x << '"';
+        else if constexpr (std::is_same_v<X, bool>) os << (x ? "true" : "false");
+        else if constexpr (std::is_same_v<X, std::vector<std::string>>) {
+          os << '[';
+          for (std::size_t i = 0; i < x.size(); ++i) os << (i ? ", " : "") << '"' << x[i] << '"';
+          os << ']';
+        } else os << x;
+      },
+      v);
+  return os.str();
+}
+
+double as_real(const Value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  return static_cast<double>(std::get<std::int64_t>(v));
+}
+
+// A rule returns the text of the rule when `v` breaks it, nothing when it holds.
+using Rule = std::function<std::optional<std::string>(const Value&)>;
+
+Rule any() { return [](const Value&) { return std::nullopt; }; }
+Rule positive(std::string name) {
+  return [name](const Value& v) -> std::optional<std::string> {
+    const double x = as_real(v);
+    if (x > 0.0 && !std::isnan(x)) return std::nullopt;
+    return name + " > 0";
+  };
+}
+Rule finite_number(std::string name) {
+  return [name](const Value& v) -> std::optional<std::string> {
+    if (std::isfinite(as_real(v))) return std::nullopt;
+    return name + " finite";
+  };
+}
+Rule open_interval(std::string name, double lo, double hi) {
+  return [=](const Value& v) -> std::optional<std::string> {
+    const double x = as_real(v);
+    if (x > lo && x < hi) return std::nullopt;
+    std::ostringstream os;
+    os << lo << " < " << name << " < " << hi;
+    return os.str();
+  };
+}
+Rule greater_than(std::string name, double lo) {
+  return [=](const Value& v) -> std::optional<std::string> {
+    const double x = as_real(v);
+    if (x > lo && !std::isnan(x)) return std::nullopt;
+    std::ostringstream os;
+    os << name << " > " << lo;
+    return os.str();
+  };
+}
+Rule integer_at_least(std::string name, std::int64_t lo) {
+  return [=](const Value& v) -> std::optional<std::string> {
+    if (std::get<std::int64_t>(v) >= lo) return std::nullopt;
+    return name + " >= " + std::to_string(lo);
+  };
+}
+Rule one_of(std::vector<std::string> choices) {
+  return [choices](const Value& v) -> std::optional<std::string> {
+    const auto check = [&](const std::string& s) {
+      for (const auto& c : choices)
+        if (s == c) return true;
+      return false;
+    };
+    bool ok = true;
+    if (const auto* s = std::get_if<std::string>(&v)) ok = check(*s);
+    else for (const auto& s : std::get<std::vector<std::string>>(v)) ok = ok && check(s);
+    if (std::holds_alternative<std::vector<std::string>>(v) && std::get<std::vector<std::string>>(v).empty())
+      ok = false;
+    if (ok) return std::nullopt;
+    std::string r = "one of {";
+    for (std::size_t i = 0; i < choices.size(); ++i) r += (i ? ", " : "") + choices[i];
+    return r + "}" + (std::holds_alternative<std::vector<std::string>>(v) ? " (non-empty list)" : "");
+  };
+}
+
+LawKind law_from(const std::string& s) {
+  if (s == "fprl") return LawKind::fprl;
+  if (s == "dprl") return LawKind::dprl;
+  return LawKind::pdprl;
+}
+
+struct ParameterSpec {
+  std::string section;
+  std::string name;
+  ValueType type;
+  Rule rule;
+  std::function<void(Study&, const Value&)> set;
+  bool overridable = true;
+};
+
+#define REAL_FIELD(expr) [](Study& s, const Value& v) { s.expr = as_real(v); }
+
+const std::vector<ParameterSpec>& parameter_specs() {
+  static const std::vector<ParameterSpec> specs = [] {
+    std::vector<ParameterSpec> p;
+    const auto real = [&](std::string section, std::string name, Rule rule, std::function<void(Study&, const Value&)> set) {
+      p.push_back({std::move(section), std::move(name), ValueType::real, std::move(rule), std::move(set)});
+    };
+    // [study]
+    p.push_back({"study", "name", ValueType::text, any(), [](Study& s, const Value& v) { s.name = std::get<std::string>(v); }, false});
+    p.push_back({"study", "description", ValueType::text, any(),
+                 [](Study& s, const Value& v) { s.description = std::get<std::string>(v); }, false});
+    p.push_back({"study", "seed", ValueType::integer, integer_at_least("seed", 0),
+                 [](Study& s, const Value& v) { s.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(v)); }});
+    // [plant]
+    p.push_back({"plant", "type", ValueType::text, one_of({"cart_pendulum", "overhead_crane"}),
+                 [](Study& s, const Value& v) {
+                   s.plant.kind = std::get<std::string>(v) == "overhead_crane" ? PlantKind::overhead_crane
+                                                                               : PlantKind::cart_pendulum;
+                 }});
+    real("plant", "g", positive("g"), REAL_FIELD(plant.g));
+    real("plant", "L", positive("L"), REAL_FIELD(plant.L));
+    real("plant", "m1", positive("m1"), REAL_FIELD(plant.m1));
+    real("plant", "m2", positive("m2"), REAL_FIELD(plant.m2));
+    // [initial]
+    real("initial", "x1_deg", open_interval("x1_deg", -90.0, 90.0),
+         [](Study& s, const Value& v) { s.x0[0] = as_real(v) * std::numbers::pi / 180.0; });
+    real("initial", "x1", open_interval("x1", -std::numbers::pi / 2, std::numbers::pi / 2), REAL_FIELD(x0[0]));
+    real("initial", "x2", finite_number("x2"), REAL_FIELD(x0[1]));
+    real("initial", "x3", finite_number("x3"), REAL_FIELD(x0[2]));
+    real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
+    // [simulation]
+    real("simulation", "Ts", positive("Ts"), REAL_FIELD(simulation.Ts));
+    p.push_back({"simulation", "substeps", ValueType::integer, integer_at_least("substeps", 1),
+                 [](Study& s, const Value& v) { s.simulation.substeps = static_cast<int>(std::get<std::int64_t>(v)); }});
+    real("simulation", "horizon", positive("horizon"), REAL_FIELD(simulation.horizon));
+    real("simulation", "u_max", positive("u_max"), REAL_FIELD(controller.u_max));
+    real("simulation", "fall_limit", open_interval("fall_limit", 0.0, std::numbers::pi / 2),
+         REAL_FIELD(simulation.fall_limit));
+    p.push_back({"simulation", "trajectory_every", ValueType::integer, integer_at_least("trajectory_every", 1),
+                 [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
+    real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
+         REAL_FIELD(simulation.observer_window_start));
+    // [controller]
+    p.push_back({"controller", "laws", ValueType::text_list, one_of({"fprl", "dprl", "pdprl"}),
+                 [](Study& s, const Value& v) {
+                   s.laws.clear();
+                   for (const auto& l : std::get<std::vector<std::string>>(v)) s.laws.push_back(law_from(l));
+                 }, false});
+    p.push_back({"controller", "law", ValueType::text, one_of({"fprl", "dprl", "pdprl"}),
+                 [](Study& s, const Value& v) { s.laws = {law_from(std::get<std::string>(v))}; }});
+    p.push_back({"controller", "zdot", ValueType::text, one_of({"neglect", "exact"}),
+                 [](Study& s, const Value& v) {
+                   s.controller.zdot = std::get<std::string>(v) == "exact" ? ZdotMode::exact : ZdotMode::neglect;
+                 }});
+    p.push_back({"controller", "observer", ValueType::text, one_of({"none", "standard", "printed"}),
+                 [](Study& s, const Value& v) {
+                   const auto& o = std::get<std::string>(v);
+                   s.controller.observer = o == "none" ? ObserverKind::none
+                                         : o == "printed" ? ObserverKind::printed
+                                                          : ObserverKind::standard;
+                 }});
+    p.push_back({"controller", "fixed_time", ValueType::boolean, any(),
+                 [](Study& s, const Value& v) { s.fixed_time = std::get<bool>(v); }});
+    real("controller", "k", positive("k"), REAL_FIELD(controller.gains.k));
+    real("controller", "k1", positive("k1"), REAL_FIELD(controller.gains.k1));
+    real("controller", "k2", positive("k2"), REAL_FIELD(controller.gains.k2));
+    real("controller", "eps1", positive("eps1"), REAL_FIELD(controller.gains.eps1));
+    real("controller", "eps2", positive("eps2"), REAL_FIELD(controller.gains.eps2));
+    real("controller", "alpha1", open_interval("alpha1", 0.0, 1.0), REAL_FIELD(controller.gains.alpha1));
+    real("controller", "alpha2", greater_than("alpha2", 1.0), REAL_FIELD(controller.gains.alpha2));
+    real("controller", "beta1", greater_than("beta1", 1.0), REAL_FIELD(controller.gains.beta1));
+    real("controller", "beta2", open_interval("beta2", 0.0, 1.0), REAL_FIELD(controller.gains.beta2));
+    real("controller", "r", greater_than("r", 1.0), REAL_FIELD(controller.gains.r));
+    real("controller", "r1", open_interval("r1", 0.0, 1.0), REAL_FIELD(controller.gains.r1));
+    real("controller", "lambda1", positive("lambda1"), REAL_FIELD(controller.surfaces.lambda1));
+    real("controller", "lambda2", positive("lambda2"), REAL_FIELD(controller.surfaces.lambda2));
+    real("controller", "gamma1", open_interval("gamma1", 1.0, 2.0), REAL_FIELD(controller.surfaces.gamma1));
+    real("controller", "gamma2", open_interval("gamma2", 1.0, 2.0), REAL_FIELD(controller.surfaces.gamma2));
+    real("controller", "p", open_interval("p", 0.0, 1.0), REAL_FIELD(controller.surfaces.p));
+    real("controller", "phi_s", positive("phi_s"), REAL_FIELD(controller.surfaces.phi_s));
+    real("controller", "obs_a", positive("obs_a"), REAL_FIELD(controller.observer_gains.obs_a));
+    real("controller", "obs_b", positive("obs_b"), REAL_FIELD(controller.observer_gains.obs_b));
+    return p;
+  }();
+  return specs;
+}
+#undef REAL_FIELD
+
+const ParameterSpec* find_spec(std::string_view section, std::string_view name) {
+  for (const auto& s : parameter_specs())
+    if (s.name == name && (section.empty() || s.section == section)) return &s;
+  return nullptr;
+}
+
+std::string where(const std::string& origin, const toml::source_region& r) {
+  std::ostringstream os;
+  os << origin << ':' << r.begin.line << ':' << r.begin.column;
+  return os.str();
+}
+
+[[noreturn]] void refuse(const std::string& at, const std::string& key, const std::string& rule, const std::string& got) {
+  throw StudyError(at + ": key '" + key + "': rule " + rule + ", got " + got);
+}
+
+std::string type_name(ValueType t) {
+  switch (t) {
+    case ValueType::real: return "a number";
+    case ValueType::integer: return "an integer";
+    case ValueType::text: return "a string";
+    case ValueType::boolean: return "a boolean";
+    case ValueType::text_list: return "an array of strings";
+  }
+  return "?";
+}
+
+std::string node_text(const toml::node& n) {
+  std::ostringstream os;
+  if (n.is_string()) os << '"' << *n.value<std::string>() << '"';
+  else if (n.is_table()) os << "a table";
+  else if (n.is_array()) os << "an array";
+  else n.visit([&](const auto& v) {
+    if constexpr (toml::is_value<decltype(v)>) os << v;
+  });
+  return os.str();
+}
+
+// TOML node -> Value of the spec's type, or a refusal naming the expected type.
+Value to_value(const toml::node& n, ValueType t, const std::string& at, const std::string& key) {
+  switch (t) {
+    case ValueType::real:
+      if (auto d = n.value_exact<double>()) return *d;
+      if (auto i = n.value_exact<std::int64_t>()) return static_cast<double>(*i);
+      break;
+    case ValueType::integer:
+      if (auto i = n.value_exact<std::int64_t>()) return *i;
+      break;
+    case ValueType::text:
+      if (auto s = n.value_exact<std::string>()) return *s;
+      break;
+    case ValueType::boolean:
+      if (auto b = n.value_exact<bool>()) return *b;
+      break;
+    case ValueType::text_list:
+      if (const auto* a = n.as_array()) {
+        std::vector<std::string> out;
+        bool ok = true;
+        for (const auto& e : *a) {
+          if (auto s = e.value_exact<std::string>()) out.push_back(*s);
+          else ok = false;
+        }
+        if (ok) return out;
+      }
+      break;
+  }
+  refuse(at, key, "expected " + type_name(t), node_text(n));
+}
+
+void apply(Study& study, const ParameterSpec& spec, const Value& v, const std::string& at) {
+  if (auto broken = spec.rule(v)) refuse(at, spec.section + "." + spec.name, *broken, describe(v));
+  spec.set(study, v);
+}
+
+// [[disturbance]] entries: one table per term.
+void parse_disturbance(Study& study, const toml::node& node, const std::string& origin) {
+  const auto* array = node.as_array();
+  if (!array) refuse(where(origin, node.source()), "disturbance", "expected an array of tables ([[disturbance]])", node_text(node));
+  std::uint64_t index = 0;
+  for (const auto& entry : *array) {
+    const auto* t = entry.as_table();
+    const std::string at = where(origin, entry.source());
+    if (!t) refuse(at, "disturbance", "expected a table", node_text(entry));
+    DisturbanceTerm term;
+    term.seed = study.seed * 1000003ULL + index++;
+    const auto* type = t->get("type");
+    if (!type) refuse(at, "disturbance.type", "required: one of {constant, step, sine, noise}", "nothing");
+    const auto kind = type->value_exact<std::string>();
+    if (kind == "constant") term.kind = DisturbanceTerm::Kind::constant;
+    else if (kind == "step") term.kind = DisturbanceTerm::Kind::step;
+    else if (kind == "sine") term.kind = DisturbanceTerm::Kind::sine;
+    else if (kind == "noise") term.kind = DisturbanceTerm::Kind::noise;
+    else refuse(where(origin, type->source()), "disturbance.type", "one of {constant, step, sine, noise}", node_text(*type));
+    for (const auto& [k, v] : *t) {
+      const std::string key(k.str());
+      const std::string kat = where(origin, v.source());
+      const std::string full = "disturbance." + key;
+      const auto number = [&](Rule rule) {
+        const double x = as_real(to_value(v, ValueType::real, kat, full));
+        if (auto broken = rule(x)) refuse(kat, full, *broken, describe(x));
+        return x;
+      };
+      if (key == "type") continue;
+      if (key == "value" && (term.kind == DisturbanceTerm::Kind::constant || term.kind == DisturbanceTerm::Kind::step))
+        term.value = number(finite_number("value"));
+      else if (key == "t_step" && term.kind == DisturbanceTerm::Kind::step) term.t_step = number(finite_number("t_step"));
+      else if (key == "amplitude" && term.kind == DisturbanceTerm::Kind::sine) term.amplitude = number(finite_number("amplitude"));
+      else if (key == "omega" && term.kind == DisturbanceTerm::Kind::sine) term.omega = number(finite_number("omega"));
+      else if (key == "phase" && term.kind == DisturbanceTerm::Kind::sine) term.phase = number(finite_number("phase"));
+      else if (key == "rms" && term.kind == DisturbanceTerm::Kind::noise) term.rms = number(greater_than("rms", -1e-300));
+      else if (key == "omega_c" && term.kind == DisturbanceTerm::Kind::noise) term.omega_c = number(positive("omega_c"));
+      else if (key == "components" && term.kind == DisturbanceTerm::Kind::noise) {
+        const auto c = to_value(v, ValueType::integer, kat, full);
+        if (auto broken = integer_at_least("components", 1)(c)) refuse(kat, full, *broken, describe(c));
+        term.components = static_cast<int>(std::get<std::int64_t>(c));
+      } else if (key == "seed" && term.kind == DisturbanceTerm::Kind::noise) {
+        const auto c = to_value(v, ValueType::integer, kat, full);
+        if (auto broken = integer_at_least("seed", 0)(c)) refuse(kat, full, *broken, describe(c));
+        term.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(c));
+      } else {
+        refuse(kat, full, "unknown key for a " + to_string(term.kind) + " term", node_text(v));
+      }
+    }
+    study.disturbance.push_back(term);
+  }
+}
+
+constexpr std::string_view core_sections[] = {"study", "plant", "initial", "simulation", "controller"};
+
+}  // namespace
+
+ClosedLoopSpec Study::closed_loop(LawKind law) const {
+  ClosedLoopSpec spec;
+  spec.plant = plant;
+  spec.controller = controller;
+  spec.controller.law = law;
+  spec.x0 = x0;
+  spec.disturbance = Disturbance(disturbance);
+  spec.options = simulation;
+  return spec;
+}
+
+Study parse_study(std::string_view text, const std::string& origin) {
+  toml::table doc;
+  try {
+    doc = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << origin << ':' << e.source().begin.line << ':' << e.source().begin.column << ": TOML syntax: "
+       << e.description();
+    throw StudyError(os.str());
+  }
+  Study study;
+  study.source = origin;
+  // The seed first: noise terms derive their streams from it.
+  if (const auto* s = doc["study"]["seed"].node()) {
+    apply(study, *find_spec("study", "seed"), to_value(*s, ValueType::integer, where(origin, s->source()), "study.seed"),
+          where(origin, s->source()));
+  }
+  bool x1_seen = false;
+  for (const auto& [section_key, section_node] : doc) {
+    const std::string section(section_key.str());
+    const std::string at = where(origin, section_node.source());
+    if (section == "disturbance") {
+      parse_disturbance(study, section_node, origin);
+      continue;
+    }
+    const bool core = std::find(std::begin(core_sections), std::end(core_sections), section) != std::end(core_sections);
+    if (!core) {
+      const StudySectionParser* parser = find_study_section(section);
+      if (!parser) {
+        std::string known = "known sections: study, plant, initial, simulation, controller, disturbance";
+        for (const auto& s : study_sections()) known += std::string(", ") + std::string(s.name);
+        refuse(at, section, known, node_text(section_node));
+      }
+      const auto* table = section_node.as_table();
+      if (!table) refuse(at, section, "expected a table", node_text(section_node));
+      parser->validate(*table, origin);
+      continue;
+    }
+    const auto* table = section_node.as_table();
+    if (!table) refuse(at, section, "expected a table", node_text(section_node));
+    for (const auto& [k, v] : *table) {
+      const std::string key(k.str());
+      const std::string kat = where(origin, v.source());
+      const ParameterSpec* spec = find_spec(section, key);
+      if (!spec) refuse(kat, section + "." + key, "unknown key in [" + section + "]", node_text(v));
+      if (section == "study" && key == "seed") continue;
+      if (key == "x1" || key == "x1_deg") {
+        if (x1_seen) refuse(kat, section + "." + key, "give x1 (rad) or x1_deg, not both", node_text(v));
+        x1_seen = true;
+      }
+      apply(study, *spec, to_value(v, spec->type, kat, section + "." + key), kat);
+    }
+  }
+  study.document = std::move(doc);
+  validate_study(study);
+  return study;
+}
+
+Study load_study(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw StudyError(path.string() + ": cannot open study file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  Study study = parse_study(buffer.str(), path.string());
+  if (!study.document.contains("study") || !study.document["study"]["name"]) study.name = path.stem().string();
+  return study;
+}
+
+void validate_study(const Study& study) {
+  const std::string origin = study.source.empty() ? std::string("study") : study.source.string();
+  const auto at_key = [&](std::string_view section, std::string_view key) {
+    if (const auto* n = study.document[section][key].node()) return where(origin, n->source());
+    return origin;
+  };
+  const ReachingGains& g = study.controller.gains;
+  const bool uses_pdprl = std::find(study.laws.begin(), study.laws.end(), LawKind::pdprl) != study.laws.end();
+  if (uses_pdprl) {
+    const double lhs = g.k + g.k1 + g.k2;
+    const double residual = lhs - (g.eps1 + g.eps2);
+    if (!(std::abs(residual) <= continuity_tolerance * std::max(1.0, std::abs(lhs)))) {
+      std::ostringstream got;
+      got.precision(17);
+      got << "k + k1 + k2 = " << lhs << ", eps1 + eps2 = " << g.eps1 + g.eps2 << " (residual " << residual << ")";
+      refuse(at_key("controller", "eps2"), "controller.eps2",
+             "continuity k + k1 + k2 = eps1 + eps2 within 1e-9 relative", got.str());
+    }
+  }
+  if (study.fixed_time) {
+    if (std::abs(g.alpha1 + g.alpha2 - 2.0) > 1e-9)
+      refuse(at_key("controller", "alpha2"), "controller.alpha2", "fixed time: alpha1 + alpha2 = 2",
+             std::to_string(g.alpha1 + g.alpha2));
+    if (std::abs(g.beta1 + g.beta2 - 2.0) > 1e-9)
+      refuse(at_key("controller", "beta1"), "controller.beta1", "fixed time: beta1 + beta2 = 2",
+             std::to_string(g.beta1 + g.beta2));
+  }
+  if (study.simulation.Ts > study.simulation.horizon)
+    refuse(at_key("simulation", "Ts"), "simulation.Ts", "Ts <= horizon", std::to_string(study.simulation.Ts));
+  if (study.laws.empty()) refuse(at_key("controller", "laws"), "controller.laws", "at least one law", "[]");
+}
+
+void apply_override(Study& study, std::string_view assignment) {
+  const std::string at = "--set " + std::string(assignment);
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw StudyError(at + ": expected name=value (e.g. --set gamma1=1.2)");
+  const std::string name(assignment.substr(0, eq));
+  const std::string text(assignment.substr(eq + 1));
+  const ParameterSpec* spec = find_spec("", name);
+  if (!spec || !spec->overridable) {
+    std::string known;
+    for (const auto& n : overridable_parameters()) known += (known.empty() ? "" : ", ") + n;
+    throw StudyError(at + ": key '" + name + "': rule unknown parameter (known: " + known + "), got " + name);
+  }
+  // Reuse the TOML reader for the value so `--set` and files accept the same literals;
+  // a bare word is taken as a string.
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + text);
+  } catch (const toml::parse_error&) {
+    try {
+      parsed = toml::parse("v = \"" + text + "\"");
+    } catch (const toml::parse_error&) {
+      throw StudyError(at + ": key '" + name + "': rule expected " + type_name(spec->type) + ", got " + text);
+    }
+  }
+  const toml::node& node = *parsed.get("v");
+  if (spec->type == ValueType::real && node.is_string()) {
+    const std::string s = *node.value<std::string>();
+    if (s == "inf" || s == "+inf") {
+      apply(study, *spec, Value(std::numeric_limits<double>::infinity()), at);
+      validate_study(study);
+      return;
+    }
+  }
+  apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
+  validate_study(study);
+}
+
+std::vector<std::string> overridable_parameters() {
+  std::vector<std::string> out;
+  for (const auto& s : parameter_specs())
+    if (s.overridable) out.push_back(s.name);
+  return out;
+}
+
+}  // namespace smctune

@@ -1,0 +1,18 @@
+#include "study/study_sections.hpp"
+
+#include <array>
+
+namespace smctune {
+
+// Section validators, one line per module (alphabetical).
+static constexpr std::array<StudySectionParser, 0> kSections = {};
+
+std::span<const StudySectionParser> study_sections() { return kSections; }
+
+const StudySectionParser* find_study_section(std::string_view name) {
+  for (const auto& s : kSections)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+}  // namespace smctune
