@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <variant>
 
 #include "study/study_error.hpp"
@@ -483,6 +484,12 @@ void apply_override(Study& study, std::string_view assignment) {
   }
   apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
   validate_study(study);
+}
+
+std::optional<std::string> real_parameter_rule_violation(std::string_view name, double value) {
+  const ParameterSpec* spec = find_spec("", name);
+  if (!spec || spec->type != ValueType::real) throw std::invalid_argument("not a real parameter: " + std::string(name));
+  return spec->rule(Value(value));
 }
 
 std::vector<std::string> overridable_parameters() {
