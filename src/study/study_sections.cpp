@@ -2,10 +2,14 @@
 
 #include <array>
 
+#include "sim/reach_section.hpp"
+
 namespace smctune {
 
 // Section validators, one line per module (alphabetical).
-static constexpr std::array<StudySectionParser, 0> kSections = {};
+static constexpr std::array<StudySectionParser, 1> kSections = {{
+    {"reach", &validate_reach_section},
+}};
 
 std::span<const StudySectionParser> study_sections() { return kSections; }
 
