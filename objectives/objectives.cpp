@@ -1,3 +1,3 @@
-// Translation unit of the smctune_objectives library (the accumulators are header-only;
-// ensemble reducers with out-of-line code live beside this file).
+// Translation unit of the accumulators of the smctune_objectives library (they are
+// header-only); the catalogue, penalties, reducers and cost live beside this file.
 #include "objectives/closed_loop_metrics.hpp"

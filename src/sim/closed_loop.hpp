@@ -27,8 +27,10 @@
 
 namespace smctune {
 
+// flatten: inline the plant, law, observer and metrics into this one loop (measured with
+// callgrind: the out-of-line plant terms alone cost ~10 % of the instructions).
 template <UnderactuatedPlant Plant, class Controller, class Observer>
-SimulationResult simulate_closed_loop(const Plant& plant, const Controller& controller, const Observer& observer,
+[[gnu::flatten]] SimulationResult simulate_closed_loop(const Plant& plant, const Controller& controller, const Observer& observer,
                                       const Disturbance& disturbance, const PlantState<double>& x0,
                                       const SimulationOptions& options) {
   constexpr std::size_t no = Observer::dim;
@@ -39,7 +41,7 @@ SimulationResult simulate_closed_loop(const Plant& plant, const Controller& cont
   const double Ts = options.Ts;
   const double h = Ts / options.substeps;
   SimulationResult result;
-  ClosedLoopMetricsAccumulator metrics(x0[0], Ts, options.observer_window());
+  ClosedLoopMetricsAccumulator metrics(x0, Ts, options.horizon, options.observer_window(), options.metrics);
   if (options.record_every > 0) result.trajectory.reserve(static_cast<std::size_t>(samples / options.record_every + 2));
 
   Augmented y{};
@@ -57,11 +59,11 @@ SimulationResult simulate_closed_loop(const Plant& plant, const Controller& cont
 
   double u = 0.0;
   // Right-hand side with u held; `cached` lets the first stage reuse the sample's terms.
-  const auto rhs_with = [&](double t, const Augmented& a, const AffineTerms<double>& tm) {
+  const auto rhs_with = [&](const Augmented& a, const AffineTerms<double>& tm, double d) {
     Augmented dy;
     const double known = tm.f1 + tm.b1 * u;
     dy[0] = a[1];
-    dy[1] = known + disturbance.evaluate(t);
+    dy[1] = known + d;
     dy[2] = a[3];
     dy[3] = tm.f2 + tm.b2 * u;
     if constexpr (no > 0) {
@@ -70,7 +72,9 @@ SimulationResult simulate_closed_loop(const Plant& plant, const Controller& cont
     }
     return dy;
   };
-  const auto rhs = [&](double t, const Augmented& a) { return rhs_with(t, a, plant.terms(plant_part(a))); };
+  const auto rhs = [&](double t, const Augmented& a) {
+    return rhs_with(a, plant.terms(plant_part(a)), disturbance.evaluate(t));
+  };
 
   long steps = 0;
   for (long n = 0;; ++n) {
@@ -90,13 +94,14 @@ SimulationResult simulate_closed_loop(const Plant& plant, const Controller& cont
       result.status = SimulationStatus::non_finite;
       break;
     }
-    const Sample sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, disturbance.evaluate(t), d_hat};
+    const double d = disturbance.evaluate(t);
+    const Sample sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, d, d_hat};
     metrics.add(sample);
     if (options.record_every > 0 && n % options.record_every == 0) result.trajectory.push_back(sample);
     if (n == samples) break;
 
     // The first RK4 stage of the sample period reuses `terms`.
-    y = rk4_step_from(rhs, t, y, h, rhs_with(t, y, terms));
+    y = rk4_step_from(rhs, t, y, h, rhs_with(y, terms, d));
     for (int j = 1; j < options.substeps; ++j) y = rk4_step(rhs, t + j * h, y, h);
     steps += options.substeps;
 
@@ -115,7 +120,7 @@ SimulationResult simulate_closed_loop(const Plant& plant, const Controller& cont
     }
   }
   result.steps = steps;
-  result.metrics = metrics.finish(options.horizon);
+  result.metrics = metrics.finish();
   return result;
 }
 

@@ -7,6 +7,7 @@
 
 #include "model/affine_plant.hpp"
 #include "objectives/closed_loop_metrics.hpp"
+#include "objectives/metric_settings.hpp"
 #include "objectives/sample.hpp"
 
 namespace smctune {
@@ -18,6 +19,7 @@ struct SimulationOptions {
   double fall_limit = std::numbers::pi / 2 - 0.01;  // |x1| >= fall_limit ends the run (rad)
   int record_every = 0;   // keep every n-th sample in the trajectory; 0: keep none
   double observer_window_start = -1.0;  // observer RMS from this t (s); < 0: horizon / 2
+  MetricSettings metrics;  // bands, windows, cut-off of the objectives (study [objective.metrics])
 
   long sample_count() const { return std::lround(horizon / Ts); }
   double observer_window() const { return observer_window_start >= 0.0 ? observer_window_start : 0.5 * horizon; }
