@@ -50,11 +50,4 @@ Disturbance::Disturbance(const std::vector<DisturbanceTerm>& terms) : terms_(ter
   }
 }
 
-double Disturbance::evaluate(double t) const {
-  double d = constant_;
-  for (const Step& s : steps_) d += t >= s.t ? s.value : 0.0;
-  for (const Sine& s : sines_) d += s.amplitude * std::sin(s.omega * t + s.phase);
-  return d;
-}
-
 }  // namespace smctune

@@ -12,6 +12,7 @@
 //
 // The paper's case is one sine, amplitude 0.2, omega 1. Built once per scenario; evaluate()
 // allocates nothing.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -39,7 +40,13 @@ class Disturbance {
   Disturbance() = default;
   explicit Disturbance(const std::vector<DisturbanceTerm>& terms);
 
-  double evaluate(double t) const;
+  /// d(t); inline because the closed loop calls it at every RK4 stage.
+  double evaluate(double t) const {
+    double d = constant_;
+    for (const Step& s : steps_) d += t >= s.t ? s.value : 0.0;
+    for (const Sine& s : sines_) d += s.amplitude * std::sin(s.omega * t + s.phase);
+    return d;
+  }
   bool empty() const { return constant_ == 0.0 && steps_.empty() && sines_.empty(); }
   const std::vector<DisturbanceTerm>& terms() const { return terms_; }
 
