@@ -39,18 +39,17 @@ nlohmann::json to_json(const ReachingTimeReport& r) {
 }
 
 void run_reach(const ReachOptions& o) {
+  // Laws first, so that `--law fprl --set k=3` is judged for FPRL only (the continuity
+  // constraint binds the PDPRL alone); then the overrides, validated like the file.
   Study study;
-  if (!o.common.study_path.empty()) {
-    study = load_study_with_overrides(o.common);
-  } else {
-    study.name = "reach";
-    for (const auto& assignment : o.common.overrides) apply_override(study, assignment);
-  }
+  if (!o.common.study_path.empty()) study = load_study(o.common.study_path);
+  else study.name = "reach";
   if (!o.laws.empty()) {
     study.laws.clear();
     for (const auto& l : o.laws) study.laws.push_back(law_named(l));
-    validate_study(study);  // e.g. --law pdprl needs the continuity constraint
   }
+  for (const auto& assignment : o.common.overrides) apply_override(study, assignment);
+  validate_study(study);
   const toml::table* section = study.document["reach"].as_table();
   const ReachSection reach = parse_reach_section(section, study.source.string());
   std::vector<double> cases = o.s0.empty() ? reach.s0 : o.s0;
