@@ -25,7 +25,9 @@
 //   chattering_hf_energy (u^2 s) sum_n y_n^2 Ts, y = u through the 2nd-order Butterworth
 //                       high-pass of highpass_filter.hpp (cut-off highpass_cutoff_hz),
 //                       started in the steady state of u_0.
-//   reaching_time_s1/s2 (s) first t_n with |s| < reached_threshold; T if never.
+//   reaching_time_s1/s2 (s) first t_n after which |s| < reached_threshold holds to the end
+//                       of the run (reached and kept: s2(0) = 0 does not count as reached
+//                       when the cart's motion later drives s2 away); T if never.
 //   observer_rms_error  (rad/s^2) sqrt(mean (d - d_hat)^2) over t_n >= observer window
 //                       start (default T/2); 0 if no sample falls in the window.
 //   steady_state_error_x1/x3  sqrt(mean x_i^2) over t_n >= T - steady_window (rad, m);
@@ -129,8 +131,10 @@ class ClosedLoopMetricsAccumulator {
     previous_e3_ = e3;
     has_previous_ = true;
     m_.max_abs_u = std::max(m_.max_abs_u, std::abs(s.u));
-    if (reached_s1_ < 0.0 && std::abs(s.s1) < reached_threshold_) reached_s1_ = s.t;
-    if (reached_s2_ < 0.0 && std::abs(s.s2) < reached_threshold_) reached_s2_ = s.t;
+    if (!(std::abs(s.s1) < reached_threshold_)) reached_s1_ = -1.0;
+    else if (reached_s1_ < 0.0) reached_s1_ = s.t;
+    if (!(std::abs(s.s2) < reached_threshold_)) reached_s2_ = -1.0;
+    else if (reached_s2_ < 0.0) reached_s2_ = s.t;
     if (s.t >= observer_window_start_) {
       const double e = s.d - s.d_hat;
       obs_sq_ += e * e;

@@ -4,15 +4,25 @@
 // and the hand-written loop of tests/bench/tight_loop.cpp on the same model, in the same
 // run, interleaved; reports ns per RK4 step, simulations per second and the ratio
 // library / tight loop (best of repeated runs, so background load inflates neither).
+// Then evaluates studies/robust-pendulum.toml (--robust-study) with the evaluator at 1
+// and 2 threads: simulations per second, the 2-thread speed-up, and the cost of one
+// simulation inside the evaluator relative to simulate() of the same scenarios one by
+// one (same scenarios, same laws, one thread).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <numbers>
 
+#include <filesystem>
+#include <optional>
+#include <thread>
+
 #include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "evaluate/evaluator.hpp"
 #include "sim/simulation.hpp"
 #include "tight_loop.hpp"
 
@@ -22,6 +32,7 @@ namespace {
 struct BenchOptions {
   bool json = false;
   double min_time = 1.0;  // seconds spent per configuration and per contender
+  std::string robust_study = "studies/robust-pendulum.toml";
 };
 
 ClosedLoopSpec paper_scenario(double Ts) {
@@ -65,6 +76,59 @@ double best_seconds(F&& f, double min_time) {
   return best;
 }
 
+// The evaluator over a study's default set, all its laws: 1 and 2 threads, and the same
+// scenarios through simulate() one at a time. Empty when the study file is missing.
+nlohmann::json bench_evaluator(const BenchOptions& o) {
+  if (!std::filesystem::exists(o.robust_study)) return nullptr;
+  const Study study = load_study(o.robust_study);
+  const Evaluator evaluator(study);
+  const ScenarioSet& set = evaluator.scenario_set();
+  const double sims = static_cast<double>(set.scenarios.size() * study.laws.size());
+  volatile double sink = 0.0;
+  const auto evaluate_all = [&] {
+    for (LawKind law : study.laws) sink = sink + evaluator.evaluate(evaluator.baseline_controller(), law).cost;
+  };
+  std::vector<ClosedLoopSpec> specs;  // built before timing: simulate() alone is measured
+  for (LawKind law : study.laws)
+    for (const Scenario& s : set.scenarios) {
+      ClosedLoopSpec spec;
+      spec.plant = s.plant;
+      spec.controller = evaluator.baseline_controller();
+      spec.controller.law = law;
+      spec.x0 = s.x0;
+      spec.disturbance = Disturbance(s.disturbance);
+      spec.options = evaluator.simulation_options();
+      spec.options.Ts = s.Ts;
+      specs.push_back(std::move(spec));
+    }
+  const auto simulate_all = [&] {
+    for (const ClosedLoopSpec& spec : specs) sink = sink + simulate(spec).metrics.settling_time_x1;
+  };
+  double one = 1e300, two = 1e300, single = 1e300;
+  for (int round = 0; round < 2; ++round) {
+    {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+      one = std::min(one, best_seconds(evaluate_all, o.min_time / 2));
+      single = std::min(single, best_seconds(simulate_all, o.min_time / 2));
+    }
+    {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+      two = std::min(two, best_seconds(evaluate_all, o.min_time / 2));
+    }
+  }
+  return {{"study", study.name},
+          {"scenario_set", set.name},
+          {"scenarios", set.scenarios.size()},
+          {"laws", study.laws.size()},
+          {"simulations_per_evaluation", sims},
+          {"threads_1_simulations_per_second", sims / one},
+          {"threads_2_simulations_per_second", sims / two},
+          {"speedup_2_threads", one / two},
+          {"simulate_one_by_one_simulations_per_second", sims / single},
+          {"evaluator_cost_per_simulation_relative_to_simulate", one / single},
+          {"hardware_threads", std::thread::hardware_concurrency()}};
+}
+
 void run_bench(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   volatile double sink = 0.0;
@@ -87,8 +151,9 @@ void run_bench(const BenchOptions& o) {
                     {"tight_loop_ns_per_step", ns_tight}, {"tight_loop_simulations_per_second", 1.0 / tight},
                     {"ratio_to_tight_loop", lib / tight}});
   }
+  const nlohmann::json evaluation = bench_evaluator(o);
   if (o.json) {
-    std::cout << nlohmann::json{{"simulation", rows}}.dump(2) << '\n';
+    std::cout << nlohmann::json{{"simulation", rows}, {"evaluation", evaluation}}.dump(2) << '\n';
     return;
   }
   std::printf("smctune bench: one simulation, one thread (best of repeated runs)\n");
@@ -100,6 +165,21 @@ void run_bench(const BenchOptions& o) {
                 r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
                 r["ratio_to_tight_loop"].get<double>());
   std::printf("ratio = smctune / tight loop (tests/bench/tight_loop.cpp), same model, measured in this run\n");
+  if (evaluation.is_null()) {
+    std::printf("\nevaluator: %s not found (run from the source tree or pass --robust-study)\n", o.robust_study.c_str());
+    return;
+  }
+  std::printf("\nsmctune bench: evaluator, %s set '%s' (%zu scenarios x %zu laws, best of repeated runs)\n",
+              evaluation["study"].get<std::string>().c_str(), evaluation["scenario_set"].get<std::string>().c_str(),
+              evaluation["scenarios"].get<std::size_t>(), evaluation["laws"].get<std::size_t>());
+  std::printf("  1 thread    %10.1f simulations/s\n", evaluation["threads_1_simulations_per_second"].get<double>());
+  std::printf("  2 threads   %10.1f simulations/s   speed-up %.2fx (%u hardware threads)\n",
+              evaluation["threads_2_simulations_per_second"].get<double>(),
+              evaluation["speedup_2_threads"].get<double>(), evaluation["hardware_threads"].get<unsigned>());
+  std::printf("  simulate()  %10.1f simulations/s   (the same scenarios one by one, 1 thread)\n",
+              evaluation["simulate_one_by_one_simulations_per_second"].get<double>());
+  std::printf("  cost of one simulation inside the evaluator / one simulate(): %.3f\n",
+              evaluation["evaluator_cost_per_simulation_relative_to_simulate"].get<double>());
 }
 
 }  // namespace
@@ -109,6 +189,7 @@ void add_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "time the simulator against a hand-written loop");
   cmd->add_flag("--json", options->json, "print one JSON document on stdout");
   cmd->add_option("--min-time", options->min_time, "seconds of timing per configuration")->check(CLI::PositiveNumber);
+  cmd->add_option("--robust-study", options->robust_study, "study whose default scenario set the evaluator bench runs");
   cmd->callback([options] { run_bench(*options); });
 }
 

@@ -1,0 +1,85 @@
+// smctune evaluate STUDY [--scenarios NAME] [--law L]... [--set name=value]... [--threads N]
+//                        [--json] [--out DIR]
+// Evaluates every controller variant of the study (its laws with its gains) over a
+// scenario set (default: [scenarios].default) and prints every objective aggregated
+// over the set (mean / max), the cost terms, failures and the weighted cost J. Writes
+// <out>/scenarios.csv, <out>/metrics.csv (per-scenario objectives) and
+// <out>/evaluate.json; all three are byte-identical at any --threads.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <tbb/global_control.h>
+
+#include "cli/commands.hpp"
+#include "evaluate/evaluation_report.hpp"
+#include "evaluate/evaluator.hpp"
+#include "report/atomic_file.hpp"
+
+namespace smctune::cli {
+namespace {
+
+struct EvaluateOptions {
+  CommonOptions common;
+  std::string scenario_set;
+  std::vector<std::string> laws;
+};
+
+void run_evaluate(const EvaluateOptions& o) {
+  Study study = load_study_with_overrides(o.common);
+  if (!o.laws.empty()) {
+    study.laws.clear();
+    for (const auto& l : o.laws) study.laws.push_back(l == "fprl" ? LawKind::fprl : l == "dprl" ? LawKind::dprl : LawKind::pdprl);
+    validate_study(study);
+  }
+  std::optional<tbb::global_control> threads;
+  if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Evaluator evaluator(study, o.scenario_set);  // refuses bad input before anything runs
+  std::vector<Evaluation> evaluations;
+  for (LawKind law : study.laws) evaluations.push_back(evaluator.evaluate_baseline(law));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Evaluation& e : evaluations) runs.push_back(evaluation_to_json(e, evaluator));
+  const nlohmann::json document = {{"study", study.name},
+                                   {"seed", study.seed},
+                                   {"scenario_set", evaluator.scenario_set().name},
+                                   {"scenarios", evaluator.scenario_set().scenarios.size()},
+                                   {"evaluations", runs}};
+  const std::string out = output_directory(o.common, study);
+  write_evaluation_files(out, evaluator, evaluations);
+  write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");
+
+  if (o.common.json) {
+    std::cout << document.dump(2) << '\n';
+    return;
+  }
+  const ScenarioSet& set = evaluator.scenario_set();
+  std::string factors;
+  for (const auto& f : set.factors) factors += (factors.empty() ? "" : ", ") + f;
+  std::printf("study %s: scenario set '%s', %zu scenarios (varying %s), horizon %g s, observer %s, zdot %s\n\n",
+              study.name.c_str(), set.name.c_str(), set.scenarios.size(), factors.empty() ? "nothing" : factors.c_str(),
+              study.simulation.horizon, std::string(to_string(study.controller.observer)).c_str(),
+              std::string(to_string(study.controller.zdot)).c_str());
+  std::fputs(evaluation_table(evaluations, evaluator).c_str(), stdout);
+  const double sims = static_cast<double>(set.scenarios.size() * evaluations.size());
+  std::printf("\n%.0f simulations in %.3f s (%.1f per second)\nwrote %s/scenarios.csv, metrics.csv, evaluate.json\n",
+              sims, seconds, sims / seconds, out.c_str());
+}
+
+}  // namespace
+
+void add_evaluate_command(CLI::App& app) {
+  auto options = std::make_shared<EvaluateOptions>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "evaluate the study's controllers over a scenario set");
+  add_common_options(*cmd, options->common);
+  cmd->add_option("--scenarios", options->scenario_set, "scenario set of [scenarios.sets] (default: [scenarios].default)");
+  cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember({"fprl", "dprl", "pdprl"}));
+  cmd->callback([options] { run_evaluate(*options); });
+}
+
+}  // namespace smctune::cli

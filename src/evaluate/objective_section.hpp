@@ -1,0 +1,48 @@
+#pragma once
+// The study's [objective] table: which objectives enter the scalar cost, how each is
+// aggregated over the scenario set and normalised (objectives/weighted_cost.hpp), and
+// the definitions the objectives use (objectives/metric_settings.hpp):
+//
+//   [objective]
+//   failure_weight = 10.0                  # w_fail >= 0, cost per unit failure fraction
+//   [objective.terms]                      # objective name = weight, or a table:
+//   settling_time_x1 = { weight = 1.0, aggregate = "mean", scale = 5.0 }
+//   chattering_tv    = { weight = 0.5, aggregate = "cvar", alpha = 0.9, scale = "baseline" }
+//   settling_time_x3 = { weight = 1.0, aggregate = "percentile", q = 90 }
+//   overshoot_x1     = 0.5                 # weight 0.5, mean, scale 1
+//   [objective.metrics]
+//   band_x1 = { relative = 0.02, if_zero = 1e-3 }   # or { absolute = 0.01 }; x1..x4
+//   rise_from = 0.9
+//   rise_to = 0.1
+//   reached_threshold = 0.01
+//   highpass_cutoff_hz = 20.0              # < 1 / (2 Ts) of every scenario
+//   steady_window = 1.0                    # s, <= horizon
+//
+// aggregate: mean (default) | max | percentile (q in (0, 100], default 90) | cvar
+// (alpha in (0, 1), default 0.9). scale: a number > 0 (objective units, default 1) or
+// "baseline". weight >= 0. Without [objective] the cost is the mean settling_time_x1
+// plus the failure term. Bad input is refused with file:line:col, key, rule and value.
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "objectives/metric_settings.hpp"
+#include "objectives/weighted_cost.hpp"
+
+namespace smctune {
+
+struct Study;
+
+struct ObjectiveSection {
+  WeightedCost cost;
+  MetricSettings metrics;
+  std::string metrics_at;  // location of [objective.metrics] (or the file) for later refusals
+};
+
+/// The study's [objective] table (defaults when absent). Throws StudyError.
+ObjectiveSection objective_section(const Study& study);
+
+/// Section validator for study_sections.cpp.
+void validate_objective_section(const toml::table& section, const std::string& origin);
+
+}  // namespace smctune

@@ -1,0 +1,69 @@
+#pragma once
+// Reading module-owned study sections ([scenarios], [objective]) with the refusal format
+// of the core parser (study/study_error.hpp):
+//   file:line:col: key 'section.key': rule <rule>, got <value>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "study/study_error.hpp"
+
+namespace smctune::section_input {
+
+inline std::string where(const std::string& origin, const toml::node& node) {
+  std::ostringstream os;
+  os << origin << ':' << node.source().begin.line << ':' << node.source().begin.column;
+  return os.str();
+}
+
+[[noreturn]] inline void refuse(const std::string& at, const std::string& key, const std::string& rule,
+                                const std::string& got) {
+  throw StudyError(at + ": key '" + key + "': rule " + rule + ", got " + got);
+}
+
+inline std::string node_text(const toml::node& node) {
+  std::ostringstream os;
+  os.precision(17);
+  if (node.is_string()) os << '"' << *node.value<std::string>() << '"';
+  else if (node.is_table()) os << "a table";
+  else if (node.is_array()) os << "an array";
+  else if (auto d = node.value_exact<double>()) os << *d;
+  else if (auto i = node.value_exact<std::int64_t>()) os << *i;
+  else if (auto b = node.value_exact<bool>()) os << (*b ? "true" : "false");
+  else os << "a value";
+  return os.str();
+}
+
+inline std::string number_text(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+/// A TOML integer or float as double; nothing for any other node.
+inline std::optional<double> number_of(const toml::node& node) {
+  if (auto d = node.value_exact<double>()) return *d;
+  if (auto i = node.value_exact<std::int64_t>()) return static_cast<double>(*i);
+  return std::nullopt;
+}
+
+/// The number at `node` or a refusal naming `key`.
+inline double require_number(const toml::node& node, const std::string& origin, const std::string& key) {
+  if (auto v = number_of(node)) return *v;
+  refuse(where(origin, node), key, "expected a number", node_text(node));
+}
+
+inline std::int64_t require_integer(const toml::node& node, const std::string& origin, const std::string& key) {
+  if (auto v = node.value_exact<std::int64_t>()) return *v;
+  refuse(where(origin, node), key, "expected an integer", node_text(node));
+}
+
+inline std::string require_string(const toml::node& node, const std::string& origin, const std::string& key) {
+  if (auto v = node.value_exact<std::string>()) return *v;
+  refuse(where(origin, node), key, "expected a string", node_text(node));
+}
+
+}  // namespace smctune::section_input
