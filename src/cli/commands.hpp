@@ -35,6 +35,7 @@ std::string output_directory(const CommonOptions& options, const Study& study);
 
 void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
 void add_reach_command(CLI::App& app);
 
 }  // namespace smctune::cli

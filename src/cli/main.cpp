@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", SMCTUNE_VERSION);
   smctune::cli::add_simulate_command(app);
   smctune::cli::add_bench_command(app);
+  smctune::cli::add_evaluate_command(app);
   smctune::cli::add_reach_command(app);
   try {
     app.parse(argc, argv);

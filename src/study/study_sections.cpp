@@ -2,13 +2,17 @@
 
 #include <array>
 
+#include "evaluate/objective_section.hpp"
+#include "scenario/scenario_set.hpp"
 #include "sim/reach_section.hpp"
 
 namespace smctune {
 
 // Section validators, one line per module (alphabetical).
-static constexpr std::array<StudySectionParser, 1> kSections = {{
+static constexpr std::array<StudySectionParser, 3> kSections = {{
+    {"objective", &validate_objective_section},
     {"reach", &validate_reach_section},
+    {"scenarios", &validate_scenarios_section},
 }};
 
 std::span<const StudySectionParser> study_sections() { return kSections; }
