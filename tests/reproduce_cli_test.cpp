@@ -1,0 +1,48 @@
+// `smctune reproduce` end to end: the paper's cases regenerate with the properties the
+// report claims (exact and simulated reaching times agree; fixed-time laws have a finite
+// supremum; the closed loop completes; the printed observer (26) fails where the
+// standard one converges), and the same inputs give the same bytes.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.hpp"
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+}  // namespace
+
+TEST_CASE("reproduce regenerates the paper's cases, deterministically", "[cli][reproduce]") {
+  const std::string out = smctune::test::temporary_directory("reproduce");
+  const auto run = smctune::test::run_cli("reproduce --json --out '" + out + "'");
+  REQUIRE(run.exit_code == 0);
+  const auto j = nlohmann::json::parse(run.out);
+  REQUIRE(j["fig4"].size() == 9);
+  for (const auto& row : j["fig4"]) {
+    CHECK(row["simulated"].get<double>() == Approx(row["exact"].get<double>()).epsilon(1e-3));
+    CHECK(row["sup"].is_null() == (row["law"] == "fprl"));
+    if (!row["sup"].is_null()) CHECK(row["exact"].get<double>() < row["sup"].get<double>());
+  }
+  for (const auto& r : j["section_3_2_1"]) CHECK(r["status"] == "completed");
+  double standard = 0, printed = 0;
+  for (const auto& r : j["section_3_2_2"])
+    (r["observer"] == "standard" ? standard : printed) = r["metrics"]["observer_rms_error"].get<double>();
+  CHECK(standard < 1e-2);
+  CHECK(printed > 100 * standard);
+  const std::string report = slurp(out + "/report.md");
+  CHECK(report.find("| pdprl | 50 | 0.5 |") != std::string::npos);
+  const auto again = smctune::test::run_cli("reproduce --out '" + out + "/again'");
+  REQUIRE(again.exit_code == 0);
+  CHECK(slurp(out + "/again/report.md") == report);
+  CHECK(slurp(out + "/again/reproduce.json") == slurp(out + "/reproduce.json"));
+  std::filesystem::remove_all(out);
+}
