@@ -37,5 +37,6 @@ void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_reach_command(CLI::App& app);
+void add_fit_command(CLI::App& app);
 
 }  // namespace smctune::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   smctune::cli::add_bench_command(app);
   smctune::cli::add_evaluate_command(app);
   smctune::cli::add_reach_command(app);
+  smctune::cli::add_fit_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "fit/fit_section.hpp"
 #include "evaluate/objective_section.hpp"
 #include "scenario/scenario_set.hpp"
 #include "sim/reach_section.hpp"
@@ -9,7 +10,8 @@
 namespace smctune {
 
 // Section validators, one line per module (alphabetical).
-static constexpr std::array<StudySectionParser, 3> kSections = {{
+static constexpr std::array<StudySectionParser, 4> kSections = {{
+    {"fit", &validate_fit_section},
     {"objective", &validate_objective_section},
     {"reach", &validate_reach_section},
     {"scenarios", &validate_scenarios_section},

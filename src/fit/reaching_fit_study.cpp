@@ -1,0 +1,315 @@
+#include "fit/reaching_fit_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "scenario/scenario_set.hpp"
+#include "sim/reaching_time.hpp"
+#include "sim/simulation.hpp"
+#include "study/study.hpp"
+
+namespace smctune {
+
+namespace {
+
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+LawFit fit_one_law(LawKind law, const ReachingGains& gains, const FitSettings& settings) {
+  LawFit out;
+  out.law = law;
+  out.curve = exact_reaching_time_curve(law, gains, log_grid(settings.s0_min, settings.s0_max, settings.points));
+  out.simulated_s0 = log_grid(settings.s0_min, settings.s0_max, settings.simulated_points);
+  for (double s0 : out.simulated_s0) {
+    out.simulated.push_back(reaching_time_simulated(law, gains, s0));
+    out.simulated_exact.push_back(reaching_time_quadrature(law, gains, s0));
+  }
+  out.model = fit_reaching_time_model(model_form_for(law), out.curve.s0, out.curve.exact, {}, settings.model);
+  for (double s0 : out.curve.s0) out.model_curve.push_back(out.model(s0));
+  if (law == LawKind::pdprl) {
+    const PiecewiseDoublePowerLaw pdprl = make_piecewise_double_power_law(gains);
+    try {
+      out.pdprl_bound = fixed_time_bound(pdprl);
+      out.bound = out.pdprl_bound->corrected_22;
+      out.printed_bound = out.pdprl_bound->printed_22;
+    } catch (const std::invalid_argument&) {
+      // Not fixed-time (beta1 != 2 - beta2): the analysis (16)-(22) does not apply.
+    }
+  } else if (law == LawKind::dprl) {
+    // int_0^1 ds/(k2 s^r1) + int_1^inf ds/(k1 s^r): each piece drops the other term.
+    out.bound = 1.0 / (gains.k1 * (gains.r - 1.0)) + 1.0 / (gains.k2 * (1.0 - gains.r1));
+  }
+  return out;
+}
+
+SurrogateReport surrogate_report(const FitSettings& settings, std::uint64_t seed) {
+  SurrogateReport r;
+  r.seed = seed;
+  r.ranges = settings.ranges;
+  // Held-out gains come from a different stream of the same seed.
+  std::size_t invalid_train = 0, invalid_holdout = 0;
+  const auto train = evaluate_gain_samples(sample_admissible_gains(settings.surrogate_train, seed, settings.ranges),
+                                           &invalid_train);
+  const auto holdout = evaluate_gain_samples(
+      sample_admissible_gains(settings.surrogate_holdout, seed ^ 0x9e3779b97f4a7c15ULL, settings.ranges), &invalid_holdout);
+  r.invalid_samples = invalid_train + invalid_holdout;
+  r.tightness = bound_tightness(holdout);
+  if (train.size() >= 3 && !holdout.empty()) {
+    for (SurrogateStructure s : {SurrogateStructure::printed_22, SurrogateStructure::outer_exact}) {
+      SurrogateModel m = fit_surrogate(train, holdout, s);
+      m.invalid_samples = r.invalid_samples;
+      r.models.push_back(m);
+    }
+  }
+  return r;
+}
+
+ClosedLoopReport closed_loop_report(const Study& study, const FitSettings& settings) {
+  ClosedLoopReport report;
+  const ScenarioSet set = resolve_scenario_set(study, settings.scenario_set);
+  report.scenario_set = set.name;
+  report.threshold = study.simulation.metrics.reached_threshold;
+  double largest = -1.0;
+  for (LawKind law : study.laws) {
+    for (const Scenario& scenario : set.scenarios) {
+      ClosedLoopSpec spec = study.closed_loop(law);
+      spec.plant = scenario.plant;
+      spec.x0 = scenario.x0;
+      spec.options.Ts = scenario.Ts;
+      spec.disturbance = Disturbance(scenario.disturbance);
+      spec.options.record_every = static_cast<int>(std::max(1L, spec.options.sample_count()));  // keeps sample 0
+      const SimulationResult result = simulate(spec);
+      ClosedLoopReach run;
+      run.law = law;
+      run.scenario = scenario.id;
+      run.status = std::string(to_string(result.status));
+      if (!result.trajectory.empty()) run.s1_initial = result.trajectory.front().s1;
+      const double s1_abs = run.s1_initial ? std::abs(*run.s1_initial) : 0.0;
+      run.predicted = s1_abs > report.threshold
+                          ? reaching_time_quadrature(law, study.controller.gains, s1_abs) -
+                                reaching_time_quadrature(law, study.controller.gains, report.threshold)
+                          : 0.0;
+      const double reached = result.metrics.reaching_time_s1;
+      const bool never = reached >= spec.options.horizon - 0.5 * spec.options.Ts;
+      if (result.status == SimulationStatus::completed && !never && std::isfinite(reached)) {
+        run.measured = reached;
+        run.gap = reached - run.predicted;
+        if (std::abs(*run.gap) > largest) {
+          largest = std::abs(*run.gap);
+          report.largest_gap = report.runs.size();
+        }
+      }
+      report.runs.push_back(run);
+    }
+  }
+  return report;
+}
+
+}  // namespace
+
+ReachingFitReport run_reaching_fit(const Study& study) {
+  ReachingFitReport report;
+  report.study = study.name;
+  report.seed = study.seed;
+  report.settings = parse_fit_section(study.document["fit"].as_table(), study.source.string());
+  for (LawKind law : study.laws) report.laws.push_back(fit_one_law(law, study.controller.gains, report.settings));
+  report.surrogate = surrogate_report(report.settings, report.settings.surrogate_seed.value_or(study.seed));
+  if (report.settings.closed_loop) report.closed_loop = closed_loop_report(study, report.settings);
+  return report;
+}
+
+nlohmann::json to_json(const ReachingFitReport& r) {
+  using nlohmann::json;
+  json laws = json::array();
+  for (const LawFit& f : r.laws) {
+    json params = json::array();
+    for (const auto& p : f.model.parameters)
+      params.push_back({{"name", p.name}, {"value", p.value}, {"standard_error", optional_json(p.standard_error)}});
+    json simulated = json::array();
+    for (std::size_t i = 0; i < f.simulated_s0.size(); ++i)
+      simulated.push_back({{"s0", f.simulated_s0[i]},
+                           {"simulated", f.simulated[i]},
+                           {"exact", f.simulated_exact[i]},
+                           {"relative_difference", (f.simulated[i] - f.simulated_exact[i]) / f.simulated_exact[i]}});
+    json law = {
+        {"law", std::string(to_string(f.law))},
+        {"supremum", optional_json(f.curve.supremum)},
+        {"curve", {{"s0", f.curve.s0}, {"exact", f.curve.exact}}},
+        {"simulated", simulated},
+        {"model",
+         {{"form", std::string(to_string(f.model.form))},
+          {"justification", f.model.justification},
+          {"parameters", params},
+          {"max_relative_residual", optional_json(f.model.max_relative_residual)},
+          {"rms_relative_residual", optional_json(f.model.rms_relative_residual)},
+          {"invalid_evaluations", f.model.invalid_evaluations},
+          {"usable", f.model.usable},
+          {"termination", f.model.termination},
+          {"robust_loss", r.settings.model.robust}}},
+        {"bound", optional_json(f.bound)},
+        {"printed_bound", optional_json(f.printed_bound)},
+    };
+    if (f.pdprl_bound) {
+      const FixedTimeBound& b = *f.pdprl_bound;
+      law["bound_terms"] = {{"t1_limit_15", b.t1_limit},       {"t1_bound_21", b.t1_bound},
+                            {"t2_exact_17", b.t2_exact},       {"t2_bound", b.t2_bound},
+                            {"t3_exact_19", b.t3_exact},       {"t3_bound", b.t3_bound},
+                            {"printed_22", b.printed_22},      {"printed_22_inner", b.printed_22_inner},
+                            {"corrected_22", b.corrected_22},  {"piecewise_exact", b.piecewise_exact},
+                            {"t1_exact", optional_json(b.t1_exact)}, {"closed_form_supremum", optional_json(b.supremum)}};
+    }
+    laws.push_back(law);
+  }
+  json models = json::array();
+  for (const SurrogateModel& m : r.surrogate.models) {
+    json c = json::array(), se = json::array();
+    for (std::size_t i = 0; i < 3; ++i) {
+      c.push_back(m.c[i]);
+      se.push_back(optional_json(m.c_standard_error[i]));
+    }
+    models.push_back({{"structure", std::string(to_string(m.structure))},
+                      {"c", c},
+                      {"c_standard_error", se},
+                      {"train_samples", m.train_samples},
+                      {"holdout_samples", m.holdout_samples},
+                      {"r2_train", m.r2_train},
+                      {"r2_holdout", m.r2_holdout},
+                      {"max_abs_error_holdout", m.max_abs_error_holdout},
+                      {"max_rel_error_holdout", m.max_rel_error_holdout},
+                      {"invalid_evaluations", m.invalid_evaluations},
+                      {"termination", m.termination}});
+  }
+  const GainSamplingRanges& g = r.surrogate.ranges;
+  json surrogate = {
+      {"seed", r.surrogate.seed},
+      {"ranges",
+       {{"gain", {g.gain_min, g.gain_max}},
+        {"alpha1", {g.alpha1_min, g.alpha1_max}},
+        {"beta2", {g.beta2_min, g.beta2_max}},
+        {"eps1_split", {g.split_min, g.split_max}}}},
+      {"invalid_samples", r.surrogate.invalid_samples},
+      {"bound_tightness",
+       {{"samples", r.surrogate.tightness.samples},
+        {"violations", r.surrogate.tightness.violations},
+        {"min_ratio", r.surrogate.tightness.min_ratio},
+        {"mean_ratio", r.surrogate.tightness.mean_ratio},
+        {"max_ratio", r.surrogate.tightness.max_ratio}}},
+      {"models", models},
+  };
+  json out = {{"study", r.study},
+              {"seed", r.seed},
+              {"grid", {{"s0_min", r.settings.s0_min}, {"s0_max", r.settings.s0_max}, {"points", r.settings.points}}},
+              {"laws", laws},
+              {"surrogate", surrogate}};
+  if (r.closed_loop) {
+    json runs = json::array();
+    for (const auto& run : r.closed_loop->runs)
+      runs.push_back({{"law", std::string(to_string(run.law))},
+                      {"scenario", run.scenario},
+                      {"status", run.status},
+                      {"s1_initial", optional_json(run.s1_initial)},
+                      {"measured", optional_json(run.measured)},
+                      {"predicted", run.predicted},
+                      {"gap", optional_json(run.gap)}});
+    json largest = nullptr;
+    if (r.closed_loop->largest_gap) largest = runs[*r.closed_loop->largest_gap];
+    out["closed_loop"] = {{"scenario_set", r.closed_loop->scenario_set},
+                          {"threshold", r.closed_loop->threshold},
+                          {"runs", runs},
+                          {"largest_gap", largest}};
+  } else {
+    out["closed_loop"] = nullptr;
+  }
+  return out;
+}
+
+std::string reaching_time_csv_name(const LawFit& fit, bool simulated) {
+  return "reaching_time_" + std::string(to_string(fit.law)) + (simulated ? "_simulated.csv" : ".csv");
+}
+
+std::string reaching_time_csv(const LawFit& fit) {
+  std::string out = "# s0,exact,model\n";
+  for (std::size_t i = 0; i < fit.curve.s0.size(); ++i) {
+    out += number(fit.curve.s0[i]) + "," + number(fit.curve.exact[i]) + ",";
+    if (fit.model_curve[i]) out += number(*fit.model_curve[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string simulated_reaching_time_csv(const LawFit& fit) {
+  std::string out = "# s0,simulated\n";
+  for (std::size_t i = 0; i < fit.simulated_s0.size(); ++i)
+    out += number(fit.simulated_s0[i]) + "," + number(fit.simulated[i]) + "\n";
+  return out;
+}
+
+std::string reaching_time_plot_script(const ReachingFitReport& report, const std::string& stem) {
+  const auto colour = [](LawKind law) {
+    switch (law) {
+      case LawKind::fprl: return "#1f77b4";
+      case LawKind::dprl: return "#2ca02c";
+      case LawKind::pdprl: break;
+    }
+    return "#d62728";
+  };
+  std::string plot = "plot ";
+  bool first = true;
+  const auto add = [&](const std::string& item) {
+    plot += (first ? "" : ", \\\n     ") + item;
+    first = false;
+  };
+  for (const LawFit& f : report.laws) {
+    const std::string name(to_string(f.law));
+    const std::string lc = std::string(" lc rgb '") + colour(f.law) + "'";
+    add("'" + reaching_time_csv_name(f, false) + "' using 1:2 with lines lw 2" + lc + " title '" + name + " exact'");
+    add("'" + reaching_time_csv_name(f, false) + "' using 1:3 with lines lw 1.5 dt 2" + lc + " title '" + name +
+        " fit (" + std::string(to_string(f.model.form)) + ")'");
+    add("'" + reaching_time_csv_name(f, true) + "' using 1:2 with points pt 7 ps 0.8" + lc + " title '" + name +
+        " rk4'");
+    if (f.bound)
+      add(number(*f.bound) + " with lines lw 1 dt 3" + lc + " title '" + name + " bound " +
+          (f.law == LawKind::pdprl ? "corrected (22)" : "1/(k1(r-1))+1/(k2(1-r1))") + " = " +
+          std::to_string(*f.bound).substr(0, 6) + " s'");
+    if (f.printed_bound)
+      add(number(*f.printed_bound) + " with lines lw 1 dt 4" + lc + " title '" + name + " (22) as printed = " +
+          std::to_string(*f.printed_bound).substr(0, 5) + " s'");
+  }
+  // Bottom panel: the fit's relative residual model/exact - 1 in percent, per law.
+  std::string residual = "plot ";
+  for (std::size_t i = 0; i < report.laws.size(); ++i) {
+    const LawFit& f = report.laws[i];
+    residual += std::string(i ? ", " : "") + "'" + reaching_time_csv_name(f, false) +
+                "' using 1:(100*($3/$2-1)) with linespoints pt 7 ps 0.4 lw 1.5 lc rgb '" + colour(f.law) + "' title '" +
+                std::string(to_string(f.law)) + "'";
+  }
+  std::string body;
+  body += "set datafile separator ','\nset grid\nset format x '%.0e'\n";
+  body += "set xrange [" + number(report.settings.s0_min) + ":" + number(report.settings.s0_max) + "]\n";
+  body += "set multiplot title " + std::string("'Reaching time of s'' = -R(s): ") + report.study + "'\n";
+  body += "set lmargin at screen 0.08\nset rmargin at screen 0.62\n";
+  body += "set tmargin at screen 0.93\nset bmargin at screen 0.36\n";
+  body += "set logscale xy\nset yrange [1e-3:10]\nset key outside right top width -4\n";
+  body += "set xlabel ''\nset ylabel 'T(s0) (s)'\n";
+  body += plot + "\n";
+  body += "set tmargin at screen 0.28\nset bmargin at screen 0.08\n";
+  body += "unset logscale y\nset yrange [*:*]\nset key outside right top\n";
+  body += "set xlabel 's0'\nset ylabel 'fit - exact (%)'\n";
+  body += residual + "\n";
+  body += "unset multiplot\n";
+  std::string script = "# Regenerate with: gnuplot " + stem + ".gp (data: reaching_time_<law>[_simulated].csv)\n";
+  script += "set terminal pngcairo size 1400,900 noenhanced\nset output '" + stem + ".png'\n" + body;
+  script += "set terminal svg size 1400,900 noenhanced\nset output '" + stem + ".svg'\n" + body;
+  script += "unset output\n";
+  return script;
+}
+
+}  // namespace smctune
