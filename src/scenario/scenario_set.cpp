@@ -612,7 +612,7 @@ std::string scenarios_csv(const ScenarioSet& set) {
   std::string out = "id,x1_deg,x1,x2,x3,x4,g,L,m1,m2,Ts,disturbance,disturbance_scale\n";
   char line[640];
   for (const Scenario& s : set.scenarios) {
-    std::snprintf(line, sizeof line, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", s.id,
+    std::snprintf(line, sizeof line, "%zu,%.15g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", s.id,
                   s.x0[0] * 180.0 / std::numbers::pi, s.x0[0], s.x0[1], s.x0[2], s.x0[3], s.plant.g, s.plant.L,
                   s.plant.m1, s.plant.m2, s.Ts, s.disturbance_name.c_str(), s.disturbance_scale);
     out += line;

@@ -75,7 +75,7 @@ ScenarioSet resolve_scenario_set(const Study& study, std::string_view name = {})
 std::vector<std::string> scenario_set_names(const Study& study);
 
 /// One row per scenario: id, x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance,
-/// disturbance_scale (17 significant digits).
+/// disturbance_scale (17 significant digits; x1_deg, derived from x1, with 15).
 std::string scenarios_csv(const ScenarioSet& set);
 
 /// Section validator for study_sections.cpp: refuses a bad [scenarios] table.

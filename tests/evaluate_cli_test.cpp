@@ -1,0 +1,59 @@
+// `smctune evaluate` end to end: one JSON document with every objective for each law,
+// scenarios.csv and metrics.csv written and identical at 1 and 2 threads; a refused
+// study writes nothing and exits 2.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.hpp"
+
+using smctune::test::run_cli;
+using Catch::Matchers::Contains;
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("evaluate robust-pendulum: JSON, files, thread-count independence", "[cli][evaluate]") {
+  const std::string dir = smctune::test::temporary_directory("evaluate");
+  const std::string common = "evaluate studies/robust-pendulum.toml --set horizon=1 --law fprl --law pdprl --json";
+  const auto one = run_cli(common + " --threads 1 --out '" + dir + "/a'");
+  REQUIRE(one.exit_code == 0);
+  const auto doc = nlohmann::json::parse(one.out);
+  REQUIRE(doc["evaluations"].size() == 2);
+  CHECK(doc["scenarios"].get<int>() >= 64);
+  for (const auto& e : doc["evaluations"]) {
+    CHECK(std::isfinite(e["cost"].get<double>()));
+    CHECK(e["aggregated"].contains("chattering_hf_energy"));
+    CHECK(e["aggregated"]["settling_time_x1"].contains("cvar90"));
+  }
+  const auto two = run_cli(common + " --threads 2 --out '" + dir + "/b'");
+  REQUIRE(two.exit_code == 0);
+  for (const char* f : {"scenarios.csv", "metrics.csv", "evaluate.json"}) {
+    CAPTURE(f);
+    const std::string a = slurp(dir + "/a/" + f);
+    CHECK_FALSE(a.empty());
+    CHECK(a == slurp(dir + "/b/" + f));
+  }
+  CHECK_THAT(slurp(dir + "/a/metrics.csv"), Contains("law,scenario,status,failed,settling_time_x1"));
+
+  const std::string bad = dir + "/bad.toml";
+  std::string text = slurp(std::string(SMCTUNE_SOURCE_DIR) + "/studies/robust-pendulum.toml");
+  text.replace(text.find("chattering_tv = { weight"), 13, "chattering_xx");
+  smctune::test::write_text(bad, text);
+  const auto refused = run_cli("evaluate '" + bad + "' --out '" + dir + "/c'");
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Contains("bad.toml:"));
+  CHECK_THAT(refused.err, Contains("objective.terms.chattering_xx"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/c"));
+  std::filesystem::remove_all(dir);
+}
