@@ -3,6 +3,7 @@
 // <verb>_command.cpp: it declares its options on a CLI11 subcommand and calls the
 // library. Exit codes: 0 success, 1 runtime failure, 2 refused input (bad study file
 // or flag), 130 interrupted.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,5 +39,12 @@ void add_bench_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_reach_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
+void add_tune_command(CLI::App& app);
+void add_reproduce_command(CLI::App& app);
+
+/// Thrown by a verb stopped by SIGINT after writing its partial result: main exits 130.
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace smctune::cli

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   smctune::cli::add_evaluate_command(app);
   smctune::cli::add_reach_command(app);
   smctune::cli::add_fit_command(app);
+  smctune::cli::add_tune_command(app);
+  smctune::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const smctune::StudyError& e) {
     std::cerr << "smctune: refused: " << e.what() << '\n';
     return 2;
+  } catch (const smctune::cli::Interrupted& e) {
+    std::cerr << "smctune: interrupted: " << e.what() << '\n';
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "smctune: error: " << e.what() << '\n';
     return 1;

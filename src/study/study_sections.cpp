@@ -6,15 +6,17 @@
 #include "evaluate/objective_section.hpp"
 #include "scenario/scenario_set.hpp"
 #include "sim/reach_section.hpp"
+#include "tune/tune_settings.hpp"
 
 namespace smctune {
 
 // Section validators, one line per module (alphabetical).
-static constexpr std::array<StudySectionParser, 4> kSections = {{
+static constexpr std::array<StudySectionParser, 5> kSections = {{
     {"fit", &validate_fit_section},
     {"objective", &validate_objective_section},
     {"reach", &validate_reach_section},
     {"scenarios", &validate_scenarios_section},
+    {"tune", &validate_tune_section},
 }};
 
 std::span<const StudySectionParser> study_sections() { return kSections; }

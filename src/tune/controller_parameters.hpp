@@ -1,0 +1,23 @@
+#pragma once
+// The controller parameters a tuner may search or fix, by their DESIGN.md names, and
+// access to them inside a ControllerSpec: the reaching-law gains (k, k1, k2, eps1, eps2,
+// alpha1, alpha2, beta1, beta2, r, r1), the surfaces (5)-(8) (lambda1, lambda2, gamma1,
+// gamma2, p, phi_s) and the observer (26) (obs_a, obs_b). Their admissible ranges are the
+// study parser's rules (real_parameter_rule_violation), not restated here.
+#include <span>
+#include <string_view>
+
+#include "sim/simulation.hpp"
+
+namespace smctune {
+
+/// Every tunable controller parameter, in DESIGN.md order.
+std::span<const std::string_view> tunable_controller_parameters();
+
+bool is_tunable_controller_parameter(std::string_view name);
+
+/// The field `name` of `spec`. Throws std::invalid_argument for an unknown name.
+double& controller_parameter(ControllerSpec& spec, std::string_view name);
+double controller_parameter(const ControllerSpec& spec, std::string_view name);
+
+}  // namespace smctune

@@ -1,0 +1,73 @@
+#pragma once
+// The append-only evaluation log of a tuning run (results/<study>/evaluations.log), its
+// checkpoint: one line per cost evaluation, in evaluation order,
+//
+//   # smctune tune evaluation log v1
+//   # fingerprint <16 hex digits>
+//   # dimension <n> objectives <name,name,...>
+//   <index> <stage> <y_1> ... <y_n> <cost> <objective_1> ... <objective_m>
+//
+// every number in C99 hexadecimal floating point ("%a"), which reads back to the same
+// bits. Each record is one write(2) of a whole line to an O_APPEND descriptor, so a
+// killed process leaves complete records plus at most one partial last line; opening
+// for resume drops that partial line (truncating the file to the last newline).
+//
+// `--resume` replays the records as a cache, in order: the k-th evaluation of the new
+// run must request the k-th logged point bit for bit (the same seed and settings make
+// NLopt repeat its path), takes its logged cost, and is not re-simulated or re-logged.
+// A log whose fingerprint (study, overrides, seed, tune settings) differs is refused.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace smctune {
+
+struct EvaluationRecord {
+  long index = 0;                  // 0-based, over the whole run
+  int stage = 0;                   // 0-based index into [[tune.stage]]
+  std::vector<double> decision;    // y in the unit box
+  double cost = 0.0;               // as handed to NLopt (finite)
+  std::vector<double> objectives;  // as the cost returned them (may be non-finite)
+};
+
+class EvaluationLog {
+ public:
+  /// Opens `path` for appending. resume = false: truncates and writes the header.
+  /// resume = true: reads the existing records (refusing a different fingerprint,
+  /// dimension or objective list with StudyError), drops a partial last line, and
+  /// appends after the last complete record; a missing file starts a fresh log.
+  EvaluationLog(const std::filesystem::path& path, std::uint64_t fingerprint, std::size_t dimension,
+                const std::vector<std::string>& objective_names, bool resume);
+  ~EvaluationLog();
+  EvaluationLog(const EvaluationLog&) = delete;
+  EvaluationLog& operator=(const EvaluationLog&) = delete;
+
+  /// Records read back for replay (empty unless resuming).
+  const std::vector<EvaluationRecord>& replay() const { return replay_; }
+
+  /// Appends one record as a single write(2). Throws std::runtime_error on failure.
+  void append(const EvaluationRecord& record);
+
+  /// fdatasync(2): the records written so far survive a crash of the machine.
+  void sync();
+
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::vector<EvaluationRecord> replay_;
+};
+
+/// Reads a log's records (used by tests and by resume); a partial last line is ignored.
+std::vector<EvaluationRecord> read_evaluation_log(const std::filesystem::path& path, std::uint64_t* fingerprint = nullptr);
+
+/// One record as its log line, with the trailing newline.
+std::string format_evaluation_record(const EvaluationRecord& record);
+
+/// 64-bit FNV-1a of a text (the run fingerprint).
+std::uint64_t fnv1a64(std::string_view text);
+
+}  // namespace smctune

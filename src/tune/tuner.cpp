@@ -1,0 +1,322 @@
+#include "tune/tuner.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include <nlopt.hpp>
+
+#include "tune/constraint_residuals.hpp"
+#include "tune/nlopt_algorithm.hpp"
+
+namespace smctune {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::string result_name(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    case nlopt::FORCED_STOP: return "FORCED_STOP";
+    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
+    case nlopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
+    case nlopt::INVALID_ARGS: return "INVALID_ARGS";
+    case nlopt::FAILURE: return "FAILURE";
+    default: return "UNKNOWN";
+  }
+}
+
+std::string termination_of(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "converged";
+    case nlopt::STOPVAL_REACHED: return "stop value";
+    case nlopt::FTOL_REACHED: return "tolerance (ftol_rel)";
+    case nlopt::XTOL_REACHED: return "tolerance (xtol_rel)";
+    case nlopt::MAXEVAL_REACHED: return "evaluation budget";
+    case nlopt::MAXTIME_REACHED: return "time budget";
+    default: return result_name(r);
+  }
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
+}
+
+// Everything the NLopt callbacks need; lives on run_tuner's stack.
+struct RunState {
+  RunState(const ParameterSpace& sp, const TuningCost& c, const TuneSettings& st, const TuneRunOptions& o)
+      : space(sp), cost(c), settings(st), options(o) {}
+  const ParameterSpace& space;
+  const TuningCost& cost;
+  const TuneSettings& settings;
+  const TuneRunOptions& options;
+  const std::vector<EvaluationRecord>* replay = nullptr;
+  TuneSummary summary;
+  nlopt::opt* active = nullptr;
+  int stage = 0;
+  long stage_evaluations = 0;
+  long stage_cap = 0;
+  Clock::time_point start;
+  Clock::time_point stage_deadline = Clock::time_point::max();
+  Clock::time_point run_deadline = Clock::time_point::max();
+  std::exception_ptr error;
+  std::vector<double> error_point;
+  std::string stop_reason;  // why we force-stopped NLopt ("" if we did not)
+
+  // A finite value to hand NLopt when it must not use this call (we are stopping).
+  double stopping_value() const {
+    return summary.best_index >= 0 ? summary.best_cost : settings.nonfinite_cost;
+  }
+
+  void stop(const std::string& reason) {
+    if (stop_reason.empty()) stop_reason = reason;
+    active->force_stop();
+  }
+
+  std::string describe_point(const std::vector<double>& y) const {
+    std::ostringstream os;
+    os.precision(17);
+    const auto values = space.values(y);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      os << (i ? ", " : "") << space.coordinates()[i].name << " = " << values[i];
+    return os.str();
+  }
+
+  double evaluate(const std::vector<double>& y) {
+    if (options.interrupt && options.interrupt->load()) {
+      stop("interrupted");
+      return stopping_value();
+    }
+    if (stage_evaluations >= stage_cap) {
+      stop("evaluation budget");
+      return stopping_value();
+    }
+    const auto now = Clock::now();
+    if (now >= run_deadline) {
+      stop("time budget");
+      return stopping_value();
+    }
+    if (now >= stage_deadline) {
+      stop("time budget");
+      return stopping_value();
+    }
+    EvaluationRecord record;
+    record.index = static_cast<long>(summary.history.size());
+    record.stage = stage;
+    record.decision = y;
+    bool replayed = false;
+    if (replay && record.index < static_cast<long>(replay->size())) {
+      const EvaluationRecord& logged = (*replay)[static_cast<std::size_t>(record.index)];
+      if (logged.stage != stage || !same_bits(logged.decision, y))
+        throw std::runtime_error("--resume: evaluation " + std::to_string(record.index) +
+                                 " asks for a point the log does not hold there (the log was written by a different "
+                                 "build or a run with a time budget); start without --resume");
+      record = logged;
+      replayed = true;
+      ++summary.replayed;
+    } else {
+      const CostSample sample = cost.evaluate(space.controller(y));
+      if (sample.objectives.size() != cost.objective_names.size())
+        throw std::logic_error("cost returned " + std::to_string(sample.objectives.size()) + " objectives, expected " +
+                               std::to_string(cost.objective_names.size()));
+      record.cost = std::isfinite(sample.cost) ? sample.cost : settings.nonfinite_cost;
+      record.objectives = sample.objectives;
+      if (options.log) options.log->append(record);
+    }
+    summary.history.push_back(record);
+    ++stage_evaluations;
+    if (summary.best_index < 0 || record.cost < summary.best_cost) {
+      summary.best_index = record.index;
+      summary.best_cost = record.cost;
+      summary.best_decision = record.decision;
+    }
+    if (options.progress)
+      options.progress->update(static_cast<long>(summary.history.size()), settings.total_evaluation_budget(),
+                               summary.best_cost, stage, static_cast<int>(settings.stages.size()),
+                               settings.stages[static_cast<std::size_t>(stage)].algorithm, replayed);
+    // A SIGINT that arrived during the evaluation stops the run now (the record is logged).
+    if (options.interrupt && options.interrupt->load()) stop("interrupted");
+    return record.cost;
+  }
+};
+
+double objective_callback(const std::vector<double>& y, std::vector<double>& gradient, void* data) {
+  auto* state = static_cast<RunState*>(data);
+  (void)gradient;  // derivative-free algorithms only: never requested
+  try {
+    return state->evaluate(y);
+  } catch (...) {
+    if (!state->error) {
+      state->error = std::current_exception();
+      state->error_point = y;
+      state->stop_reason = "failed";
+    }
+    state->active->force_stop();
+    return state->stopping_value();
+  }
+}
+
+double continuity_callback(const std::vector<double>& y, std::vector<double>& gradient, void* data) {
+  auto* state = static_cast<RunState*>(data);
+  (void)gradient;
+  try {
+    return continuity_residual(state->space.controller(y).gains);
+  } catch (...) {
+    if (!state->error) {
+      state->error = std::current_exception();
+      state->error_point = y;
+      state->stop_reason = "failed";
+    }
+    state->active->force_stop();
+    return 0.0;
+  }
+}
+
+void configure_stopping(nlopt::opt& opt, const TuneStage& stage, long cap, double max_time) {
+  opt.set_maxeval(static_cast<int>(std::min<long>(cap, 2000000000L)));
+  if (max_time > 0.0) opt.set_maxtime(max_time);
+  if (stage.ftol_rel > 0.0) opt.set_ftol_rel(stage.ftol_rel);
+  if (stage.xtol_rel > 0.0) opt.set_xtol_rel(stage.xtol_rel);
+}
+
+}  // namespace
+
+std::uint64_t stage_seed(std::uint64_t seed, std::size_t stage) {
+  return splitmix64(splitmix64(seed) + static_cast<std::uint64_t>(stage));
+}
+
+TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const TuneSettings& settings,
+                      const TuneRunOptions& options) {
+  RunState state(space, cost, settings, options);
+  state.start = Clock::now();
+  if (options.log && !options.log->replay().empty()) state.replay = &options.log->replay();
+  if (settings.max_time > 0.0)
+    state.run_deadline = state.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings.max_time));
+  const std::size_t n = space.dimension();
+  state.summary.start_decision = space.decision(space.baseline());
+
+  for (std::size_t i = 0; i < settings.stages.size(); ++i) {
+    const TuneStage& stage = settings.stages[i];
+    const NloptAlgorithmInfo& info = *find_nlopt_algorithm(stage.algorithm);
+    StageSummary ss;
+    ss.algorithm = stage.algorithm;
+    ss.local = stage.local;
+    ss.first_evaluation = static_cast<long>(state.summary.history.size());
+    if (state.error || !state.stop_reason.empty()) {
+      ss.termination = "not run";
+      ss.best_cost = state.summary.best_cost;
+      state.summary.stages.push_back(ss);
+      continue;
+    }
+    ss.nlopt_seed = stage_seed(options.seed, i);
+    nlopt::srand(static_cast<unsigned long>(ss.nlopt_seed));
+
+    nlopt::opt opt(info.id, static_cast<unsigned>(n));
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_min_objective(objective_callback, &state);
+    double max_time = stage.max_time;
+    if (settings.max_time > 0.0) {
+      const double left = settings.max_time - std::chrono::duration<double>(Clock::now() - state.start).count();
+      max_time = max_time > 0.0 ? std::min(max_time, std::max(left, 1e-3)) : std::max(left, 1e-3);
+    }
+    configure_stopping(opt, stage, stage.max_evaluations, max_time);
+    if (stage.population > 0) opt.set_population(static_cast<unsigned>(stage.population));
+    if (stage.initial_step > 0.0 && !info.global) opt.set_initial_step(stage.initial_step);
+    if (info.needs_local) {
+      const NloptAlgorithmInfo& local_info = *find_nlopt_algorithm(stage.local);
+      nlopt::opt local(local_info.id, static_cast<unsigned>(n));
+      local.set_lower_bounds(std::vector<double>(n, 0.0));
+      local.set_upper_bounds(std::vector<double>(n, 1.0));
+      local.set_maxeval(static_cast<int>(stage.local_max_evaluations));
+      local.set_xtol_rel(stage.xtol_rel > 0.0 ? stage.xtol_rel : 1e-4);
+      if (stage.ftol_rel > 0.0) local.set_ftol_rel(stage.ftol_rel);
+      if (stage.initial_step > 0.0) local.set_initial_step(stage.initial_step);
+      opt.set_local_optimizer(local);
+    }
+    if (space.has_equality_constraint()) opt.add_equality_constraint(continuity_callback, &state, settings.equality_tolerance);
+
+    state.active = &opt;
+    state.stage = static_cast<int>(i);
+    state.stage_evaluations = 0;
+    state.stage_cap = stage.max_evaluations;
+    state.stage_deadline = stage.max_time > 0.0
+                               ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stage.max_time))
+                               : Clock::time_point::max();
+    std::vector<double> x = state.summary.best_index >= 0 ? state.summary.best_decision : state.summary.start_decision;
+    double f = 0.0;
+    try {
+      const nlopt::result r = opt.optimize(x, f);
+      ss.nlopt_result = result_name(r);
+      ss.termination = termination_of(r);
+    } catch (const nlopt::forced_stop&) {
+      ss.nlopt_result = "FORCED_STOP";
+      ss.termination = state.stop_reason.empty() ? "forced stop" : state.stop_reason;
+    } catch (const nlopt::roundoff_limited&) {
+      ss.nlopt_result = "ROUNDOFF_LIMITED";
+      ss.termination = "roundoff limited";
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("NLopt refused stage " + std::to_string(i) + " (" + stage.algorithm + "): " + e.what());
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      ss.nlopt_result = "FAILURE";
+      ss.termination = std::string("nlopt failure: ") + e.what();
+    }
+    state.active = nullptr;
+    ss.evaluations = state.stage_evaluations;
+    ss.best_cost = state.summary.best_cost;
+    state.summary.stages.push_back(ss);
+    // Our own caps stop the stage, not the run; interrupts, time and failures stop both.
+    if (state.stop_reason == "evaluation budget") state.stop_reason.clear();
+    if (state.stop_reason == "time budget" && Clock::now() < state.run_deadline) state.stop_reason.clear();
+  }
+  state.summary.wall_time = std::chrono::duration<double>(Clock::now() - state.start).count();
+  if (options.log) options.log->sync();
+
+  if (state.error) {
+    std::ostringstream os;
+    const long index = static_cast<long>(state.summary.history.size());
+    os << "evaluation " << index << " (stage " << state.stage << ", " << settings.stages[static_cast<std::size_t>(state.stage)].algorithm
+       << ") at " << state.describe_point(state.error_point)
+       << " threw; the run was stopped with NLopt force_stop after " << index << " completed evaluations";
+    try {
+      std::rethrow_exception(state.error);
+    } catch (const std::exception& e) {
+      os << ": " << e.what();
+    } catch (...) {
+      os << ": unknown exception";
+    }
+    throw TuneEvaluationError(os.str());
+  }
+  TuneSummary& s = state.summary;
+  s.interrupted = state.stop_reason == "interrupted";
+  if (s.interrupted) s.termination = "interrupted";
+  else if (state.stop_reason == "time budget") s.termination = "time budget";
+  else s.termination = s.stages.empty() ? "not run" : s.stages.back().termination;
+  if (s.best_index < 0) {  // nothing evaluated (interrupted before the first evaluation)
+    s.best_decision = s.start_decision;
+    s.best_cost = settings.nonfinite_cost;
+  }
+  return std::move(state.summary);
+}
+
+}  // namespace smctune

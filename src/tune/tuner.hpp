@@ -1,0 +1,80 @@
+#pragma once
+// The NLopt driver of `smctune tune` (issue 4): runs the [[tune.stage]] pipeline (e.g. a
+// global search then a local polish) over a ParameterSpace, minimising a TuningCost.
+//
+// - Each stage starts from the best point so far (the first from the baseline gains,
+//   clamped into the box) and stops on its evaluation cap, its time budget, the run's
+//   time budget, its tolerances (ftol_rel, xtol_rel), or an interrupt.
+// - nlopt::srand(stage seed) in this (the optimising) thread before each stage; the
+//   stage seed mixes the run seed and the stage index (splitmix64).
+// - NaN or inf never reaches NLopt: a non-finite cost becomes settings.nonfinite_cost.
+// - No exception crosses the NLopt callback: it is caught, the run is stopped with
+//   force_stop(), and rethrown as TuneEvaluationError (naming the evaluation, stage and
+//   point) once optimize() has returned.
+// - Every evaluation is appended to the EvaluationLog before NLopt sees its cost; with
+//   resume, the log's records are replayed as a cache (same seed => same path, same bits).
+// - `interrupt` (set by a SIGINT handler) stops the run after the evaluation in
+//   progress; the summary then says "interrupted" and holds the best point so far.
+// The best point is the first evaluation attaining the least cost (ties: earliest).
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tune/evaluation_log.hpp"
+#include "tune/parameter_space.hpp"
+#include "tune/progress_reporter.hpp"
+#include "tune/tune_settings.hpp"
+#include "tune/tuning_cost.hpp"
+
+namespace smctune {
+
+struct TuneRunOptions {
+  std::uint64_t seed = 1;
+  EvaluationLog* log = nullptr;                 // null: no checkpoint
+  const std::atomic<bool>* interrupt = nullptr;  // null: not interruptible
+  ProgressReporter* progress = nullptr;          // null: silent
+};
+
+struct StageSummary {
+  std::string algorithm;
+  std::string local;             // subsidiary optimiser, if any
+  std::uint64_t nlopt_seed = 0;  // passed to nlopt::srand
+  long evaluations = 0;
+  long first_evaluation = 0;     // index of its first evaluation in the history
+  double best_cost = 0.0;        // best over the run when the stage ended
+  std::string nlopt_result;      // NLopt's return code (or the exception it threw)
+  std::string termination;       // evaluation budget | time budget | tolerance (...) |
+                                 // converged | stop value | roundoff limited |
+                                 // interrupted | failed | not run
+};
+
+struct TuneSummary {
+  std::vector<EvaluationRecord> history;  // every evaluation, in order
+  long best_index = -1;
+  std::vector<double> start_decision;
+  std::vector<double> best_decision;
+  double best_cost = 0.0;
+  std::vector<StageSummary> stages;
+  std::string termination;  // the run's: interrupted, time budget, or the last stage's
+  bool interrupted = false;
+  long replayed = 0;        // evaluations taken from the log (provenance)
+  double wall_time = 0.0;   // s (provenance)
+};
+
+/// An evaluation threw: the run was stopped through force_stop. what() names the
+/// evaluation index, stage, algorithm and point, then the original message.
+class TuneEvaluationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const TuneSettings& settings,
+                      const TuneRunOptions& options);
+
+/// The NLopt seed of stage `stage` of a run seeded `seed`.
+std::uint64_t stage_seed(std::uint64_t seed, std::size_t stage);
+
+}  // namespace smctune

@@ -1,0 +1,29 @@
+#pragma once
+// The one type-erased edge of the tuner (STYLE 1): what it minimises. A TuningCost maps
+// a controller to a scalar cost and the aggregated objectives that make it up (logged
+// with every evaluation). In `smctune tune` it is the study's weighted objective over
+// its scenario set (src/evaluate/); tests use toy functions.
+//
+// Contract: evaluate() is deterministic (same controller => same bits) and may be called
+// from the optimising thread only (it may itself run in parallel). It may return a
+// non-finite cost (the tuner substitutes [tune].nonfinite_cost before NLopt sees it) or
+// throw (the tuner stops the run through force_stop and reports it after optimize()).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/simulation.hpp"
+
+namespace smctune {
+
+struct CostSample {
+  double cost = 0.0;
+  std::vector<double> objectives;  // one per TuningCost::objective_names, same order
+};
+
+struct TuningCost {
+  std::vector<std::string> objective_names;
+  std::function<CostSample(const ControllerSpec&)> evaluate;
+};
+
+}  // namespace smctune
