@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fit/reaching_fit_study.hpp"
 #include "support/cli_runner.hpp"
 
 using smctune::test::run_cli;
@@ -48,6 +49,20 @@ TEST_CASE("fit fit-reaching writes fit.json, the data and the figure", "[cli][fi
   REQUIRE(doc["closed_loop"].is_object());
   CHECK(doc["closed_loop"]["runs"].size() == 3 * 8);
   CHECK(doc["closed_loop"]["largest_gap"].is_object());
+  // zdot = exact, d = 0: s1' = -R(s1) holds up to the zero-order hold, so from 15 and 30
+  // degrees (scenarios 2..5) the closed loop reaches within 2 ms of the 1-D prediction.
+  for (const auto& r : doc["closed_loop"]["runs"]) {
+    const auto scenario = r["scenario"].get<int>();
+    if (scenario < 2 || scenario > 5) continue;
+    INFO(r.dump());
+    REQUIRE(r["gap"].is_number());
+    CHECK(std::abs(r["gap"].get<double>()) < 2e-3);
+  }
+  // The surrogate round-trips through fit.json for the tuner.
+  const auto model = smctune::surrogate_from_fit_json(doc, smctune::SurrogateStructure::outer_exact);
+  REQUIRE(model.has_value());
+  CHECK(model->c[0] == doc["surrogate"]["models"][1]["c"][0].get<double>());
+  CHECK(smctune::surrogate_reach_time(*model, smctune::ReachingGains{}) == Approx(sup).epsilon(0.15));
 
   for (const char* name : {"reaching_time.gp", "reaching_time_pdprl.csv", "reaching_time_pdprl_simulated.csv"})
     CHECK(std::filesystem::exists(out + "/" + name));

@@ -231,6 +231,33 @@ nlohmann::json to_json(const ReachingFitReport& r) {
   return out;
 }
 
+std::optional<SurrogateModel> surrogate_from_fit_json(const nlohmann::json& fit_json, SurrogateStructure structure) {
+  const auto surrogate = fit_json.find("surrogate");
+  if (surrogate == fit_json.end() || !surrogate->contains("models")) return std::nullopt;
+  for (const auto& m : (*surrogate)["models"]) {
+    if (m.value("structure", std::string()) != to_string(structure)) continue;
+    const auto& c = m.at("c");
+    if (!c.is_array() || c.size() != 3) return std::nullopt;
+    SurrogateModel model;
+    model.structure = structure;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!c[i].is_number()) return std::nullopt;
+      model.c[i] = c[i].get<double>();
+      const auto& se = m.at("c_standard_error")[i];
+      if (se.is_number()) model.c_standard_error[i] = se.get<double>();
+    }
+    model.train_samples = m.value("train_samples", std::size_t{0});
+    model.holdout_samples = m.value("holdout_samples", std::size_t{0});
+    model.r2_train = m.value("r2_train", 0.0);
+    model.r2_holdout = m.value("r2_holdout", 0.0);
+    model.max_abs_error_holdout = m.value("max_abs_error_holdout", 0.0);
+    model.max_rel_error_holdout = m.value("max_rel_error_holdout", 0.0);
+    model.termination = m.value("termination", std::string());
+    return model;
+  }
+  return std::nullopt;
+}
+
 std::string reaching_time_csv_name(const LawFit& fit, bool simulated) {
   return "reaching_time_" + std::string(to_string(fit.law)) + (simulated ? "_simulated.csv" : ".csv");
 }

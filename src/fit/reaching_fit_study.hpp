@@ -85,6 +85,10 @@ ReachingFitReport run_reaching_fit(const Study& study);
 
 nlohmann::json to_json(const ReachingFitReport& report);
 
+/// The surrogate of `structure` back from a fit.json document (to_json's layout), e.g.
+/// for tune's `reach_time_max` constraint; nullopt when the document has none usable.
+std::optional<SurrogateModel> surrogate_from_fit_json(const nlohmann::json& fit_json, SurrogateStructure structure);
+
 /// "# s0,exact,model" rows on the grid (model empty where invalid), 17 significant digits.
 std::string reaching_time_csv(const LawFit& fit);
 /// "# s0,simulated" rows.
