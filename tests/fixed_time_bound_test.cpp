@@ -46,6 +46,17 @@ TEST_CASE("(17) and (19) are the exact middle and inner stage times", "[fit][bou
   CHECK(bound_term_17(law, 0.2) == 0.0);
 }
 
+TEST_CASE("(15) + (17) + (19) is exact up to s0 = 1 and an upper bound beyond", "[fit][bound]") {
+  const PiecewiseDoublePowerLaw law;
+  for (double s0 = 1e-3; s0 < 1e6; s0 *= 1.9) {
+    CAPTURE(s0);
+    const double exact = reaching_time_quadrature(law, s0);
+    if (s0 <= 1.0) CHECK(staged_bound(law, s0) == Approx(exact).epsilon(1e-9));
+    else CHECK(staged_bound(law, s0) > exact);
+    CHECK(staged_bound(law, s0) <= fixed_time_bound(law).piecewise_exact * (1 + 1e-12));
+  }
+}
+
 TEST_CASE("(22) as printed and corrected, paper gains", "[fit][bound]") {
   const FixedTimeBound b = fixed_time_bound(PiecewiseDoublePowerLaw{});
   const double pi = std::numbers::pi;

@@ -64,6 +64,10 @@ double bound_term_19(const PiecewiseDoublePowerLaw& law, double s0) {
   return std::pow(s, e) / ((law.eps1 + law.eps2) * e);
 }
 
+double staged_bound(const PiecewiseDoublePowerLaw& law, double s0) {
+  return bound_term_15(law, s0) + bound_term_17(law, s0) + bound_term_19(law, s0);
+}
+
 std::optional<double> outer_stage_time(const PiecewiseDoublePowerLaw& law) {
   if (!(std::abs(law.alpha1 + law.alpha2 - 2.0) <= 1e-9 * 2.0)) return std::nullopt;
   const double k = law.k, k1 = law.k1, k2 = law.k2;

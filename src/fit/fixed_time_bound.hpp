@@ -47,6 +47,10 @@ double bound_term_15(const PiecewiseDoublePowerLaw& law, double s0);  // 0 for s
 double bound_term_17(const PiecewiseDoublePowerLaw& law, double s0);  // from min(s0,1) to 1/e
 double bound_term_19(const PiecewiseDoublePowerLaw& law, double s0);  // from min(s0,1/e) to 0
 
+/// (15) + (17) + (19) at s0: exact for s0 <= 1, an upper bound of T(s0) beyond (the k1
+/// term dropped in (14)); tends to piecewise_exact as s0 -> inf.
+double staged_bound(const PiecewiseDoublePowerLaw& law, double s0);
+
 /// Exact time from s0 = inf to 1, Q/(alpha2 - 1) above; nullopt unless alpha1 + alpha2 = 2
 /// (relative tolerance 1e-9).
 std::optional<double> outer_stage_time(const PiecewiseDoublePowerLaw& law);

@@ -40,6 +40,7 @@ LawFit fit_one_law(LawKind law, const ReachingGains& gains, const FitSettings& s
       out.pdprl_bound = fixed_time_bound(pdprl);
       out.bound = out.pdprl_bound->corrected_22;
       out.printed_bound = out.pdprl_bound->printed_22;
+      for (double s0 : out.curve.s0) out.staged_bound_curve.push_back(staged_bound(pdprl, s0));
     } catch (const std::invalid_argument&) {
       // Not fixed-time (beta1 != 2 - beta2): the analysis (16)-(22) does not apply.
     }
@@ -157,6 +158,7 @@ nlohmann::json to_json(const ReachingFitReport& r) {
         {"bound", optional_json(f.bound)},
         {"printed_bound", optional_json(f.printed_bound)},
     };
+    if (!f.staged_bound_curve.empty()) law["staged_bound_curve"] = f.staged_bound_curve;
     if (f.pdprl_bound) {
       const FixedTimeBound& b = *f.pdprl_bound;
       law["bound_terms"] = {{"t1_limit_15", b.t1_limit},       {"t1_bound_21", b.t1_bound},
@@ -263,10 +265,12 @@ std::string reaching_time_csv_name(const LawFit& fit, bool simulated) {
 }
 
 std::string reaching_time_csv(const LawFit& fit) {
-  std::string out = "# s0,exact,model\n";
+  std::string out = "# s0,exact,model,staged_bound\n";
   for (std::size_t i = 0; i < fit.curve.s0.size(); ++i) {
     out += number(fit.curve.s0[i]) + "," + number(fit.curve.exact[i]) + ",";
     if (fit.model_curve[i]) out += number(*fit.model_curve[i]);
+    out += ",";
+    if (i < fit.staged_bound_curve.size()) out += number(fit.staged_bound_curve[i]);
     out += "\n";
   }
   return out;
@@ -306,6 +310,9 @@ std::string reaching_time_plot_script(const ReachingFitReport& report, const std
       add(number(*f.bound) + " with lines lw 1 dt 3" + lc + " title '" + name + " bound " +
           (f.law == LawKind::pdprl ? "corrected (22)" : "1/(k1(r-1))+1/(k2(1-r1))") + " = " +
           std::to_string(*f.bound).substr(0, 6) + " s'");
+    if (!f.staged_bound_curve.empty())
+      add("'" + reaching_time_csv_name(f, false) + "' using 1:4 with lines lw 1.5 dt 5" + lc + " title '" + name +
+          " (15)+(17)+(19)'");
     if (f.printed_bound)
       add(number(*f.printed_bound) + " with lines lw 1 dt 4" + lc + " title '" + name + " (22) as printed = " +
           std::to_string(*f.printed_bound).substr(0, 5) + " s'");

@@ -41,6 +41,7 @@ struct LawFit {
   ReachingTimeModelFit model;
   std::vector<std::optional<double>> model_curve; // the fitted model on the grid
   std::optional<FixedTimeBound> pdprl_bound;      // Section 2.1.2 terms (PDPRL only)
+  std::vector<double> staged_bound_curve;         // (15)+(17)+(19) on the grid (PDPRL only)
   std::optional<double> bound;                    // analytic fixed-time bound [s]: corrected (22)
                                                   // (PDPRL), 1/(k1(r-1)) + 1/(k2(1-r1)) (DPRL)
   std::optional<double> printed_bound;            // (22) as printed (PDPRL only)
@@ -89,7 +90,8 @@ nlohmann::json to_json(const ReachingFitReport& report);
 /// for tune's `reach_time_max` constraint; nullopt when the document has none usable.
 std::optional<SurrogateModel> surrogate_from_fit_json(const nlohmann::json& fit_json, SurrogateStructure structure);
 
-/// "# s0,exact,model" rows on the grid (model empty where invalid), 17 significant digits.
+/// "# s0,exact,model,staged_bound" rows on the grid (model empty where invalid, staged
+/// bound empty but for the PDPRL), 17 significant digits.
 std::string reaching_time_csv(const LawFit& fit);
 /// "# s0,simulated" rows.
 std::string simulated_reaching_time_csv(const LawFit& fit);
