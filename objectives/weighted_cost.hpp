@@ -6,7 +6,8 @@
 // A_j the term's aggregate (mean, max, percentile, CVaR) over the N scenarios of its
 // objective's (failure-penalised) values, s_j > 0 its normalisation scale: a number in
 // the objective's units, or "baseline": the same aggregate for the study's own gains
-// and the same law (so the baseline scores sum_j w_j plus its failure term); a baseline
+// and the same law, or a study-chosen reference law (then the baseline of that law
+// scores sum_j w_j plus its failure term); a baseline
 // aggregate below 1e-12 falls back to s_j = 1. w_fail (default 10) charges failures on
 // top of their penalised objective values. J is finite by construction (values are
 // capped, objectives/failure_penalty.hpp); a non-finite J would be replaced by the cap.

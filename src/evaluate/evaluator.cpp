@@ -115,7 +115,7 @@ struct Evaluator::Impl {
   void apply_cost(Evaluation& e) const {
     e.term_scales.clear();
     std::vector<double> base;
-    if (needs_baseline()) base = baseline_of(e.law);
+    if (needs_baseline()) base = baseline_of(objective.baseline_law.value_or(e.law));
     for (std::size_t j = 0; j < objective.cost.terms.size(); ++j) {
       const CostTerm& t = objective.cost.terms[j];
       double s = t.scale;
@@ -158,7 +158,9 @@ Evaluator::Evaluator(const Study& study, std::string_view scenario_set) : impl_(
     m.options.push_back(o);
   }
   if (m.needs_baseline()) {
-    for (LawKind law : study.laws) {
+    std::vector<LawKind> laws = study.laws;
+    if (m.objective.baseline_law) laws.insert(laws.begin(), *m.objective.baseline_law);
+    for (LawKind law : laws) {
       if (m.baseline_aggregates.contains(law)) continue;
       Evaluation b;
       b.law = law;

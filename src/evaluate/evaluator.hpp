@@ -11,6 +11,9 @@
 // inputs => byte-identical Evaluation at any thread count (tbb::global_control or the
 // calling task_arena decides the count). Per scenario: no allocation, no I/O.
 //
+// "baseline" scales ([objective] terms) are the study's own gains evaluated here, once,
+// at construction, for each of the study's laws (and [objective].baseline_law).
+//
 // Failures (non_finite, fell, singular_control) are penalised per objective
 // (objectives/failure_penalty.hpp), counted, and charged in the cost
 // (objectives/weighted_cost.hpp). The cost is always finite.

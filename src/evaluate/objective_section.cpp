@@ -148,6 +148,12 @@ ObjectiveSection parse(const toml::table* section, const std::string& origin) {
     const std::string key(k.str());
     if (key == "failure_weight") {
       out.cost.failure_weight = non_negative(v, origin, "objective.failure_weight");
+    } else if (key == "baseline_law") {
+      const std::string law = require_string(v, origin, "objective.baseline_law");
+      if (law == "fprl") out.baseline_law = LawKind::fprl;
+      else if (law == "dprl") out.baseline_law = LawKind::dprl;
+      else if (law == "pdprl") out.baseline_law = LawKind::pdprl;
+      else refuse(where(origin, v), "objective.baseline_law", "one of {fprl, dprl, pdprl}", node_text(v));
     } else if (key == "terms") {
       const auto* t = v.as_table();
       if (!t) refuse(where(origin, v), "objective.terms", "expected a table of objective = weight | {...}", node_text(v));
@@ -161,7 +167,7 @@ ObjectiveSection parse(const toml::table* section, const std::string& origin) {
       out.metrics_at = where(origin, v);
       parse_metrics(out.metrics, *t, origin);
     } else {
-      refuse(where(origin, v), "objective." + key, "known keys: failure_weight, terms, metrics", node_text(v));
+      refuse(where(origin, v), "objective." + key, "known keys: failure_weight, baseline_law, terms, metrics", node_text(v));
     }
   }
   if (!has_terms) out.cost.terms.push_back(CostTerm{*find_objective("settling_time_x1"), 1.0, Aggregate{}, 1.0, false});

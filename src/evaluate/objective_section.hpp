@@ -5,6 +5,9 @@
 //
 //   [objective]
 //   failure_weight = 10.0                  # w_fail >= 0, cost per unit failure fraction
+//   baseline_law = "pdprl"                 # optional: "baseline" scales from this law's
+//                                          # run for every law (comparable costs across
+//                                          # laws); default: each law its own baseline
 //   [objective.terms]                      # objective name = weight, or a table:
 //   settling_time_x1 = { weight = 1.0, aggregate = "mean", scale = 5.0 }
 //   chattering_tv    = { weight = 0.5, aggregate = "cvar", alpha = 0.9, scale = "baseline" }
@@ -22,10 +25,12 @@
 // (alpha in (0, 1), default 0.9). scale: a number > 0 (objective units, default 1) or
 // "baseline". weight >= 0. Without [objective] the cost is the mean settling_time_x1
 // plus the failure term. Bad input is refused with file:line:col, key, rule and value.
+#include <optional>
 #include <string>
 
 #include <toml++/toml.h>
 
+#include "control/reaching_law.hpp"
 #include "objectives/metric_settings.hpp"
 #include "objectives/weighted_cost.hpp"
 
@@ -36,6 +41,7 @@ struct Study;
 struct ObjectiveSection {
   WeightedCost cost;
   MetricSettings metrics;
+  std::optional<LawKind> baseline_law;  // scales of "baseline" terms from this law (else the evaluated law)
   std::string metrics_at;  // location of [objective.metrics] (or the file) for later refusals
 };
 
