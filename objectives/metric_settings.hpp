@@ -29,9 +29,14 @@ struct MetricSettings {
   double highpass_cutoff_hz = 20.0;  // chattering_hf_energy cut-off (Hz), < 1 / (2 Ts)
   double steady_window = 1.0;        // steady-state error over [horizon - window, horizon] (s)
 
-  /// The first rule broken, as "key: rule", or nothing. Ts is the sample period the
-  /// settings will be used with (the cut-off must lie below Nyquist 1 / (2 Ts)).
-  std::optional<std::string> problem(double Ts, double horizon) const;
+  struct Problem {
+    std::string key;   // e.g. "highpass_cutoff_hz"
+    std::string rule;  // e.g. "0 < highpass_cutoff_hz < 1 / (2 Ts) = 500 Hz"
+    std::string got;   // the offending value(s)
+  };
+  /// The first rule broken, or nothing. Ts is the sample period the settings will be
+  /// used with (the cut-off must lie below Nyquist 1 / (2 Ts)), horizon the run's T.
+  std::optional<Problem> problem(double Ts, double horizon) const;
 };
 
 }  // namespace smctune

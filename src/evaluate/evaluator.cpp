@@ -149,12 +149,9 @@ Evaluator::Evaluator(const Study& study, std::string_view scenario_set) : impl_(
     m.disturbances.emplace_back(s.disturbance);
     SimulationOptions o = m.shared_options;
     o.Ts = s.Ts;
-    if (auto broken = o.metrics.problem(o.Ts, o.horizon)) {
-      const auto colon = broken->find(':');
-      throw StudyError(m.objective.metrics_at + ": key 'objective.metrics." + broken->substr(0, colon) + "': rule" +
-                       broken->substr(colon + 1) + ", got Ts = " + std::to_string(o.Ts) + " s in scenario " +
-                       std::to_string(s.id));
-    }
+    if (auto broken = o.metrics.problem(o.Ts, o.horizon))
+      throw StudyError(m.objective.metrics_at + ": key 'objective.metrics." + broken->key + "': rule " + broken->rule +
+                       ", got " + broken->got + " in scenario " + std::to_string(s.id));
     m.options.push_back(o);
   }
   if (m.needs_baseline()) {
