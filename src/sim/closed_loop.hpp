@@ -58,7 +58,8 @@ template <UnderactuatedPlant Plant, class Controller, class Observer>
   const auto plant_part = [](const Augmented& a) { return PlantState<double>{a[0], a[1], a[2], a[3]}; };
 
   double u = 0.0;
-  // Right-hand side with u held; `cached` lets the first stage reuse the sample's terms.
+  // Right-hand side with u held, given the plant terms and d at the stage (the first stage
+  // of a sample period reuses the terms and d computed for the control).
   const auto rhs_with = [&](const Augmented& a, const AffineTerms<double>& tm, double d) {
     Augmented dy;
     const double known = tm.f1 + tm.b1 * u;
