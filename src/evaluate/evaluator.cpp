@@ -7,6 +7,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include "control/decoupled_terminal_smc.hpp"
 #include "evaluate/objective_section.hpp"
@@ -31,10 +32,14 @@ struct Evaluator::Impl {
   // receives scenario i. The plant type is fixed by the study; its parameters vary.
   template <class Controller, class Observer>
   void run_all(const Controller& controller, const Observer& observer, std::vector<ScenarioOutcome>& slots) const {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, set.scenarios.size()),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) run_one(controller, observer, i, slots[i]);
-                      });
+    // One scenario per task (each is ~1-3 ms of work): the finest load balance, since
+    // scenarios differ in cost (noise terms, early failures).
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, set.scenarios.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t i = range.begin(); i != range.end(); ++i) run_one(controller, observer, i, slots[i]);
+        },
+        tbb::simple_partitioner());
   }
 
   template <class Controller, class Observer>

@@ -71,7 +71,7 @@ struct ScenarioSet {
 /// StudyError (file:line:col, key, rule, value) for bad input or an unknown name.
 ScenarioSet resolve_scenario_set(const Study& study, std::string_view name = {});
 
-/// Names of the sets the study defines, in file order.
+/// Names of the sets the study defines (alphabetical: TOML tables are unordered).
 std::vector<std::string> scenario_set_names(const Study& study);
 
 /// One row per scenario: id, x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance,
