@@ -30,8 +30,9 @@ std::optional<MetricSettings::Problem> MetricSettings::problem(double Ts, double
   if (!(highpass_cutoff_hz > 0.0 && highpass_cutoff_hz < 0.5 / Ts))
     return Problem{"highpass_cutoff_hz", "0 < highpass_cutoff_hz < 1 / (2 Ts) = " + text(0.5 / Ts) + " Hz",
                    text(highpass_cutoff_hz) + " (Ts = " + text(Ts) + " s)"};
-  if (!(steady_window > 0.0 && steady_window <= horizon))
-    return Problem{"steady_window", "0 < steady_window <= horizon", text(steady_window) + " (horizon " + text(horizon) + " s)"};
+  if (!(steady_window > 0.0) || !std::isfinite(steady_window))
+    return Problem{"steady_window", "finite steady_window > 0", text(steady_window)};
+  (void)horizon;  // a window longer than the horizon is the whole run (documented)
   return std::nullopt;
 }
 

@@ -27,7 +27,7 @@ struct MetricSettings {
   double rise_to = 0.1;              // ... to |x1| <= rise_to |x1(0)|  (0 < to < from < 1)
   double reached_threshold = 1e-2;   // |s| below which s1 / s2 count as reached
   double highpass_cutoff_hz = 20.0;  // chattering_hf_energy cut-off (Hz), < 1 / (2 Ts)
-  double steady_window = 1.0;        // steady-state error over [horizon - window, horizon] (s)
+  double steady_window = 1.0;        // steady-state error over [T - window, T] (s); > T: all of [0, T]
 
   struct Problem {
     std::string key;   // e.g. "highpass_cutoff_hz"

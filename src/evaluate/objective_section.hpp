@@ -19,7 +19,7 @@
 //   rise_to = 0.1
 //   reached_threshold = 0.01
 //   highpass_cutoff_hz = 20.0              # < 1 / (2 Ts) of every scenario
-//   steady_window = 1.0                    # s, <= horizon
+//   steady_window = 1.0                    # s (longer than the horizon: the whole run)
 //
 // aggregate: mean (default) | max | percentile (q in (0, 100], default 90) | cvar
 // (alpha in (0, 1), default 0.9). scale: a number > 0 (objective units, default 1) or
