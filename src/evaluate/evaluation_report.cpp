@@ -77,19 +77,22 @@ std::string evaluation_table(std::span<const Evaluation> evaluations, const Eval
     out += "\n";
   }
   const WeightedCost& cost = evaluator.cost();
+  std::snprintf(buf, sizeof buf, "\n%-33s", "cost term w*A(objective)  A / scale");
+  out += std::string(buf) + "\n";
   for (std::size_t j = 0; j < cost.terms.size(); ++j) {
     const CostTerm& t = cost.terms[j];
-    std::snprintf(buf, sizeof buf, "term %s %s (w %g)", std::string(catalog[t.objective].name).c_str(),
-                  to_string(t.aggregate).c_str(), t.weight);
+    std::snprintf(buf, sizeof buf, "%g*%s(%s)", t.weight, to_string(t.aggregate).c_str(),
+                  std::string(catalog[t.objective].name).c_str());
     std::string label = buf;
     std::snprintf(buf, sizeof buf, "%-33.33s", label.c_str());
     out += buf;
     for (const Evaluation& e : evaluations) {
-      std::snprintf(buf, sizeof buf, " %12.5g / s %-8.4g", e.term_values[j], e.term_scales[j]);
+      std::snprintf(buf, sizeof buf, " %12.5g / %-10.5g", e.term_values[j], e.term_scales[j]);
       out += buf;
     }
     out += "\n";
   }
+  std::string label;
   std::snprintf(buf, sizeof buf, "%-33s", "failures / scenarios");
   out += buf;
   for (const Evaluation& e : evaluations) {
@@ -97,7 +100,9 @@ std::string evaluation_table(std::span<const Evaluation> evaluations, const Eval
     out += buf;
   }
   out += "\n";
-  std::snprintf(buf, sizeof buf, "%-33s", "cost J");
+  std::snprintf(buf, sizeof buf, "cost J (w_fail = %g)", cost.failure_weight);
+  label = buf;
+  std::snprintf(buf, sizeof buf, "%-33s", label.c_str());
   out += buf;
   for (const Evaluation& e : evaluations) {
     std::snprintf(buf, sizeof buf, " %25.6g", e.cost);
