@@ -5,6 +5,8 @@ BUILD_DIR ?= build
 JOBS      ?= $(shell nproc)
 SMCTUNE   := $(BUILD_DIR)/smctune
 DEFAULT_STUDY ?= studies/paper-pendulum.toml
+# `make run`: tune the PDPRL gains (issue 4) -> results/tune-pendulum/
+TUNE_STUDY ?= studies/tune-pendulum.toml
 
 .PHONY: setup configure build run test bench clean
 
@@ -19,7 +21,7 @@ build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 run: build
-	$(SMCTUNE) simulate $(DEFAULT_STUDY) --trajectory --plot
+	$(SMCTUNE) tune $(TUNE_STUDY)
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -6,11 +6,13 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <thread>
 
 #include "study/study.hpp"
 #include "support/cli_runner.hpp"
@@ -302,4 +304,36 @@ TEST_CASE("the same seed gives the same path, another seed another one", "[tune]
   bool differs = c.history.size() != a.history.size();
   for (std::size_t i = 0; !differs && i < a.history.size(); ++i) differs = a.history[i].decision != c.history[i].decision;
   CHECK(differs);
+}
+
+TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so", "[tune][tuner]") {
+  SECTION("time budget of the run") {
+    const Problem p = problem("[tune]\nmax_time = 0.3\n" + kSpace + stage("GN_CRS2_LM", 100000));
+    TuningCost cost;
+    cost.evaluate = [](const ControllerSpec& c) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      return CostSample{bowl(c), {}};
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const TuneSummary s = run_tuner(p.space, cost, p.settings, TuneRunOptions{});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(s.termination == "time budget");
+    CHECK(seconds < 1.5);
+    CHECK(s.history.size() < 100);
+  }
+  SECTION("tolerance") {
+    const Problem p = problem("[tune]\n" + kSpace + stage("LN_NELDERMEAD", 100000, "ftol_rel = 1e-9\n"));
+    TuningCost cost;  // minimum 1, so a relative tolerance is meaningful
+    cost.evaluate = [](const ControllerSpec& c) { return CostSample{1.0 + bowl(c), {}}; };
+    const TuneSummary s = run_tuner(p.space, cost, p.settings, TuneRunOptions{});
+    CHECK(s.best_cost < 1.0 + 1e-5);
+    CHECK(s.termination == "tolerance (ftol_rel)");
+    CHECK(s.history.size() < 1000);
+  }
+  SECTION("evaluations") {
+    const Problem p = problem("[tune]\n" + kSpace + stage("LN_SBPLX", 37));
+    const TuneSummary s = run_tuner(p.space, toy_cost(rippled), p.settings, TuneRunOptions{});
+    CHECK(s.termination == "evaluation budget");
+    CHECK(s.history.size() == 37);
+  }
 }
