@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "objectives/objective_catalog.hpp"
-#include "scenario/section_input.hpp"
+#include "study/section_input.hpp"
 #include "study/study.hpp"
 
 namespace smctune {

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <optional>
 
-#include "scenario/section_input.hpp"
+#include "study/section_input.hpp"
 #include "study/study.hpp"
 
 namespace smctune {

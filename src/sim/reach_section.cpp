@@ -3,28 +3,15 @@
 #include <cmath>
 #include <sstream>
 
+#include "study/section_input.hpp"
 #include "study/study_error.hpp"
 
 namespace smctune {
 
 namespace {
 
-std::string where(const std::string& origin, const toml::node& node) {
-  std::ostringstream os;
-  os << origin << ':' << node.source().begin.line << ':' << node.source().begin.column;
-  return os.str();
-}
-
-std::string text_of(const toml::node& node) {
-  std::ostringstream os;
-  if (node.is_string()) os << '"' << *node.value<std::string>() << '"';
-  else if (node.is_table()) os << "a table";
-  else if (node.is_array()) os << "an array";
-  else node.visit([&](const auto& v) {
-    if constexpr (toml::is_value<decltype(v)>) os << v;
-  });
-  return os.str();
-}
+using section_input::where;
+inline std::string text_of(const toml::node& node) { return section_input::node_text(node); }
 
 [[noreturn]] void refuse(const std::string& at, const std::string& key, const std::string& rule, const std::string& got) {
   throw StudyError(at + ": key 'reach." + key + "': rule " + rule + ", got " + got);

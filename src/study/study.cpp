@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "study/section_input.hpp"
 #include "study/study_error.hpp"
 #include "study/study_sections.hpp"
 
@@ -119,6 +120,9 @@ struct ParameterSpec {
 
 #define REAL_FIELD(expr) [](Study& s, const Value& v) { s.expr = as_real(v); }
 
+using section_input::node_text;
+using section_input::where;
+
 const std::vector<ParameterSpec>& parameter_specs() {
   static const std::vector<ParameterSpec> specs = [] {
     std::vector<ParameterSpec> p;
@@ -212,12 +216,6 @@ const ParameterSpec* find_spec(std::string_view section, std::string_view name) 
   return nullptr;
 }
 
-std::string where(const std::string& origin, const toml::source_region& r) {
-  std::ostringstream os;
-  os << origin << ':' << r.begin.line << ':' << r.begin.column;
-  return os.str();
-}
-
 [[noreturn]] void refuse(const std::string& at, const std::string& key, const std::string& rule, const std::string& got) {
   throw StudyError(at + ": key '" + key + "': rule " + rule + ", got " + got);
 }
@@ -231,17 +229,6 @@ std::string type_name(ValueType t) {
     case ValueType::text_list: return "an array of strings";
   }
   return "?";
-}
-
-std::string node_text(const toml::node& n) {
-  std::ostringstream os;
-  if (n.is_string()) os << '"' << *n.value<std::string>() << '"';
-  else if (n.is_table()) os << "a table";
-  else if (n.is_array()) os << "an array";
-  else n.visit([&](const auto& v) {
-    if constexpr (toml::is_value<decltype(v)>) os << v;
-  });
-  return os.str();
 }
 
 // TOML node -> Value of the spec's type, or a refusal naming the expected type.

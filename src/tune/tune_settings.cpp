@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "study/study.hpp"
+#include "study/section_input.hpp"
 #include "study/study_error.hpp"
 #include "tune/controller_parameters.hpp"
 #include "tune/nlopt_algorithm.hpp"
@@ -12,23 +13,8 @@
 namespace smctune {
 namespace {
 
-std::string where(const std::string& origin, const toml::node& node) {
-  std::ostringstream os;
-  os << origin << ':' << node.source().begin.line << ':' << node.source().begin.column;
-  return os.str();
-}
-
-std::string text_of(const toml::node& node) {
-  std::ostringstream os;
-  os.precision(17);
-  if (node.is_string()) os << '"' << *node.value<std::string>() << '"';
-  else if (node.is_table()) os << "a table";
-  else if (node.is_array()) os << "an array";
-  else node.visit([&](const auto& v) {
-    if constexpr (toml::is_value<decltype(v)>) os << v;
-  });
-  return os.str();
-}
+using section_input::where;
+inline std::string text_of(const toml::node& node) { return section_input::node_text(node); }
 
 std::string number_text(double v) {
   std::ostringstream os;

@@ -1,6 +1,6 @@
 #pragma once
-// Reading module-owned study sections ([scenarios], [objective]) with the refusal format
-// of the core parser (study/study_error.hpp):
+// Reading study sections (the core ones and the modules' [reach], [fit], [scenarios],
+// [objective], [tune]) with one refusal format (study/study_error.hpp):
 //   file:line:col: key 'section.key': rule <rule>, got <value>
 #include <optional>
 #include <sstream>
@@ -12,11 +12,13 @@
 
 namespace smctune::section_input {
 
-inline std::string where(const std::string& origin, const toml::node& node) {
+inline std::string where(const std::string& origin, const toml::source_region& region) {
   std::ostringstream os;
-  os << origin << ':' << node.source().begin.line << ':' << node.source().begin.column;
+  os << origin << ':' << region.begin.line << ':' << region.begin.column;
   return os.str();
 }
+
+inline std::string where(const std::string& origin, const toml::node& node) { return where(origin, node.source()); }
 
 [[noreturn]] inline void refuse(const std::string& at, const std::string& key, const std::string& rule,
                                 const std::string& got) {
