@@ -238,6 +238,18 @@ TuneSettings parse_tune_settings(const toml::table& section, const std::string& 
     } else if (key == "heldout_set") {
       s.heldout_set = text(v, origin, key);
       if (s.heldout_set.empty()) refuse(at, key, "a set name of [scenarios]", text_of(v));
+    } else if (key == "reach_time_max") {
+      const double m = number(v, origin, key);
+      if (!(m > 0.0) || !std::isfinite(m)) refuse(at, key, "reach_time_max > 0 and finite (s)", text_of(v));
+      s.reach_time_max = m;
+    } else if (key == "reach_time_model") {
+      s.reach_time_model = text(v, origin, key);
+      if (s.reach_time_model != "exact" && s.reach_time_model != "surrogate")
+        refuse(at, key, "one of {exact, surrogate}", text_of(v));
+    } else if (key == "reach_time_penalty") {
+      s.reach_time_penalty = number(v, origin, key);
+      if (!(s.reach_time_penalty > 0.0) || !std::isfinite(s.reach_time_penalty))
+        refuse(at, key, "reach_time_penalty > 0 and finite", text_of(v));
     } else if (key == "free") {
       const toml::table* t = v.as_table();
       if (!t) refuse(at, key, "expected a table ([tune.free])", text_of(v));
@@ -259,7 +271,8 @@ TuneSettings parse_tune_settings(const toml::table& section, const std::string& 
     } else {
       refuse(at, key,
              "unknown key in [tune] (known: law, constraint, equality_tolerance, fixed_time, max_time, "
-             "nonfinite_cost, scenario_set, heldout_set, free, fixed, stage)",
+             "nonfinite_cost, scenario_set, heldout_set, reach_time_max, reach_time_model, reach_time_penalty, free, "
+             "fixed, stage)",
              text_of(v));
     }
   }
@@ -305,6 +318,13 @@ TuneSettings parse_tune_settings(const toml::table& section, const std::string& 
       if (names_parameter(s, name))
         refuse(at_of(s, name), std::string("free.") + name,
                "under fixed_time alpha2 = 2 - alpha1 and beta1 = 2 - beta2 are computed, not searched or fixed", name);
+  if (s.reach_time_max) {
+    if (s.law == LawKind::fprl)
+      refuse(s.at, "reach_time_max", "a fixed-time law (dprl or pdprl): FPRL's reaching time grows like ln s0/k",
+             "law = \"fprl\"");
+    if (s.reach_time_model == "surrogate" && s.law != LawKind::pdprl)
+      refuse(s.at, "reach_time_model", "the surrogate models the PDPRL (law = \"pdprl\")", "\"surrogate\"");
+  }
   return s;
 }
 

@@ -91,6 +91,15 @@ struct TuneSettings {
   double nonfinite_cost = 1e6;
   std::string scenario_set;                   // empty: [scenarios].default
   std::string heldout_set;                    // empty: no held-out check
+  // Fixed-time reaching constraint (issue 5): sup_s0 T(s0) <= reach_time_max (s), with
+  // T from `reach_time_model`: "exact" (quadrature / closed form, src/sim/reaching_time)
+  // or "surrogate" (the fitted gain-space model of src/fit/gain_surrogate, needs the
+  // fixed-time condition). Enforced as an exterior penalty on the cost,
+  //   J += reach_time_penalty max(0, T / reach_time_max - 1),
+  // which every NLopt algorithm accepts. Refused for FPRL (no finite supremum).
+  std::optional<double> reach_time_max;
+  std::string reach_time_model = "exact";
+  double reach_time_penalty = 10.0;
   std::vector<FreeParameter> free;
   std::vector<FixedParameter> fixed;
   std::vector<TuneStage> stages;

@@ -15,6 +15,7 @@
 #include "report/atomic_file.hpp"
 #include "study/study_error.hpp"
 #include "tune/constraint_residuals.hpp"
+#include "tune/reach_time_constraint.hpp"
 #include "tune/controller_parameters.hpp"
 #include "tune/evaluation_log.hpp"
 
@@ -170,7 +171,13 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
   TuningCost cost;
   cost.objective_names = logged_objective_names();
   const LawKind law = settings.law;
-  cost.evaluate = [&tuning, law](const ControllerSpec& c) { return cost_sample(tuning.evaluate(c, law)); };
+  const std::optional<ReachTimeConstraint> reach_limit =
+      ReachTimeConstraint::from_settings(settings, space.fixed_time(), study.seed);
+  cost.evaluate = [&tuning, &reach_limit, law](const ControllerSpec& c) {
+    CostSample sample = cost_sample(tuning.evaluate(c, law));
+    if (reach_limit) sample.cost += reach_limit->penalty(c.gains);
+    return sample;
+  };
 
   // 2. Tune (the log is the first thing written).
   const std::filesystem::path out = options.out_dir;
@@ -257,6 +264,10 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
     doc["heldout_set"] = evaluation_to_json(*tuned_heldout, *heldout);
     doc["heldout_set"]["per_scenario"] = per_scenario_json(*tuned_heldout);
     doc["baseline_heldout_set"] = evaluation_to_json(*baseline_heldout, *heldout);
+  }
+  if (reach_limit) {
+    doc["reach_time_constraint"] = reach_limit->to_json(tuned.gains);
+    doc["baseline_reach_time_constraint"] = reach_limit->to_json(baseline.gains);
   }
   doc["provenance"] = provenance_json(summary, options);
 
