@@ -124,3 +124,48 @@ TEST_CASE("substeps refine the same sampled loop toward one limit", "[closed_loo
   const double a = at(1), b = at(2), c = at(4);
   CHECK(std::abs(b - c) < 0.2 * std::abs(a - b));
 }
+
+TEST_CASE("a controller with the nominal model on a perturbed plant: the observer estimates the lumped mismatch",
+          "[closed_loop][observer][uncertainty]") {
+  ClosedLoopSpec spec = paper_spec(LawKind::pdprl);
+  spec.plant.m1 = 0.05 * 1.2;  // true plant: pendulum 20 % heavier, 20 % longer
+  spec.plant.L = 0.5 * 1.2;
+  spec.model = PlantParams{};  // the controller believes the paper's nominal values
+  spec.options.record_every = 1;
+  const SimulationResult r = simulate(spec);
+  REQUIRE(r.status == SimulationStatus::completed);
+  // d reported in the samples is the lumped disturbance (f1 - f1_model) + (b1 - b1_model) u:
+  // recompute it independently from the two plants.
+  const CartPendulum truth({9.8, 0.6, 0.06, 1.0}), nominal;
+  double max_lumped = 0.0, late_sq = 0.0;
+  long late = 0;
+  for (const Sample& s : r.trajectory) {
+    const auto t = truth.terms(s.x), m = nominal.terms(s.x);
+    const double lumped = (t.f1 - m.f1) + (t.b1 - m.b1) * s.u;
+    CHECK(s.d == Approx(lumped).margin(1e-9 * (1.0 + std::abs(lumped))));
+    max_lumped = std::max(max_lumped, std::abs(lumped));
+    if (s.t >= spec.options.observer_window()) {
+      late_sq += lumped * lumped;
+      ++late;
+    }
+  }
+  const double late_rms = std::sqrt(late_sq / static_cast<double>(late));
+  INFO("max |d_lumped| " << max_lumped << ", late RMS " << late_rms << ", observer RMS error "
+                         << r.metrics.observer_rms_error);
+  CHECK(max_lumped > 1.0);  // the mismatch is real (rad/s^2) during the swing-up
+  // Late in the run the lumped term is mostly (b1 - b1_model) u with u chattering at the
+  // sample rate, faster than the observer (b = 1 bounds the rate it can follow): its error
+  // is then of the order of the term itself, reported, not asserted small.
+  CHECK(std::isfinite(r.metrics.observer_rms_error));
+  CHECK(late_rms > 0.0);
+  // The same spec with model == plant equals the run without a model, bit for bit.
+  ClosedLoopSpec same = spec;
+  same.model = same.plant;
+  ClosedLoopSpec none = spec;
+  none.model.reset();
+  const auto a = simulate(same), b = simulate(none);
+  for (int i = 0; i < 4; ++i) CHECK(a.final_state[i] == b.final_state[i]);
+  CHECK(a.metrics.chattering_tv == b.metrics.chattering_tv);
+  // and differs from the mismatched run.
+  CHECK(a.final_state[2] != r.final_state[2]);
+}

@@ -183,3 +183,27 @@ TEST_CASE("a refused run writes nothing and exits non-zero", "[study][cli]") {
   CHECK_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("an initial angle beyond the fall limit is refused", "[study][refusal]") {
+  try {
+    parse_study(kValid + "[simulation]\nfall_limit = 0.5\n", "x.toml");  // x1(0) = -60 deg = -1.047 rad
+    FAIL("accepted");
+  } catch (const StudyError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("x.toml:4:"));
+    CHECK_THAT(std::string(e.what()), Contains("initial.x1_deg"));
+    CHECK_THAT(std::string(e.what()), Contains("fall_limit"));
+  }
+}
+
+TEST_CASE("the study seed drives the noise of its [[disturbance]] terms", "[study][seed]") {
+  const std::string text = kValid + "[[disturbance]]\ntype = \"noise\"\nrms = 0.1\n[[disturbance]]\ntype = \"noise\"\nrms = 0.1\nseed = 77\n";
+  Study a = parse_study(text, "x.toml");
+  Study b = a;
+  set_study_seed(b, a.seed + 1);
+  CHECK(b.disturbance[0].seed != a.disturbance[0].seed);  // derived: follows the seed
+  CHECK(b.disturbance[1].seed == 77);                     // explicit: kept
+  Study c = a;
+  apply_override(c, "seed=" + std::to_string(a.seed + 1));
+  CHECK(c.disturbance[0].seed == b.disturbance[0].seed);
+  CHECK(Disturbance(b.disturbance).evaluate(1.3) != Disturbance(a.disturbance).evaluate(1.3));
+}

@@ -93,6 +93,7 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
     for (const Scenario& s : set.scenarios) {
       ClosedLoopSpec spec;
       spec.plant = s.plant;
+      spec.model = study.plant;  // the evaluator's controller keeps the nominal model
       spec.controller = evaluator.baseline_controller();
       spec.controller.law = law;
       spec.x0 = s.x0;

@@ -22,6 +22,7 @@ struct Evaluator::Impl {
   ScenarioSet set;
   std::vector<Disturbance> disturbances;     // one per scenario, built once (no allocation later)
   std::vector<SimulationOptions> options;    // one per scenario (its Ts)
+  PlantParams nominal;                       // the study's plant: what the controller assumes
   SimulationOptions shared_options;
   ControllerSpec baseline;
   ObjectiveSection objective;
@@ -48,7 +49,11 @@ struct Evaluator::Impl {
     const SimulationOptions& o = options[i];
     const SimulationResult r = std::visit(
         [&](const auto& plant) {
-          return simulate_closed_loop(plant, controller, observer, disturbances[i], scenario.x0, o);
+          // The scenario perturbs the true plant; the controller keeps the nominal model,
+          // so the mismatch is part of the lumped disturbance the observer must estimate.
+          using P = std::decay_t<decltype(plant)>;
+          const P model({nominal.g, nominal.L, nominal.m1, nominal.m2});
+          return simulate_closed_loop(plant, model, controller, observer, disturbances[i], scenario.x0, o);
         },
         make_plant(scenario.plant));
     slot.status = r.status;
@@ -144,6 +149,7 @@ Evaluator::Evaluator(const Study& study, std::string_view scenario_set) : impl_(
   Impl& m = *impl_;
   m.objective = objective_section(study);
   m.set = resolve_scenario_set(study, scenario_set);
+  m.nominal = study.plant;
   m.baseline = study.controller;
   m.shared_options = study.simulation;
   m.shared_options.record_every = 0;  // never store trajectories in an evaluation

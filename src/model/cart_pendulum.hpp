@@ -26,6 +26,7 @@ struct CartPendulumParams {
   double L = 0.5;    // half-length of the pendulum: pivot to centre of mass (m)
   double m1 = 0.05;  // pendulum mass (kg)
   double m2 = 1.0;   // cart mass (kg)
+  bool operator==(const CartPendulumParams&) const = default;
 };
 
 class CartPendulum {

@@ -32,6 +32,7 @@ struct OverheadCraneParams {
   double L = 1.0;   // rope length (m)
   double m1 = 1.0;  // payload mass (kg)
   double m2 = 5.0;  // trolley mass (kg)
+  bool operator==(const OverheadCraneParams&) const = default;
 };
 
 class OverheadCrane {

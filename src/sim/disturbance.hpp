@@ -31,6 +31,7 @@ struct DisturbanceTerm {
   double omega_c = 10.0;    // noise cut-off (rad/s)
   int components = 32;      // noise: number of sines M
   std::uint64_t seed = 0;   // noise stream
+  bool seed_from_study = false;  // derived from the study seed (re-derived when it changes)
 };
 
 std::string to_string(DisturbanceTerm::Kind kind);

@@ -1,5 +1,7 @@
 #include "sim/simulation.hpp"
 
+#include <stdexcept>
+#include <type_traits>
 #include <variant>
 
 #include "control/decoupled_terminal_smc.hpp"
@@ -9,18 +11,18 @@ namespace smctune {
 namespace {
 
 template <class Plant, class Law>
-SimulationResult run_with_law(const Plant& plant, const Law& law, const ClosedLoopSpec& spec) {
+SimulationResult run_with_law(const Plant& plant, const Plant& model, const Law& law, const ClosedLoopSpec& spec) {
   const ControllerSpec& c = spec.controller;
   const auto run = [&](const auto& controller) -> SimulationResult {
     switch (c.observer) {
       case ObserverKind::none:
-        return simulate_closed_loop(plant, controller, NoObserver{}, spec.disturbance, spec.x0, spec.options);
+        return simulate_closed_loop(plant, model, controller, NoObserver{}, spec.disturbance, spec.x0, spec.options);
       case ObserverKind::printed:
-        return simulate_closed_loop(plant, controller, PrintedSuperTwistingObserver{c.observer_gains},
+        return simulate_closed_loop(plant, model, controller, PrintedSuperTwistingObserver{c.observer_gains},
                                     spec.disturbance, spec.x0, spec.options);
       case ObserverKind::standard: break;
     }
-    return simulate_closed_loop(plant, controller, SuperTwistingObserver{c.observer_gains}, spec.disturbance,
+    return simulate_closed_loop(plant, model, controller, SuperTwistingObserver{c.observer_gains}, spec.disturbance,
                                 spec.x0, spec.options);
   };
   if (c.zdot == ZdotMode::exact) return run(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max});
@@ -33,8 +35,12 @@ SimulationResult simulate(const ClosedLoopSpec& spec) {
   const PlantModel plant = make_plant(spec.plant);
   return std::visit(
       [&](const auto& p) {
+        using P = std::decay_t<decltype(p)>;
+        const PlantParams& m = spec.model.value_or(spec.plant);
+        if (m.kind != spec.plant.kind) throw std::invalid_argument("model: expected the plant's type, got another plant type");
+        const P model({m.g, m.L, m.m1, m.m2});
         return with_reaching_law(spec.controller.law, spec.controller.gains,
-                                 [&](const auto& law) { return run_with_law(p, law, spec); });
+                                 [&](const auto& law) { return run_with_law(p, model, law, spec); });
       },
       plant);
 }

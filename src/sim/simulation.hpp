@@ -3,6 +3,7 @@
 // entry point of everything above the simulator. The choices are dispatched once to the
 // statically composed loop of sim/closed_loop.hpp, so the hot loop has no virtual calls.
 #include <limits>
+#include <optional>
 
 #include "control/observer.hpp"
 #include "control/reaching_gains.hpp"
@@ -25,7 +26,9 @@ struct ControllerSpec {
 };
 
 struct ClosedLoopSpec {
-  PlantParams plant;
+  PlantParams plant;                        // the true plant, integrated
+  std::optional<PlantParams> model;         // what the controller and observer assume
+                                            // (nominal parameters); unset: the true plant
   ControllerSpec controller;
   PlantState<double> x0{};
   Disturbance disturbance;

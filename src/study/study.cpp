@@ -17,6 +17,9 @@
 namespace smctune {
 namespace {
 
+// Stream of the index-th [[disturbance]] term of a study with seed `seed`.
+std::uint64_t disturbance_seed(std::uint64_t seed, std::uint64_t index) { return seed * 1000003ULL + index; }
+
 using Value = std::variant<double, std::int64_t, std::string, bool, std::vector<std::string>>;
 enum class ValueType { real, integer, text, boolean, text_list };
 
@@ -134,7 +137,7 @@ const std::vector<ParameterSpec>& parameter_specs() {
     p.push_back({"study", "description", ValueType::text, any(),
                  [](Study& s, const Value& v) { s.description = std::get<std::string>(v); }, false});
     p.push_back({"study", "seed", ValueType::integer, integer_at_least("seed", 0),
-                 [](Study& s, const Value& v) { s.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(v)); }});
+                 [](Study& s, const Value& v) { set_study_seed(s, static_cast<std::uint64_t>(std::get<std::int64_t>(v))); }});
     // [plant]
     p.push_back({"plant", "type", ValueType::text, one_of({"cart_pendulum", "overhead_crane"}),
                  [](Study& s, const Value& v) {
@@ -277,7 +280,8 @@ void parse_disturbance(Study& study, const toml::node& node, const std::string& 
     const std::string at = where(origin, entry.source());
     if (!t) refuse(at, "disturbance", "expected a table", node_text(entry));
     DisturbanceTerm term;
-    term.seed = study.seed * 1000003ULL + index++;
+    term.seed = disturbance_seed(study.seed, index++);
+    term.seed_from_study = true;
     const auto* type = t->get("type");
     if (!type) refuse(at, "disturbance.type", "required: one of {constant, step, sine, noise}", "nothing");
     const auto kind = type->value_exact<std::string>();
@@ -312,6 +316,7 @@ void parse_disturbance(Study& study, const toml::node& node, const std::string& 
         const auto c = to_value(v, ValueType::integer, kat, full);
         if (auto broken = integer_at_least("seed", 0)(c)) refuse(kat, full, *broken, describe(c));
         term.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(c));
+        term.seed_from_study = false;
       } else {
         refuse(kat, full, "unknown key for a " + to_string(term.kind) + " term", node_text(v));
       }
@@ -433,6 +438,11 @@ void validate_study(const Study& study) {
   if (study.simulation.Ts > study.simulation.horizon)
     refuse(at_key("simulation", "Ts"), "simulation.Ts", "Ts <= horizon", std::to_string(study.simulation.Ts));
   if (study.laws.empty()) refuse(at_key("controller", "laws"), "controller.laws", "at least one law", "[]");
+  if (!(std::abs(study.x0[0]) < study.simulation.fall_limit)) {
+    const bool deg = static_cast<bool>(study.document["initial"]["x1_deg"]);
+    refuse(at_key("initial", deg ? "x1_deg" : "x1"), deg ? "initial.x1_deg" : "initial.x1",
+           "|x1(0)| < fall_limit (" + std::to_string(study.simulation.fall_limit) + " rad)", std::to_string(study.x0[0]) + " rad");
+  }
 }
 
 void apply_override(Study& study, std::string_view assignment) {
@@ -477,6 +487,12 @@ std::optional<std::string> real_parameter_rule_violation(std::string_view name, 
   const ParameterSpec* spec = find_spec("", name);
   if (!spec || spec->type != ValueType::real) throw std::invalid_argument("not a real parameter: " + std::string(name));
   return spec->rule(Value(value));
+}
+
+void set_study_seed(Study& study, std::uint64_t seed) {
+  study.seed = seed;
+  for (std::size_t i = 0; i < study.disturbance.size(); ++i)
+    if (study.disturbance[i].seed_from_study) study.disturbance[i].seed = disturbance_seed(seed, i);
 }
 
 std::vector<std::string> overridable_parameters() {

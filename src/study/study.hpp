@@ -62,6 +62,11 @@ Study parse_study(std::string_view text, const std::string& origin);
 /// Applies one `name=value` override (DESIGN.md names) and re-validates the study.
 void apply_override(Study& study, std::string_view assignment);
 
+/// Sets the study seed and re-derives every noise stream that comes from it (the
+/// [[disturbance]] noise terms without their own `seed`): what `--seed` and
+/// `--set seed=` do.
+void set_study_seed(Study& study, std::uint64_t seed);
+
 /// Cross-key rules (continuity constraint, fixed-time condition, ...). Throws StudyError.
 void validate_study(const Study& study);
 

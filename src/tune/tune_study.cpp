@@ -150,8 +150,10 @@ std::vector<ComparedMetric> compared_metrics(const Evaluation& baseline, const E
   return rows;
 }
 
+// (baseline - tuned) / |baseline|; against a zero baseline (e.g. no failures) any
+// positive tuned value reads as -1 (-100 %), never -inf, so no output holds a non-finite.
 double relative_improvement(double baseline, double tuned) {
-  if (baseline == 0.0) return tuned == 0.0 ? 0.0 : -INFINITY;
+  if (baseline == 0.0) return tuned == 0.0 ? 0.0 : (tuned > 0.0 ? -1.0 : 1.0);
   return (baseline - tuned) / std::abs(baseline);
 }
 
