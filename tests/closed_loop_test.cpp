@@ -75,8 +75,10 @@ TEST_CASE("standard observer tracks d = 0.2 sin t; the printed (26) does not con
   spec.controller.observer = ObserverKind::printed;
   const SimulationResult printed = simulate(spec);
   INFO("printed: status " << to_string(printed.status) << ", RMS error " << printed.metrics.observer_rms_error);
-  // Either the run is lost or the estimate stays far off: RMS above the disturbance's own RMS / 2.
-  CHECK((printed.status != SimulationStatus::completed || printed.metrics.observer_rms_error > 0.2 / std::sqrt(2.0) / 2));
+  // The loop still completes (the reaching law absorbs the bad estimate), but the estimate
+  // stays far off: its RMS error exceeds the disturbance's own RMS, 0.2 / sqrt 2.
+  CHECK(printed.status == SimulationStatus::completed);
+  CHECK(printed.metrics.observer_rms_error > 0.2 / std::sqrt(2.0));
 }
 
 TEST_CASE("failing runs end with a status, finite metrics and no NaN", "[closed_loop][status]") {

@@ -178,6 +178,9 @@ SurrogateModel fit_surrogate(const std::vector<GainSample>& train, const std::ve
                                  new SurrogateResidual{surrogate_features(s.gains, structure), s.t_inf, &model.invalid_evaluations}),
                              nullptr, c.data());
   }
+  // Each term is a (positive) stage time of (22): its weight cannot be negative. A weight
+  // held at 0 by its bound says the term carries no information for these gains.
+  for (int i = 0; i < 3; ++i) problem.SetParameterLowerBound(c.data(), i, 0.0);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.num_threads = 1;

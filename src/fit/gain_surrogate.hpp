@@ -4,7 +4,7 @@
 //
 //   T_inf ~ c1 / (k2 (alpha2 - 1)) + c2 / (sqrt(eps1 eps2) (1 - beta2)) + c3 / ((eps1 + eps2)(1 - beta2))
 //
-// fitted by Ceres (autodiff; linear in c, so one Gauss-Newton step converges) to exact
+// with c >= 0 (each term is a stage time), fitted by Ceres (autodiff, bounds c_i >= 0) to exact
 // T_inf (quadrature) on N seeded admissible gain sets, judged on a held-out sample.
 // The corrected bound is the same expression with c = (1, pi/2, 1); c < that is the
 // slack of the bound.
