@@ -96,7 +96,11 @@ class ClosedLoopMetricsAccumulator {
     }
   }
 
-  void add(const Sample& s) {
+  /// Feeds one sample. `control_applied` is false for the sample at the horizon t_N,
+  /// whose u is computed but never held over a period: it counts for the state metrics
+  /// (settling, overshoot, ISE, ...) but not for effort, chattering or max |u|, so that
+  /// effort = sum_{n<N} u_n^2 Ts is exactly int_0^T u^2 dt of the held control.
+  void add(const Sample& s, bool control_applied = true) {
     for (int i = 0; i < 4; ++i) {
       if (std::abs(s.x[i]) > band_[i]) settled_from_[i] = -1.0;
       else if (settled_from_[i] < 0.0) settled_from_[i] = s.t;
@@ -117,20 +121,24 @@ class ClosedLoopMetricsAccumulator {
       m_.ise_x3 += 0.5 * dt * (previous_e3_ * previous_e3_ + e3 * e3);
       m_.iae_x3 += 0.5 * dt * (previous_e3_ + e3);
       m_.itae_x3 += 0.5 * dt * (previous_t_ * previous_e3_ + s.t * e3);
-      m_.chattering_tv += std::abs(du);
-      du_sq_ += du * du;
+      if (control_applied) {
+        m_.chattering_tv += std::abs(du);
+        du_sq_ += du * du;
+      }
     } else {
       highpass_.reset(s.u);
     }
-    const double hf = highpass_.step(s.u);
-    hf_sq_ += hf * hf;
-    u_sq_ += s.u * s.u;
+    if (control_applied) {
+      const double hf = highpass_.step(s.u);
+      hf_sq_ += hf * hf;
+      u_sq_ += s.u * s.u;
+      m_.max_abs_u = std::max(m_.max_abs_u, std::abs(s.u));
+      previous_u_ = s.u;
+    }
     previous_t_ = s.t;
-    previous_u_ = s.u;
     previous_e1_ = e1;
     previous_e3_ = e3;
     has_previous_ = true;
-    m_.max_abs_u = std::max(m_.max_abs_u, std::abs(s.u));
     if (!(std::abs(s.s1) < reached_threshold_)) reached_s1_ = -1.0;
     else if (reached_s1_ < 0.0) reached_s1_ = s.t;
     if (!(std::abs(s.s2) < reached_threshold_)) reached_s2_ = -1.0;

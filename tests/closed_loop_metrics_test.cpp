@@ -103,10 +103,10 @@ TEST_CASE("square wave: total variation, Delta-u energy and effort", "[objective
   Signals sig;
   sig.u = [=](long n) { return (n / 50) % 2 == 0 ? A : -A; };  // switches at n = 50, 100, ..., 1000
   const auto m = metrics_of_trajectory(sampled(sig, Ts, T), Ts, T, T / 2);
-  const int switches = 20;
+  const int switches = 19;  // u_1000 at the horizon is never applied: its switch does not count
   CHECK(m.chattering_tv == Approx(switches * 2 * A).epsilon(1e-12));
   CHECK(m.chattering_energy == Approx(switches * (2 * A) * (2 * A) / Ts).epsilon(1e-12));
-  CHECK(m.effort == Approx(A * A * Ts * 1001).epsilon(1e-12));
+  CHECK(m.effort == Approx(A * A * T).epsilon(1e-12));  // int_0^T u^2 dt of the held control
   CHECK(m.max_abs_u == A);
 }
 

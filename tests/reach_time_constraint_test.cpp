@@ -94,6 +94,7 @@ disturbance = ["none"]
 chattering_tv = { weight = 1.0, aggregate = "mean", scale = "baseline" }
 [tune]
 reach_time_max = 0.3
+reach_time_penalty = 1000.0
 [tune.free]
 k = { lower = 0.5, upper = 20.0, log = true }
 k2 = { lower = 0.5, upper = 20.0, log = true }

@@ -112,7 +112,7 @@ template <UnderactuatedPlant Plant, class Controller, class Observer>
     const double d = disturbance.evaluate(t);
     const double d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
     const Sample sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, d_lumped, d_hat};
-    metrics.add(sample);
+    metrics.add(sample, n < samples);  // u_N at the horizon is never applied
     if (options.record_every > 0 && n % options.record_every == 0) result.trajectory.push_back(sample);
     if (n == samples) break;
 

@@ -42,10 +42,10 @@ TightLoopResult tight_loop_simulate(const TightLoopParams& p) {
     else R = 0;
     R = s1 > 0 ? R : -R;
     double u = -(cc * x2 + f1 + d_hat + R) / b1;
+    if (n == n_samples) break;  // u_N is never applied
     if (n > 0) tv += std::abs(u - u_prev);
     u_prev = u;
     effort += u * u * p.Ts;
-    if (n == n_samples) break;
     for (int j = 0; j < p.substeps; ++j) {
       const double tj = t + j * h;
       double k[4][6];
