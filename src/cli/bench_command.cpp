@@ -106,15 +106,17 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
     for (const ClosedLoopSpec& spec : specs) sink = sink + simulate(spec).metrics.settling_time_x1;
   };
   double one = 1e300, two = 1e300, single = 1e300;
-  for (int round = 0; round < 2; ++round) {
+  // Four interleaved rounds, best of each: the machine is shared, and a load burst
+  // should not land on one contender only.
+  for (int round = 0; round < 4; ++round) {
     {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-      one = std::min(one, best_seconds(evaluate_all, o.min_time / 2));
-      single = std::min(single, best_seconds(simulate_all, o.min_time / 2));
+      one = std::min(one, best_seconds(evaluate_all, o.min_time / 4));
+      single = std::min(single, best_seconds(simulate_all, o.min_time / 4));
     }
     {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
-      two = std::min(two, best_seconds(evaluate_all, o.min_time / 2));
+      two = std::min(two, best_seconds(evaluate_all, o.min_time / 4));
     }
   }
   return {{"study", study.name},
