@@ -4,22 +4,14 @@
 
 #include <numbers>
 
-#include "sim/simulation.hpp"
+#include "sim/paper_scenario.hpp"
 #include "tight_loop.hpp"
 
 using namespace smctune;
 
 TEST_CASE("tight loop and library agree on the paper scenario", "[bench]") {
   for (double Ts : {1e-3, 5e-4}) {
-    ClosedLoopSpec spec;
-    spec.controller.law = LawKind::pdprl;
-    spec.x0 = {-60.0 * std::numbers::pi / 180.0, 0.0, 0.0, 0.0};
-    DisturbanceTerm sine;
-    sine.kind = DisturbanceTerm::Kind::sine;
-    sine.amplitude = 0.2;
-    sine.omega = 1.0;
-    spec.disturbance = Disturbance({sine});
-    spec.options.Ts = Ts;
+    ClosedLoopSpec spec = paper_disturbed_scenario(Ts);
     spec.options.horizon = 3.0;
     const SimulationResult lib = simulate(spec);
     bench::TightLoopParams p;

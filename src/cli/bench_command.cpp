@@ -23,7 +23,7 @@
 
 #include "cli/commands.hpp"
 #include "evaluate/evaluator.hpp"
-#include "sim/simulation.hpp"
+#include "sim/paper_scenario.hpp"
 #include "tight_loop.hpp"
 
 namespace smctune::cli {
@@ -35,22 +35,6 @@ struct BenchOptions {
   std::string robust_study = "studies/robust-pendulum.toml";
 };
 
-ClosedLoopSpec paper_scenario(double Ts) {
-  ClosedLoopSpec spec;
-  spec.controller.law = LawKind::pdprl;
-  spec.controller.observer = ObserverKind::standard;
-  spec.controller.zdot = ZdotMode::neglect;
-  spec.x0 = {-60.0 * std::numbers::pi / 180.0, 0.0, 0.0, 0.0};
-  DisturbanceTerm sine;
-  sine.kind = DisturbanceTerm::Kind::sine;
-  sine.amplitude = 0.2;
-  sine.omega = 1.0;
-  spec.disturbance = Disturbance({sine});
-  spec.options.Ts = Ts;
-  spec.options.substeps = 1;
-  spec.options.horizon = 10.0;
-  return spec;
-}
 
 bench::TightLoopParams tight_params(const ClosedLoopSpec& spec) {
   bench::TightLoopParams p;
@@ -136,7 +120,7 @@ void run_bench(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   volatile double sink = 0.0;
   for (double Ts : {1e-3, 1e-4}) {
-    const ClosedLoopSpec spec = paper_scenario(Ts);
+    const ClosedLoopSpec spec = paper_disturbed_scenario(Ts);
     const bench::TightLoopParams tp = tight_params(spec);
     long steps = 0;
     // Interleave the two contenders in rounds so drifts in machine load hit both.

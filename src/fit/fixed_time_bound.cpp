@@ -1,5 +1,7 @@
 #include "fit/fixed_time_bound.hpp"
 
+#include "util/argument_error.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -11,10 +13,7 @@ namespace smctune {
 namespace {
 
 [[noreturn]] void refuse(const std::string& key, const std::string& expected, double got) {
-  std::ostringstream message;
-  message.precision(17);
-  message << key << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(message.str());
+  throw_invalid_argument(key, expected, got);
 }
 
 void require_s0(double s0) {

@@ -1,5 +1,7 @@
 #include "fit/gain_surrogate.hpp"
 
+#include "util/argument_error.hpp"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -16,10 +18,7 @@ namespace smctune {
 namespace {
 
 [[noreturn]] void refuse(const std::string& key, const std::string& expected, double got) {
-  std::ostringstream message;
-  message.precision(17);
-  message << key << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(message.str());
+  throw_invalid_argument(key, expected, got);
 }
 
 /// [0, 1) from the top 53 bits of one mt19937_64 draw (portable across standard libraries).

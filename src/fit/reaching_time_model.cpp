@@ -1,5 +1,7 @@
 #include "fit/reaching_time_model.hpp"
 
+#include "util/argument_error.hpp"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -12,10 +14,7 @@ namespace smctune {
 namespace {
 
 [[noreturn]] void refuse(const std::string& key, const std::string& expected, double got) {
-  std::ostringstream message;
-  message.precision(17);
-  message << key << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(message.str());
+  throw_invalid_argument(key, expected, got);
 }
 
 constexpr const char* saturating_justification =

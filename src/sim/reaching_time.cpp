@@ -1,5 +1,7 @@
 #include "sim/reaching_time.hpp"
 
+#include "util/argument_error.hpp"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -8,10 +10,7 @@ namespace smctune {
 namespace reaching_time_detail {
 
 void throw_invalid(const std::string& key, const std::string& expected, double got) {
-  std::ostringstream message;
-  message.precision(17);
-  message << key << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(message.str());
+  throw_invalid_argument(key, expected, got);
 }
 
 }  // namespace reaching_time_detail
