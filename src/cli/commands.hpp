@@ -31,6 +31,10 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool study_re
 /// Loads options.study_path, applies the overrides and --seed. Throws StudyError.
 Study load_study_with_overrides(const CommonOptions& options);
 
+/// What makes two tuning runs "the same run" for --resume: the study text, the
+/// overrides, the seed and the program version (not --threads).
+std::string run_fingerprint(const CommonOptions& options, const Study& study);
+
 /// Output directory for a study: --out, else results/<study name>.
 std::string output_directory(const CommonOptions& options, const Study& study);
 
@@ -41,6 +45,7 @@ void add_reach_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
+void add_pareto_command(CLI::App& app);
 
 /// Thrown by a verb stopped by SIGINT after writing its partial result: main exits 130.
 struct Interrupted : std::runtime_error {

@@ -1,5 +1,8 @@
 #include "cli/commands.hpp"
 
+#include <fstream>
+#include <sstream>
+
 namespace smctune::cli {
 
 void add_common_options(CLI::App& command, CommonOptions& o, bool study_required) {
@@ -21,6 +24,17 @@ Study load_study_with_overrides(const CommonOptions& o) {
   for (const auto& assignment : o.overrides) apply_override(study, assignment);
   if (o.seed_given) set_study_seed(study, o.seed);
   return study;
+}
+
+// What makes two runs "the same run" for --resume: the study text, the overrides, the
+// seed and the program version (not --threads, which never changes a result).
+std::string run_fingerprint(const CommonOptions& o, const Study& study) {
+  std::ifstream in(o.study_path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf() << "\n--\n";
+  for (const auto& s : o.overrides) text << "--set " << s << "\n";
+  text << "seed " << study.seed << "\nsmctune " << SMCTUNE_VERSION << "\n";
+  return text.str();
 }
 
 std::string output_directory(const CommonOptions& o, const Study& study) {

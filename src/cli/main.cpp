@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   smctune::cli::add_fit_command(app);
   smctune::cli::add_tune_command(app);
   smctune::cli::add_reproduce_command(app);
+  smctune::cli::add_pareto_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -39,17 +39,6 @@ struct TuneOptions {
   bool resume = false;
 };
 
-// What makes two runs "the same run" for --resume: the study text, the overrides, the
-// seed and the program version (not --threads, which never changes a result).
-std::string fingerprint_text(const CommonOptions& o, const Study& study) {
-  std::ifstream in(o.study_path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf() << "\n--\n";
-  for (const auto& s : o.overrides) text << "--set " << s << "\n";
-  text << "seed " << study.seed << "\nsmctune " << SMCTUNE_VERSION << "\n";
-  return text.str();
-}
-
 void run_tune(const TuneOptions& o) {
   const Study study = load_study_with_overrides(o.common);
   std::optional<tbb::global_control> threads;
@@ -58,7 +47,7 @@ void run_tune(const TuneOptions& o) {
   TuneStudyOptions options;
   options.out_dir = output_directory(o.common, study);
   options.resume = o.resume;
-  options.fingerprint_text = fingerprint_text(o.common, study);
+  options.fingerprint_text = run_fingerprint(o.common, study);
   options.interrupt = &g_interrupted;
   options.progress = default_progress_mode(o.common.quiet);
   options.threads = o.common.threads;
