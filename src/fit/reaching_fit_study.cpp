@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "report/gnuplot.hpp"
 #include "scenario/scenario_set.hpp"
 #include "sim/reaching_time.hpp"
 #include "sim/simulation.hpp"
@@ -339,11 +340,7 @@ std::string reaching_time_plot_script(const ReachingFitReport& report, const std
   body += "set xlabel 's0'\nset ylabel 'fit - exact (%)'\n";
   body += residual + "\n";
   body += "unset multiplot\n";
-  std::string script = "# Regenerate with: gnuplot " + stem + ".gp (data: reaching_time_<law>[_simulated].csv)\n";
-  script += "set terminal pngcairo size 1400,900 noenhanced\nset output '" + stem + ".png'\n" + body;
-  script += "set terminal svg size 1400,900 noenhanced\nset output '" + stem + ".svg'\n" + body;
-  script += "unset output\n";
-  return script;
+  return png_and_svg_script(stem, 1400, 900, body, "(data: reaching_time_<law>[_simulated].csv)");
 }
 
 }  // namespace smctune

@@ -15,6 +15,14 @@ std::string gnuplot_quote(const std::string& text) {
   return out + "'";
 }
 
+std::string png_and_svg_script(const std::string& stem, int width, int height, const std::string& body,
+                               const std::string& note) {
+  const std::string size = " size " + std::to_string(width) + "," + std::to_string(height) + " noenhanced\n";
+  return "# Regenerate with: gnuplot " + stem + ".gp" + (note.empty() ? "" : " " + note) + "\n" +
+         "set terminal pngcairo" + size + "set output '" + stem + ".png'\n" + body +
+         "set terminal svg" + size + "set output '" + stem + ".svg'\n" + body + "unset output\n";
+}
+
 namespace {
 // A POSIX shell word: the text in single quotes, each ' written as '\''.
 std::string shell_quote(const std::string& text) {

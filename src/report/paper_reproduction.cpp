@@ -67,8 +67,7 @@ std::string reaching_plot_script() {
             ".csv' using 1:c with lines lw 1.5 title columnhead(c)\n";
   }
   body += "unset multiplot\n";
-  return "# Regenerate with: gnuplot reaching.gp\nset terminal pngcairo size 1500,450 noenhanced\nset output 'reaching.png'\n" +
-         body + "set terminal svg size 1500,450 noenhanced\nset output 'reaching.svg'\n" + body + "unset output\n";
+  return png_and_svg_script("reaching", 1500, 450, body);
 }
 
 std::string observer_plot_script() {
@@ -81,8 +80,7 @@ std::string observer_plot_script() {
       "set multiplot layout 2,1 title 'Fig. 10: d = 0.2 sin t and its estimates (PDPRL)'\n"
       "set title 'full scale'\nset autoscale y\n" + plot +
       "set title 'zoom on d'\nset yrange [-0.3:0.3]\n" + plot + "unset multiplot\n";
-  return "# Regenerate with: gnuplot observer.gp\nset terminal pngcairo size 1000,800 noenhanced\nset output 'observer.png'\n" +
-         body + "set terminal svg size 1000,800 noenhanced\nset output 'observer.svg'\n" + body + "unset output\n";
+  return png_and_svg_script("observer", 1000, 800, body);
 }
 
 }  // namespace

@@ -57,11 +57,7 @@ std::string trajectory_plot_script(const std::vector<std::string>& laws, const s
   body += "set ylabel 'u'\n" + plot_column(6, 1.0);
   body += "set ylabel 's1'\n" + plot_column(7, 1.0);
   body += "unset multiplot\n";
-  std::string script = "# Regenerate with: gnuplot " + stem + ".gp\n";
-  script += "set terminal pngcairo size 1200,800 noenhanced\nset output '" + stem + ".png'\n" + body;
-  script += "set terminal svg size 1200,800 noenhanced\nset output '" + stem + ".svg'\n" + body;
-  script += "unset output\n";
-  return script;
+  return png_and_svg_script(stem, 1200, 800, body);
 }
 
 }  // namespace smctune

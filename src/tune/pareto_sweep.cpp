@@ -31,8 +31,7 @@ std::string pareto_plot_script(const std::string& speed, const std::string& chat
       "plot 'pareto.csv' using 3:4 with points pt 7 ps 1.5 title 'tuned (weighted sum)', "
       "'' using ($6 > 0 ? $3 : 1/0):4 with lines lw 1.5 title 'non-dominated front', "
       "'pareto_baseline.csv' using 1:2 with points pt 5 ps 2 title 'paper gains'\n";
-  return "# Regenerate with: gnuplot pareto.gp\nset terminal pngcairo size 900,650 noenhanced\nset output 'pareto.png'\n" +
-         body + "set terminal svg size 900,650 noenhanced\nset output 'pareto.svg'\n" + body + "unset output\n";
+  return png_and_svg_script("pareto", 900, 650, body);
 }
 
 }  // namespace
