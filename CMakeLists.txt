@@ -3,6 +3,29 @@ project(smctune VERSION 0.1.0 LANGUAGES CXX)
 
 # smctune: tuning of decoupled terminal sliding-mode controllers (see README.md).
 # Every dependency is a Debian package found through find_package; nothing is fetched.
+#
+# Module layering: one static library per module, dependencies one way only (an arrow
+# reads "may include"):
+#
+#   cli -> report -> study -> tune -> fit -> scenario
+#                             tune -> evaluate -> scenario -> sim -> {control, objectives} -> model -> util
+#
+#   util        seed mixing and hashing, RuleViolation, StudyError, argument errors
+#   model       plants (cart-pendulum, overhead crane)
+#   control     surfaces, reaching laws, observer, controller
+#   objectives  per-trajectory metrics, ensemble reducers, weighted cost (objectives/)
+#   sim         RK4 closed loop, disturbances, reaching time, settings of [reach]
+#   scenario    scenario-set specs and their resolution
+#   evaluate    the evaluator (TBB), [objective] spec, evaluation inputs
+#   fit         reaching-time models and the gain surrogate (Ceres), [fit] settings
+#   tune        parameter space, NLopt tuner, Pareto sweep, [tune] and [pareto] settings
+#   study       the study file: TOML -> typed settings (toml++ is private to it)
+#   report      JSON, CSV, figures, the evaluation log file, the paper reproduction
+#   cli         the smctune executable, provenance
+#
+# Each module sees only its own headers and those of the modules below it: its include
+# root (build/layers/<module>/) holds a link per visible module and nothing else, so an
+# upward include ("study/..." from sim/) is a compile error, not a convention.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,36 +53,87 @@ find_package(Catch2 2 REQUIRED)
 
 set(SMCTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# Objectives: per-trajectory accumulators and ensemble reducers, no I/O (objectives/).
-file(GLOB_RECURSE SMCTUNE_OBJECTIVE_SOURCES CONFIGURE_DEPENDS objectives/*.cpp)
-add_library(smctune_objectives STATIC ${SMCTUNE_OBJECTIVE_SOURCES})
-target_include_directories(smctune_objectives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(smctune_objectives PRIVATE ${SMCTUNE_WARNINGS})
-set_target_properties(smctune_objectives PROPERTIES LINKER_LANGUAGE CXX)
+# ---- modules ----------------------------------------------------------------------
+set(SMCTUNE_LAYERS ${CMAKE_CURRENT_BINARY_DIR}/layers)
 
-# The library: models, controller, simulator, study files, tuning, fitting, reports.
-file(GLOB_RECURSE SMCTUNE_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER SMCTUNE_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(smctune_lib STATIC ${SMCTUNE_LIB_SOURCES})
-set_target_properties(smctune_lib PROPERTIES OUTPUT_NAME smctune)
+# smctune_module(<name> [DEPENDS modules...] [PUBLIC libs...] [PRIVATE libs...]):
+# the target smctune_<name> from src/<name>/*.cpp (objectives/ for objectives), linked
+# PUBLIC to the modules it depends on, with an include root that exposes exactly the
+# module and everything below it.
+function(smctune_module name)
+  cmake_parse_arguments(M "" "" "DEPENDS;PUBLIC;PRIVATE" ${ARGN})
+  if(name STREQUAL "objectives")
+    set(dir ${CMAKE_CURRENT_SOURCE_DIR}/objectives)
+  else()
+    set(dir ${CMAKE_CURRENT_SOURCE_DIR}/src/${name})
+  endif()
+  set(visible ${name})
+  foreach(dep IN LISTS M_DEPENDS)
+    get_property(below GLOBAL PROPERTY SMCTUNE_VISIBLE_${dep})
+    list(APPEND visible ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  set_property(GLOBAL PROPERTY SMCTUNE_VISIBLE_${name} ${visible})
+  set_property(GLOBAL PROPERTY SMCTUNE_DIR_${name} ${dir})
+  set(root ${SMCTUNE_LAYERS}/${name})
+  file(REMOVE_RECURSE ${root})
+  file(MAKE_DIRECTORY ${root})
+  foreach(module IN LISTS visible)
+    get_property(module_dir GLOBAL PROPERTY SMCTUNE_DIR_${module})
+    file(CREATE_LINK ${module_dir} ${root}/${module} SYMBOLIC)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  set(deps)
+  foreach(dep IN LISTS M_DEPENDS)
+    list(APPEND deps smctune_${dep})
+  endforeach()
+  if(sources)
+    add_library(smctune_${name} STATIC ${sources})
+    target_include_directories(smctune_${name} PUBLIC ${root})
+    target_compile_options(smctune_${name} PRIVATE ${SMCTUNE_WARNINGS})
+    target_link_libraries(smctune_${name} PUBLIC ${deps} ${M_PUBLIC} PRIVATE ${M_PRIVATE})
+  else()
+    add_library(smctune_${name} INTERFACE)
+    target_include_directories(smctune_${name} INTERFACE ${root})
+    target_link_libraries(smctune_${name} INTERFACE ${deps} ${M_PUBLIC})
+  endif()
+  add_library(smctune::${name} ALIAS smctune_${name})
+endfunction()
+
+smctune_module(util)
+target_compile_definitions(smctune_util PUBLIC SMCTUNE_VERSION="${PROJECT_VERSION}")
+smctune_module(model DEPENDS util)
+smctune_module(control DEPENDS model)
+smctune_module(objectives DEPENDS util)
+smctune_module(sim DEPENDS control objectives PUBLIC Boost::boost)
+smctune_module(scenario DEPENDS sim)
+smctune_module(evaluate DEPENDS scenario PUBLIC TBB::tbb)
+smctune_module(fit DEPENDS scenario PUBLIC Ceres::ceres)
+smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt)
+smctune_module(study DEPENDS tune PRIVATE tomlplusplus::tomlplusplus)
+smctune_module(report DEPENDS study PUBLIC nlohmann_json::nlohmann_json)
+
+# The library as one target (what tests, tools and find_package(smctune) users link).
+add_library(smctune_lib INTERFACE)
+target_link_libraries(smctune_lib INTERFACE smctune_report smctune_study smctune_tune smctune_fit smctune_evaluate
+  smctune_scenario smctune_sim smctune_objectives smctune_control smctune_model smctune_util)
 add_library(smctune::smctune ALIAS smctune_lib)
-target_include_directories(smctune_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(smctune_lib PRIVATE ${SMCTUNE_WARNINGS})
-target_compile_definitions(smctune_lib PUBLIC SMCTUNE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(smctune_lib PUBLIC
-  smctune_objectives Eigen3::Eigen NLopt::nlopt Ceres::ceres TBB::tbb
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Boost::boost)
 
 # Hand-written reference loop of the paper scenario (tests/bench/): the yardstick that
 # `smctune bench` measures the library against.
 add_library(smctune_tight_loop STATIC tests/bench/tight_loop.cpp)
 target_include_directories(smctune_tight_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/bench)
 
-# The command-line tool.
+# The command-line tool (the cli module): sees every module.
+set(SMCTUNE_CLI_ROOT ${SMCTUNE_LAYERS}/cli)
+file(REMOVE_RECURSE ${SMCTUNE_CLI_ROOT})
+file(MAKE_DIRECTORY ${SMCTUNE_CLI_ROOT})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${SMCTUNE_CLI_ROOT}/cli SYMBOLIC)
 file(GLOB_RECURSE SMCTUNE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(smctune ${SMCTUNE_CLI_SOURCES})
+target_include_directories(smctune PRIVATE ${SMCTUNE_CLI_ROOT})
 target_compile_options(smctune PRIVATE ${SMCTUNE_WARNINGS})
-target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI11)
+target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
 
 # Tests: one Catch2 executable, one file per unit, registered test case by test case.
 enable_testing()

@@ -10,17 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/study_text.hpp"
 
 using smctune::test::run_cli;
 using Catch::Matchers::Contains;
 
+using smctune::test::slurp;
+
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 }  // namespace
 
 TEST_CASE("evaluate robust-pendulum: JSON, files, thread-count independence", "[cli][evaluate]") {

@@ -31,7 +31,7 @@ using namespace smctune;
 TEST_CASE("an evaluation allocates nothing per scenario", "[evaluator][allocation]") {
   Study study = load_study(std::string(SMCTUNE_SOURCE_DIR) + "/studies/robust-pendulum.toml");
   apply_override(study, "horizon=1");
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   const std::size_t n = evaluator.scenario_set().scenarios.size();
   REQUIRE(n >= 64);
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);

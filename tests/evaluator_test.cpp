@@ -8,7 +8,7 @@
 
 #include <tbb/global_control.h>
 
-#include "evaluate/evaluation_report.hpp"
+#include "report/evaluation_report.hpp"
 #include "evaluate/evaluator.hpp"
 #include "study/study.hpp"
 
@@ -32,7 +32,7 @@ std::string fingerprint(const Evaluator& evaluator, const std::vector<Evaluation
 
 TEST_CASE("same study at 1, 2 and 4 threads: byte-identical aggregated and per-scenario results", "[evaluator]") {
   const Study study = robust_study(1.5);
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   REQUIRE(evaluator.scenario_set().scenarios.size() >= 64);
   std::vector<std::string> prints;
   for (int threads : {1, 2, 4}) {
@@ -48,7 +48,7 @@ TEST_CASE("same study at 1, 2 and 4 threads: byte-identical aggregated and per-s
 
 TEST_CASE("a forced divergence gets the documented finite penalty and a failure count", "[evaluator][failure]") {
   Study study = robust_study(2.0);
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   ControllerSpec weak = evaluator.baseline_controller();
   weak.u_max = 1e-3;  // far too little force: every pendulum falls
   const Evaluation e = evaluator.evaluate(weak, LawKind::pdprl);
@@ -81,7 +81,7 @@ TEST_CASE("a forced divergence gets the documented finite penalty and a failure 
 
 TEST_CASE("baseline scales: the study's gains score the sum of weights; others differ", "[evaluator]") {
   const Study study = robust_study(3.0);
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   const Evaluation base = evaluator.evaluate_baseline(LawKind::pdprl);
   double weights = 0.0;
   for (const CostTerm& t : evaluator.cost().terms) weights += t.weight;

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fit/reaching_fit_study.hpp"
+#include "report/reaching_fit_report.hpp"
 #include "support/cli_runner.hpp"
 
 using smctune::test::run_cli;

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "evaluate/objective_section.hpp"
+#include "evaluate/objective_spec.hpp"
 #include "objectives/objective_catalog.hpp"
 #include "study/study.hpp"
 #include "study/study_error.hpp"
@@ -54,7 +54,7 @@ overshoot_x1 = { aggregate = "percentile", q = 75, scale = 0.1 }
 band_x3 = { relative = 0.05, if_zero = 0.02 }
 highpass_cutoff_hz = 50.0
 )", "x.toml");
-  const ObjectiveSection s = objective_section(study);
+  const ObjectiveSpec& s = study.objective;
   CHECK(s.cost.failure_weight == 3.0);
   REQUIRE(s.cost.terms.size() == 3);
   // toml++ keeps keys sorted: chattering_tv, overshoot_x1, settling_time_x1.
@@ -72,7 +72,7 @@ highpass_cutoff_hz = 50.0
   CHECK(s.metrics.bands[2].if_zero == 0.02);
   CHECK(s.metrics.highpass_cutoff_hz == 50.0);
 
-  const ObjectiveSection d = objective_section(parse_study(kBase, "x.toml"));
+  const ObjectiveSpec d = parse_study(kBase, "x.toml").objective;
   REQUIRE(d.cost.terms.size() == 1);
   CHECK(d.cost.terms[0].objective == *find_objective("settling_time_x1"));
 }
@@ -95,6 +95,6 @@ TEST_CASE("bad [objective] input is refused with file:line, key and rule", "[obj
 TEST_CASE("a high-pass cut-off above Nyquist is refused when the evaluator is built", "[objective][refusal]") {
   // 1 / (2 Ts) = 500 Hz at Ts = 1e-3: checked against every scenario's Ts.
   const Study study = parse_study(kBase + "[objective.metrics]\nhighpass_cutoff_hz = 600.0\n", "x.toml");
-  CHECK(objective_section(study).metrics.problem(1e-3, 10.0).has_value());
-  CHECK_FALSE(objective_section(study).metrics.problem(1e-4, 10.0).has_value());
+  CHECK(study.objective.metrics.problem(1e-3, 10.0).has_value());
+  CHECK_FALSE(study.objective.metrics.problem(1e-4, 10.0).has_value());
 }

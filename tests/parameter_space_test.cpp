@@ -13,9 +13,12 @@
 #include "tune/constraint_residuals.hpp"
 #include "tune/parameter_space.hpp"
 #include "tune/tune_settings.hpp"
+#include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
+
+using smctune::test::line_of;
 
 namespace {
 
@@ -48,23 +51,9 @@ algorithm = "LN_BOBYQA"
 max_evaluations = 10
 )";
 
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  REQUIRE(pos != std::string::npos);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
-
+// A [tune] refusal: the key is named inside [tune].
 void expect_refused(const std::string& text, const std::string& key, const std::string& rule, const std::string& needle) {
-  try {
-    parse_study(text, "x.toml");
-    FAIL("accepted: " << text);
-  } catch (const StudyError& e) {
-    const std::string message = e.what();
-    INFO(message);
-    CHECK_THAT(message, Contains("x.toml:" + std::to_string(line_of(text, needle)) + ":"));
-    CHECK_THAT(message, Contains("'tune." + key + "'"));
-    CHECK_THAT(message, Contains(rule));
-  }
+  smctune::test::expect_refused(text, "tune." + key, rule, needle);
 }
 
 struct Built {
@@ -75,8 +64,8 @@ struct Built {
 
 Built build(const std::string& text) {
   Study study = parse_study(text, "x.toml");
-  TuneSettings settings = parse_tune_settings(*study.document["tune"].as_table(), "x.toml");
-  ParameterSpace space = ParameterSpace::build(study, settings);
+  TuneSettings settings = study.tune.value();
+  ParameterSpace space = ParameterSpace::build(study.controller, study.fixed_time, settings);
   return {std::move(study), std::move(settings), std::move(space)};
 }
 
@@ -219,6 +208,6 @@ algorithm = "LN_BOBYQA"
   moved.erase(moved.find("fixed_time = true\n"), 18);
   moved.insert(moved.find("laws = "), "fixed_time = true\n");
   Study study = parse_study(moved, "x.toml");
-  const TuneSettings settings = parse_tune_settings(*study.document["tune"].as_table(), "x.toml");
-  CHECK_THROWS_AS(ParameterSpace::build(study, settings), StudyError);
+  const TuneSettings settings = study.tune.value();
+  CHECK_THROWS_AS(ParameterSpace::build(study.controller, study.fixed_time, settings), StudyError);
 }

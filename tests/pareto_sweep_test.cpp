@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "study/study.hpp"
 #include "study/study_error.hpp"
 #include "support/cli_runner.hpp"
 #include "tune/pareto_sweep.hpp"
@@ -50,7 +51,7 @@ TEST_CASE("non_dominated equals a sort-and-scan front on random points", "[paret
 TEST_CASE("pareto settings are validated", "[pareto]") {
   const auto refused = [](const std::string& text, const std::string& rule) {
     try {
-      parse_pareto_settings(toml::parse(text), "p.toml");
+      parse_study("[pareto]\n" + text, "p.toml");
       FAIL("accepted " << text);
     } catch (const StudyError& e) {
       CHECK_THAT(std::string(e.what()), Contains("p.toml:"));
@@ -61,7 +62,7 @@ TEST_CASE("pareto settings are validated", "[pareto]") {
   refused("weights = [0.5]", "at least 2 numbers");
   refused("weights = [0.1, 0.9]\nspeed = \"fastness\"", "an objective name");
   refused("weights = [0.1, 0.9]\nfoo = 1", "unknown key in [pareto]");
-  CHECK(parse_pareto_settings(toml::parse("weights = [0.0, 1.0]"), "p.toml").speed == "settling_time_x1");
+  CHECK(parse_study("[pareto]\nweights = [0.0, 1.0]", "p.toml").pareto.value().speed == "settling_time_x1");
 }
 
 TEST_CASE("smctune pareto runs one tune per weight and flags the front", "[pareto][cli]") {

@@ -12,6 +12,7 @@
 
 #include "sim/reaching_time.hpp"
 #include "study/study_error.hpp"
+#include "study/study.hpp"
 #include "support/cli_runner.hpp"
 #include "tune/reach_time_constraint.hpp"
 #include "tune/tune_settings.hpp"
@@ -22,9 +23,10 @@ using Catch::Matchers::Contains;
 namespace {
 
 TuneSettings settings_from(const std::string& extra, const std::string& law = "pdprl") {
-  const toml::table t = toml::parse("law = \"" + law + "\"\n" + extra +
-                                    "\n[free]\nk2 = { lower = 1.0, upper = 20.0 }\n[[stage]]\nalgorithm = \"LN_BOBYQA\"\n");
-  return parse_tune_settings(t, "t.toml");
+  const Study study = parse_study("[tune]\nlaw = \"" + law + "\"\n" + extra +
+                                      "\n[tune.free]\nk2 = { lower = 1.0, upper = 20.0 }\n[[tune.stage]]\nalgorithm = \"LN_BOBYQA\"\n",
+                                  "t.toml");
+  return study.tune.value();
 }
 
 }  // namespace
@@ -38,8 +40,9 @@ TEST_CASE("reach-time penalty: zero when feasible, proportional overshoot otherw
   CHECK(loose->penalty(paper) == 0.0);
   const auto tight = ReachTimeConstraint::from_settings(settings_from("reach_time_max = 0.2\nreach_time_penalty = 3.0"), false, 1);
   CHECK(tight->penalty(paper) == Approx(3.0 * (t_inf / 0.2 - 1.0)).epsilon(1e-12));
-  const auto json = tight->to_json(paper);
-  CHECK(json["residual"].get<double>() == Approx(t_inf - 0.2).epsilon(1e-12));
+  const ReachTimeCheck check = tight->check(paper);
+  CHECK(check.reach_time - check.reach_time_max == Approx(t_inf - 0.2).epsilon(1e-12));
+  CHECK(check.exact_reach_time == Approx(t_inf).epsilon(1e-12));
   CHECK_FALSE(ReachTimeConstraint::from_settings(settings_from(""), false, 1));
 }
 
@@ -49,7 +52,7 @@ TEST_CASE("reach-time surrogate follows the exact supremum under the fixed-time 
   ReachingGains g;  // paper gains satisfy alpha1 + alpha2 = 2, beta1 + beta2 = 2
   const double exact = *reaching_time_supremum(LawKind::pdprl, g);
   CHECK(c->reach_time(g) == Approx(exact).epsilon(0.15));
-  CHECK(c->to_json(g)["surrogate"]["r2_holdout"].get<double>() > 0.99);
+  CHECK(c->check(g).model.value().r2_holdout > 0.99);
   CHECK_THROWS_AS(ReachTimeConstraint::from_settings(settings_from("reach_time_max = 0.5\nreach_time_model = \"surrogate\""), false, 1),
                   StudyError);
 }

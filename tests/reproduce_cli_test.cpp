@@ -11,14 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/study_text.hpp"
+
+using smctune::test::slurp;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 }  // namespace
 
 TEST_CASE("reproduce regenerates the paper's cases, deterministically", "[cli][reproduce]") {

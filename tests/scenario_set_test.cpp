@@ -11,9 +11,12 @@
 #include "scenario/scenario_set.hpp"
 #include "study/study.hpp"
 #include "study/study_error.hpp"
+#include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
+
+using smctune::test::line_of;
 
 namespace {
 
@@ -35,12 +38,6 @@ gamma2 = 1.05
 p = 0.6
 phi_s = 3.0
 )";
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  REQUIRE(pos != std::string::npos);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
 
 void check_refused(const std::string& sections, const std::string& needle, const std::string& key,
                    const std::string& rule) {

@@ -9,9 +9,13 @@
 #include "study/study.hpp"
 #include "study/study_error.hpp"
 #include "support/cli_runner.hpp"
+#include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
+
+using smctune::test::line_of;
+using smctune::test::expect_refused;
 
 namespace {
 
@@ -38,24 +42,6 @@ std::string with_line(const std::string& key, const std::string& line) {
   if (pos == std::string::npos) return text + line + "\n";
   const auto end = text.find('\n', pos + 1);
   return text.substr(0, pos + 1) + line + text.substr(end);
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
-
-void expect_refused(const std::string& text, const std::string& key, const std::string& rule, const std::string& needle) {
-  try {
-    parse_study(text, "x.toml");
-    FAIL("accepted: " << text);
-  } catch (const StudyError& e) {
-    const std::string message = e.what();
-    INFO(message);
-    CHECK_THAT(message, Contains("x.toml:" + std::to_string(line_of(text, needle)) + ":"));
-    CHECK_THAT(message, Contains("'" + key + "'"));
-    CHECK_THAT(message, Contains(rule));
-  }
 }
 
 }  // namespace

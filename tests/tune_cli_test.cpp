@@ -20,10 +20,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
-#include "tune/evaluation_log.hpp"
+#include "report/evaluation_log.hpp"
+#include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
+
+using smctune::test::slurp;
 
 namespace {
 
@@ -88,13 +91,6 @@ max_evaluations = 30
 algorithm = "LN_BOBYQA"
 max_evaluations = 20
 )";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 // tuned.json without its "provenance" (wall time, commit, threads, replayed count).
 std::string without_provenance(const std::string& path) {

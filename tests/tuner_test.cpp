@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "report/evaluation_log.hpp"
 #include "study/study.hpp"
 #include "support/cli_runner.hpp"
 #include "tune/constraint_residuals.hpp"
@@ -53,8 +54,8 @@ struct Problem {
 
 Problem problem(const std::string& tune_table) {
   Study study = parse_study(kStudy + tune_table, "toy.toml");
-  TuneSettings settings = parse_tune_settings(*study.document["tune"].as_table(), "toy.toml");
-  ParameterSpace space = ParameterSpace::build(study, settings);
+  TuneSettings settings = study.tune.value();
+  ParameterSpace space = ParameterSpace::build(study.controller, study.fixed_time, settings);
   return {std::move(study), std::move(settings), std::move(space)};
 }
 
@@ -122,7 +123,7 @@ TEST_CASE("every algorithm reaches the known optimum of a toy cost", "[tune][tun
       TuneRunOptions options;
       options.seed = 3;
       const TuneSummary s = run_tuner(p.space, cost, p.settings, options);
-      INFO(c.algorithm << ": " << s.history.size() << " evaluations, best " << s.best_cost << ", " << s.termination);
+      INFO(c.algorithm << ": " << s.history.size() << " evaluations, best " << s.best_cost << ", " << s.termination.text());
       CHECK(s.best_cost <= c.tolerance);
       CHECK(static_cast<long>(s.history.size()) <= c.evaluations);
       const ControllerSpec best = p.space.controller(s.best_decision);
@@ -284,10 +285,10 @@ TEST_CASE("an interrupt stops the run after the evaluation in progress", "[tune]
   o.interrupt = &interrupt;
   const TuneSummary s = run_tuner(p.space, cost, p.settings, o);
   CHECK(s.interrupted);
-  CHECK(s.termination == "interrupted");
+  CHECK(s.termination.reason == TuneTermination::interrupted);
   CHECK(s.history.size() == 40);
   CHECK(calls == 40);
-  CHECK(s.stages[1].termination == "not run");
+  CHECK(s.stages[1].termination.reason == TuneTermination::not_run);
   CHECK(std::isfinite(s.best_cost));
 }
 
@@ -317,7 +318,7 @@ TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so
     const auto t0 = std::chrono::steady_clock::now();
     const TuneSummary s = run_tuner(p.space, cost, p.settings, TuneRunOptions{});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    CHECK(s.termination == "time budget");
+    CHECK(s.termination.reason == TuneTermination::time_budget);
     CHECK(seconds < 1.5);
     CHECK(s.history.size() < 100);
   }
@@ -327,13 +328,13 @@ TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so
     cost.evaluate = [](const ControllerSpec& c) { return CostSample{1.0 + bowl(c), {}}; };
     const TuneSummary s = run_tuner(p.space, cost, p.settings, TuneRunOptions{});
     CHECK(s.best_cost < 1.0 + 1e-5);
-    CHECK(s.termination == "tolerance (ftol_rel)");
+    CHECK(s.termination.reason == TuneTermination::ftol_reached);
     CHECK(s.history.size() < 1000);
   }
   SECTION("evaluations") {
     const Problem p = problem("[tune]\n" + kSpace + stage("LN_SBPLX", 37));
     const TuneSummary s = run_tuner(p.space, toy_cost(rippled), p.settings, TuneRunOptions{});
-    CHECK(s.termination == "evaluation budget");
+    CHECK(s.termination.reason == TuneTermination::evaluation_budget);
     CHECK(s.history.size() == 37);
   }
 }

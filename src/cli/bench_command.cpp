@@ -65,7 +65,7 @@ double best_seconds(F&& f, double min_time) {
 nlohmann::json bench_evaluator(const BenchOptions& o) {
   if (!std::filesystem::exists(o.robust_study)) return nullptr;
   const Study study = load_study(o.robust_study);
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   const ScenarioSet& set = evaluator.scenario_set();
   const double sims = static_cast<double>(set.scenarios.size() * study.laws.size());
   volatile double sink = 0.0;
@@ -75,16 +75,12 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
   std::vector<ClosedLoopSpec> specs;  // built before timing: simulate() alone is measured
   for (LawKind law : study.laws)
     for (const Scenario& s : set.scenarios) {
-      ClosedLoopSpec spec;
-      spec.plant = s.plant;
-      spec.model = study.plant;  // the evaluator's controller keeps the nominal model
-      spec.controller = evaluator.baseline_controller();
-      spec.controller.law = law;
-      spec.x0 = s.x0;
-      spec.disturbance = Disturbance(s.disturbance);
-      spec.options = evaluator.simulation_options();
-      spec.options.Ts = s.Ts;
-      specs.push_back(std::move(spec));
+      ClosedLoopSpec base;
+      base.model = study.plant;  // the evaluator's controller keeps the nominal model
+      base.controller = evaluator.baseline_controller();
+      base.controller.law = law;
+      base.options = evaluator.simulation_options();
+      specs.push_back(scenario_closed_loop(std::move(base), s));
     }
   const auto simulate_all = [&] {
     for (const ClosedLoopSpec& spec : specs) sink = sink + simulate(spec).metrics.settling_time_x1;

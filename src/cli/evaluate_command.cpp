@@ -14,7 +14,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
-#include "evaluate/evaluation_report.hpp"
+#include "report/evaluation_report.hpp"
 #include "evaluate/evaluator.hpp"
 #include "report/atomic_file.hpp"
 
@@ -31,14 +31,14 @@ void run_evaluate(const EvaluateOptions& o) {
   Study study = load_study_with_overrides(o.common);
   if (!o.laws.empty()) {
     study.laws.clear();
-    for (const auto& l : o.laws) study.laws.push_back(l == "fprl" ? LawKind::fprl : l == "dprl" ? LawKind::dprl : LawKind::pdprl);
+    for (const auto& l : o.laws) study.laws.push_back(*parse_law_kind(l));
     validate_study(study);
   }
   std::optional<tbb::global_control> threads;
   if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Evaluator evaluator(study, o.scenario_set);  // refuses bad input before anything runs
+  const Evaluator evaluator(evaluation_inputs(study, o.scenario_set));  // refuses bad input before anything runs
   std::vector<Evaluation> evaluations;
   for (LawKind law : study.laws) evaluations.push_back(evaluator.evaluate_baseline(law));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -78,7 +78,7 @@ void add_evaluate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("evaluate", "evaluate the study's controllers over a scenario set");
   add_common_options(*cmd, options->common);
   cmd->add_option("--scenarios", options->scenario_set, "scenario set of [scenarios.sets] (default: [scenarios].default)");
-  cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember({"fprl", "dprl", "pdprl"}));
+  cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember(law_kind_names()));
   cmd->callback([options] { run_evaluate(*options); });
 }
 

@@ -9,16 +9,17 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "fit/reaching_fit_study.hpp"
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
+#include "report/reaching_fit_report.hpp"
+#include "study/study_problems.hpp"
 
 namespace smctune::cli {
 namespace {
 
 void run_fit(const CommonOptions& o) {
   const Study study = load_study_with_overrides(o);
-  const ReachingFitReport report = run_reaching_fit(study);
+  const ReachingFitReport report = run_reaching_fit(reaching_fit_inputs(study));
   const nlohmann::json document = to_json(report);
   const std::string out = output_directory(o, study);
   for (const LawFit& f : report.laws) {

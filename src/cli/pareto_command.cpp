@@ -3,6 +3,7 @@
 // (src/tune/pareto_sweep.hpp) into <out>/w_<i>/, the front in pareto.json, pareto.csv
 // and pareto.png/.svg.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,7 +11,11 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
-#include "tune/pareto_sweep.hpp"
+#include "cli/provenance.hpp"
+#include "report/evaluation_log.hpp"
+#include "report/pareto_report.hpp"
+#include "report/tune_report.hpp"
+#include "study/study_problems.hpp"
 
 namespace smctune::cli {
 namespace {
@@ -19,12 +24,26 @@ void run_pareto(const CommonOptions& o) {
   const Study study = load_study_with_overrides(o);
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+  const ParetoProblem problem = pareto_problem(study);
+  const std::filesystem::path out_dir = output_directory(o, study);
+  const std::string fingerprint = run_fingerprint(o, study);
   TuneStudyOptions options;
-  options.out_dir = output_directory(o, study);
-  options.fingerprint_text = run_fingerprint(o, study);
   options.progress = default_progress_mode(o.quiet);
-  options.threads = o.threads;
-  const nlohmann::json doc = pareto_sweep(study, options);
+  // Each weight's run: its own checkpoint and tune result in <out>/w_<i>/.
+  std::unique_ptr<EvaluationLog> log;
+  ParetoHooks hooks;
+  hooks.checkpoint = [&](std::size_t, double w, const std::string& dir) -> EvaluationCheckpoint* {
+    const std::size_t dimension = problem.tune.free.size();
+    log = std::make_unique<EvaluationLog>(out_dir / dir / "evaluations.log",
+                                          evaluation_log_fingerprint(fingerprint + "\npareto weight " + std::to_string(w)), dimension,
+                                          logged_objective_names(), false);
+    return log.get();
+  };
+  hooks.point_done = [&](std::size_t, const std::string& dir, const TuneStudyResult& result) {
+    write_tune_result(out_dir / dir, result, gather_provenance(o.threads, false));
+  };
+  const ParetoResult result = pareto_sweep(problem, options, hooks);
+  const nlohmann::json doc = write_pareto_result(out_dir, result);
   if (o.json) {
     std::cout << doc.dump(2) << '\n';
     return;
@@ -38,7 +57,7 @@ void run_pareto(const CommonOptions& o) {
     std::printf("%8.3g %14.6g %14.6g %s\n", p["weight"].get<double>(), p["speed"].get<double>(),
                 p["chattering"].get<double>(), p["non_dominated"].get<bool>() ? "yes" : "dominated");
   std::printf("wrote %s/pareto.json, pareto.csv, pareto.png/.svg and one tune result per weight\n",
-              options.out_dir.string().c_str());
+              out_dir.string().c_str());
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "sim/reach_section.hpp"
+#include "sim/reach_settings.hpp"
 #include "sim/reaching_time.hpp"
 #include "study/study_error.hpp"
 
@@ -25,12 +25,6 @@ struct ReachOptions {
   std::vector<std::string> laws;
   std::vector<double> s0;
 };
-
-LawKind law_named(const std::string& name) {
-  if (name == "fprl") return LawKind::fprl;
-  if (name == "dprl") return LawKind::dprl;
-  return LawKind::pdprl;
-}
 
 nlohmann::json to_json(const ReachingTimeReport& r) {
   nlohmann::json j = {{"law", std::string(to_string(r.law))}, {"s0", r.s0}, {"exact", r.exact}, {"simulated", r.simulated}};
@@ -46,12 +40,11 @@ void run_reach(const ReachOptions& o) {
   else study.name = "reach";
   if (!o.laws.empty()) {
     study.laws.clear();
-    for (const auto& l : o.laws) study.laws.push_back(law_named(l));
+    for (const auto& l : o.laws) study.laws.push_back(*parse_law_kind(l));
   }
   for (const auto& assignment : o.common.overrides) apply_override(study, assignment);
   validate_study(study);
-  const toml::table* section = study.document["reach"].as_table();
-  const ReachSection reach = parse_reach_section(section, study.source.string());
+  const ReachSettings& reach = study.reach;
   std::vector<double> cases = o.s0.empty() ? reach.s0 : o.s0;
   if (o.s0.empty() && o.common.study_path.empty())
     throw StudyError("--s0: rule expected a value when no study is given, got nothing");
@@ -83,7 +76,7 @@ void add_reach_command(CLI::App& app) {
   auto options = std::make_shared<ReachOptions>();
   CLI::App* cmd = app.add_subcommand("reach", "reaching time of s' = -R(s): quadrature, rk4 simulation, supremum");
   add_common_options(*cmd, options->common, /*study_required=*/false);
-  cmd->add_option("--law", options->laws, "laws (default: the study's)")->check(CLI::IsMember({"fprl", "dprl", "pdprl"}));
+  cmd->add_option("--law", options->laws, "laws (default: the study's)")->check(CLI::IsMember(law_kind_names()));
   cmd->add_option("--s0", options->s0, "initial sliding variable(s) (default: the study's [reach] s0)");
   cmd->callback([options] { run_reach(*options); });
 }

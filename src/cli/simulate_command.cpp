@@ -28,7 +28,7 @@ void run_simulate(const SimulateOptions& o) {
   std::vector<LawKind> laws = study.laws;
   if (!o.laws.empty()) {
     laws.clear();
-    for (const auto& l : o.laws) laws.push_back(l == "fprl" ? LawKind::fprl : l == "dprl" ? LawKind::dprl : LawKind::pdprl);
+    for (const auto& l : o.laws) laws.push_back(*parse_law_kind(l));
     Study check = study;
     check.laws = laws;
     validate_study(check);  // e.g. --law pdprl needs the continuity constraint
@@ -82,7 +82,7 @@ void add_simulate_command(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "simulate the study's closed loop for each law");
   add_common_options(*cmd, options->common);
-  cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember({"fprl", "dprl", "pdprl"}));
+  cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember(law_kind_names()));
   cmd->add_flag("--trajectory", options->trajectory, "write decimated trajectories (trajectory_<law>.csv)");
   cmd->add_flag("--plot", options->plot, "draw the trajectories with gnuplot (implies --trajectory)");
   cmd->callback([options] { run_simulate(*options); });

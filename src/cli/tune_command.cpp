@@ -11,6 +11,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -20,7 +21,10 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
-#include "tune/tune_study.hpp"
+#include "cli/provenance.hpp"
+#include "report/evaluation_log.hpp"
+#include "report/tune_report.hpp"
+#include "study/study_problems.hpp"
 
 namespace smctune::cli {
 namespace {
@@ -44,13 +48,15 @@ void run_tune(const TuneOptions& o) {
   std::optional<tbb::global_control> threads;
   if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
 
+  // Every input is validated (the problem built) before the checkpoint is opened.
+  const TuneProblem problem = tune_problem(study);
+  const std::filesystem::path out_dir = output_directory(o.common, study);
+  EvaluationLog log(out_dir / "evaluations.log", evaluation_log_fingerprint(run_fingerprint(o.common, study)), problem.space.dimension(),
+                    logged_objective_names(), o.resume);
   TuneStudyOptions options;
-  options.out_dir = output_directory(o.common, study);
-  options.resume = o.resume;
-  options.fingerprint_text = run_fingerprint(o.common, study);
+  options.checkpoint = &log;
   options.interrupt = &g_interrupted;
   options.progress = default_progress_mode(o.common.quiet);
-  options.threads = o.common.threads;
 
   g_interrupted = false;
   struct sigaction action {};
@@ -58,32 +64,33 @@ void run_tune(const TuneOptions& o) {
   sigemptyset(&action.sa_mask);
   struct sigaction previous {};
   sigaction(SIGINT, &action, &previous);
-  TuneStudyResult result;
+  std::optional<TuneStudyResult> tuned;
   try {
-    result = tune_study(study, options);
+    tuned = tune_study(problem, options);
   } catch (...) {
     sigaction(SIGINT, &previous, nullptr);
     throw;
   }
   sigaction(SIGINT, &previous, nullptr);
+  const TuneStudyResult& result = *tuned;
+  const nlohmann::json d = write_tune_result(out_dir, result, gather_provenance(o.common.threads, o.resume));
 
   if (o.common.json) {
-    std::cout << result.document.dump(2) << '\n';
+    std::cout << d.dump(2) << '\n';
   } else {
-    const auto& d = result.document;
     std::printf("tune %s: law %s, %zu evaluations (%s), best cost %.6g, wall time %.1f s\n", study.name.c_str(),
-                d["law"].get<std::string>().c_str(), result.summary.history.size(), result.summary.termination.c_str(),
-                result.summary.best_cost, result.summary.wall_time);
+                d["law"].get<std::string>().c_str(), result.summary.history.size(),
+                result.summary.termination.text().c_str(), result.summary.best_cost, result.summary.wall_time);
     std::printf("tuned gains:");
     for (const auto& [name, value] : d["searched"].items()) std::printf(" %s=%.6g", name.c_str(), value.get<double>());
     std::printf("\ncontinuity residual k + k1 + k2 - eps1 - eps2 = %.3g\n\n%s\nwrote %s/tuned.json, history.csv, "
                 "comparison.csv, evaluations.log\n",
-                d["residuals"]["continuity_k_k1_k2_minus_eps1_eps2"].get<double>(), result.comparison_table.c_str(),
-                options.out_dir.string().c_str());
+                d["residuals"]["continuity_k_k1_k2_minus_eps1_eps2"].get<double>(), tune_comparison_table(result).c_str(),
+                out_dir.string().c_str());
   }
   std::fflush(stdout);
   if (result.summary.interrupted)
-    throw Interrupted("partial result written to " + options.out_dir.string() + "; continue with --resume");
+    throw Interrupted("partial result written to " + out_dir.string() + "; continue with --resume");
 }
 
 }  // namespace

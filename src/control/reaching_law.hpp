@@ -12,14 +12,24 @@
 #include <array>
 #include <cmath>
 #include <concepts>
+#include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace smctune {
 
 enum class LawKind { fprl, dprl, pdprl };
 
+/// The law's name in study files, --law and outputs: "fprl", "dprl", "pdprl".
 std::string_view to_string(LawKind kind);
+/// The law named `name` (to_string's inverse); nothing for any other text.
+std::optional<LawKind> parse_law_kind(std::string_view name);
+/// Every law name, in LawKind order.
+std::vector<std::string> law_kind_names();
+/// The admissible names as a rule reads: "one of {fprl, dprl, pdprl}".
+inline constexpr std::string_view law_kind_rule = "one of {fprl, dprl, pdprl}";
 
 /// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0.
 template <class T>

@@ -10,11 +10,9 @@
 #include <tbb/partitioner.h>
 
 #include "control/decoupled_terminal_smc.hpp"
-#include "evaluate/objective_section.hpp"
 #include "objectives/failure_penalty.hpp"
 #include "sim/closed_loop.hpp"
-#include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 
@@ -25,7 +23,7 @@ struct Evaluator::Impl {
   PlantParams nominal;                       // the study's plant: what the controller assumes
   SimulationOptions shared_options;
   ControllerSpec baseline;
-  ObjectiveSection objective;
+  ObjectiveSpec objective;
   std::map<LawKind, std::vector<double>> baseline_aggregates;  // A_j of the study's gains, per law
   std::map<LawKind, Evaluation> baseline_evaluations;          // computed for the scales, kept
 
@@ -145,13 +143,13 @@ struct Evaluator::Impl {
   }
 };
 
-Evaluator::Evaluator(const Study& study, std::string_view scenario_set) : impl_(std::make_unique<Impl>()) {
+Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.objective = objective_section(study);
-  m.set = resolve_scenario_set(study, scenario_set);
-  m.nominal = study.plant;
-  m.baseline = study.controller;
-  m.shared_options = study.simulation;
+  m.objective = inputs.objective;
+  m.set = resolve_scenario_set(inputs.scenarios, inputs.base, inputs.seed, inputs.scenario_set);
+  m.nominal = inputs.base.plant;
+  m.baseline = inputs.baseline;
+  m.shared_options = inputs.simulation;
   m.shared_options.record_every = 0;  // never store trajectories in an evaluation
   m.shared_options.metrics = m.objective.metrics;
   m.disturbances.reserve(m.set.scenarios.size());
@@ -166,7 +164,7 @@ Evaluator::Evaluator(const Study& study, std::string_view scenario_set) : impl_(
     m.options.push_back(o);
   }
   if (m.needs_baseline()) {
-    std::vector<LawKind> laws = study.laws;
+    std::vector<LawKind> laws = inputs.laws;
     if (m.objective.baseline_law) laws.insert(laws.begin(), *m.objective.baseline_law);
     for (LawKind law : laws) {
       if (m.baseline_aggregates.contains(law)) continue;

@@ -1,8 +1,8 @@
 #pragma once
 // The evaluator: one controller over a study's scenario set, in parallel, with the
-// study's objectives aggregated and combined into one scalar cost (DESIGN.md "Data
-// flow"). Built once per study (scenarios resolved, disturbances built, [objective]
-// parsed, baseline scales computed); evaluate() can then be called many times, from
+// study's objectives aggregated and combined into one scalar cost. Built
+// once per study from typed EvaluationInputs (scenarios resolved, disturbances built,
+// baseline scales computed); evaluate() can then be called many times, from
 // any thread, for any gains (it is const and keeps no state between calls).
 //
 // Parallel by slots (STYLE 9): tbb::parallel_for over scenarios writes result i into
@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "evaluate/evaluation_inputs.hpp"
 #include "objectives/ensemble_reducers.hpp"
 #include "objectives/objective_catalog.hpp"
 #include "objectives/weighted_cost.hpp"
@@ -30,8 +31,6 @@
 #include "sim/simulation.hpp"
 
 namespace smctune {
-
-struct Study;
 
 /// One scenario's run: status and the (failure-penalised when failed) objectives.
 struct ScenarioOutcome {
@@ -62,9 +61,9 @@ struct Evaluation {
 
 class Evaluator {
  public:
-  /// Resolves the scenario set (empty: the study's default) and the [objective] table.
+  /// Resolves inputs.scenario_set (empty: the default) and computes the baseline scales.
   /// Throws StudyError for bad input (nothing has run or been written then).
-  explicit Evaluator(const Study& study, std::string_view scenario_set = {});
+  explicit Evaluator(const EvaluationInputs& inputs);
   ~Evaluator();
   Evaluator(Evaluator&&) noexcept;
   Evaluator& operator=(Evaluator&&) noexcept;

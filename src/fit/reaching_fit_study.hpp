@@ -13,7 +13,8 @@
 // reaches has measured and gap null.
 //
 // Outputs carry no NaN: every quantity that may not exist is a std::optional (JSON null).
-// Failure behaviour: a bad [fit] section throws StudyError; numerical failures of a fit
+// Outputs: report/reaching_fit_report.hpp (fit.json, CSVs, figure). Failure behaviour:
+// a bad [fit] section is refused when the study is read; numerical failures of a fit
 // are reported in its status fields (usable, termination, invalid_evaluations).
 #include <cstddef>
 #include <cstdint>
@@ -21,17 +22,15 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "fit/fit_section.hpp"
+#include "fit/fit_settings.hpp"
 #include "fit/fixed_time_bound.hpp"
 #include "fit/gain_surrogate.hpp"
 #include "fit/reaching_time_curve.hpp"
 #include "fit/reaching_time_model.hpp"
+#include "scenario/scenario_set.hpp"
+#include "sim/simulation.hpp"
 
 namespace smctune {
-
-struct Study;
 
 struct LawFit {
   LawKind law = LawKind::pdprl;
@@ -58,7 +57,7 @@ struct SurrogateReport {
 struct ClosedLoopReach {
   LawKind law = LawKind::pdprl;
   std::size_t scenario = 0;
-  std::string status;
+  SimulationStatus status = SimulationStatus::completed;
   std::optional<double> s1_initial;               // s1(0); null if the run has no sample
   std::optional<double> measured;                 // closed-loop reaching time [s]
   double predicted = 0.0;                         // 1-D prediction [s]
@@ -81,25 +80,17 @@ struct ReachingFitReport {
   std::optional<ClosedLoopReport> closed_loop;
 };
 
-/// Runs everything above for the study (its [fit] section, laws and gains).
-ReachingFitReport run_reaching_fit(const Study& study);
+/// What a fit runs on (study/ builds it: reaching_fit_inputs(study)).
+struct ReachingFitInputs {
+  std::string study;
+  std::uint64_t seed = 1;
+  FitSettings settings;
+  std::vector<LawKind> laws;
+  ClosedLoopSpec closed_loop;   // the study's closed loop (its gains); law set per law
+  ScenarioSet scenarios;        // settings.scenario_set, resolved (closed_loop on)
+};
 
-nlohmann::json to_json(const ReachingFitReport& report);
-
-/// The surrogate of `structure` back from a fit.json document (to_json's layout), e.g.
-/// for tune's `reach_time_max` constraint; nullopt when the document has none usable.
-std::optional<SurrogateModel> surrogate_from_fit_json(const nlohmann::json& fit_json, SurrogateStructure structure);
-
-/// "# s0,exact,model,staged_bound" rows on the grid (model empty where invalid, staged
-/// bound empty but for the PDPRL), 17 significant digits.
-std::string reaching_time_csv(const LawFit& fit);
-/// "# s0,simulated" rows.
-std::string simulated_reaching_time_csv(const LawFit& fit);
-/// File names the script reads: reaching_time_<law>.csv, reaching_time_<law>_simulated.csv.
-std::string reaching_time_csv_name(const LawFit& fit, bool simulated);
-
-/// gnuplot script drawing <stem>.png and <stem>.svg: exact curves, rk4 points, fitted
-/// models and analytic bounds of every law, log-log axes.
-std::string reaching_time_plot_script(const ReachingFitReport& report, const std::string& stem);
+/// Runs everything above (the [fit] settings, the laws and gains).
+ReachingFitReport run_reaching_fit(const ReachingFitInputs& inputs);
 
 }  // namespace smctune

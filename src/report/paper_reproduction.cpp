@@ -83,51 +83,48 @@ std::string observer_plot_script() {
   return png_and_svg_script("observer", 1000, 800, body);
 }
 
-}  // namespace
-
-nlohmann::json write_paper_reproduction(const ReproductionInputs& in, const std::filesystem::path& out) {
-  // Read every study first: a refused study writes nothing.
-  const Study reaching = load_study(in.reaching_study);
-  const Study pendulum = load_study(in.pendulum_study);
-  const Study disturbed = load_study(in.disturbed_study);
-
+// What the reproduction accumulates: the JSON numbers, the report and the data files
+// (relative path, content), written together once every case has run.
+struct Reproduction {
   nlohmann::json result;
-  std::vector<std::pair<std::string, std::string>> files;  // relative path, content
-  std::string md = "# smctune: reproduction of the paper's simulations\n\n";
-  md += "Regenerate with `smctune reproduce` (studies `" + in.reaching_study.string() + "`, `" +
-        in.pendulum_study.string() + "`, `" + in.disturbed_study.string() + "`). smctune " SMCTUNE_VERSION ".\n\n";
+  std::string md;
+  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::string> pendulum_laws;  // trajectories of Figs. 5-7
+};
 
-  // ---- Fig. 4 ----
-  md += "## Fig. 4: reaching time of s' = -R(s) (Section 3.1)\n\n";
-  md += "T(s0) = ∫0^s0 ds/R(s) by adaptive quadrature (exact) and by integrating s' = -R(s) (rk4); "
+// Fig. 4 (Section 3.1): reaching times of s' = -R(s) from s0 = 1, 5, 50.
+void reproduce_fig4(const Study& reaching, Reproduction& rep) {
+  rep.md += "## Fig. 4: reaching time of s' = -R(s) (Section 3.1)\n\n";
+  rep.md += "T(s0) = ∫0^s0 ds/R(s) by adaptive quadrature (exact) and by integrating s' = -R(s) (rk4); "
         "the paper's values are read off its curves.\n\n";
-  md += "| law | s0 | paper (s) | exact T (s) | simulated (s) | sup over s0 (s) |\n|---|---|---|---|---|---|\n";
+  rep.md += "| law | s0 | paper (s) | exact T (s) | simulated (s) | sup over s0 (s) |\n|---|---|---|---|---|---|\n";
   nlohmann::json fig4 = nlohmann::json::array();
   for (const auto& row : kFig4) {
     for (std::size_t i = 0; i < kFig4Initial.size(); ++i) {
       const ReachingTimeReport r = reaching_time_report(row.law, reaching.controller.gains, kFig4Initial[i]);
       fig4.push_back({{"law", to_string(row.law)}, {"s0", r.s0}, {"paper", row.times[i]}, {"exact", r.exact},
                       {"simulated", r.simulated}, {"sup", r.sup ? nlohmann::json(*r.sup) : nlohmann::json(nullptr)}});
-      md += "| " + std::string(to_string(row.law)) + " | " + fmt(r.s0) + " | " + fmt(row.times[i]) + " | " +
+      rep.md += "| " + std::string(to_string(row.law)) + " | " + fmt(r.s0) + " | " + fmt(row.times[i]) + " | " +
             fmt(r.exact) + " | " + fmt(r.simulated) + " | " + (r.sup ? fmt(*r.sup) : std::string("none (not fixed-time)")) +
             " |\n";
     }
   }
-  result["fig4"] = fig4;
+  rep.result["fig4"] = fig4;
   for (double s0 : kFig4Initial)
-    files.emplace_back("reaching_s0_" + fmt(s0, "%g") + ".csv", reaching_curves_csv(reaching.controller.gains, s0, s0 > 10 ? 1.5 : 0.8));
-  md += "\n![Fig. 4](reaching.png)\n\n";
+    rep.files.emplace_back("reaching_s0_" + fmt(s0, "%g") + ".csv", reaching_curves_csv(reaching.controller.gains, s0, s0 > 10 ? 1.5 : 0.8));
+  rep.md += "\n![Fig. 4](reaching.png)\n\n";
+}
 
-  // ---- Section 3.2.1 ----
-  md += "## Figs. 5-7: the closed loop without disturbance (Section 3.2.1)\n\n";
-  md += "Settling: last exit from the 2 % band of |x1(0)| (pendulum) and from 1 cm (cart); the paper's "
+// Figs. 5-7 (Section 3.2.1): the closed loop without disturbance.
+void reproduce_section_3_2_1(const Study& pendulum, Reproduction& rep) {
+  rep.md += "## Figs. 5-7: the closed loop without disturbance (Section 3.2.1)\n\n";
+  rep.md += "Settling: last exit from the 2 % band of |x1(0)| (pendulum) and from 1 cm (cart); the paper's "
         "\"convergence times\" are read off its curves. γ1, γ2, p, φs are not in the paper: see the study file.\n\n";
-  md += "| law | status | pendulum: paper (s) | pendulum: smctune (s) | cart: paper (s) | cart: smctune (s) | overshoot x1 | TV of u | max abs u |\n"
+  rep.md += "| law | status | pendulum: paper (s) | pendulum: smctune (s) | cart: paper (s) | cart: smctune (s) | overshoot x1 | TV of u | max abs u |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json s321 = nlohmann::json::array();
   Study pendulum_run = pendulum;
   pendulum_run.simulation.record_every = std::max(1, static_cast<int>(std::lround(0.01 / pendulum.simulation.Ts)));
-  std::vector<std::string> names;
   for (const auto& row : kSection321) {
     const ClosedLoopSpec spec = pendulum_run.closed_loop(row.law);
     const SimulationResult r = simulate(spec);
@@ -135,20 +132,22 @@ nlohmann::json write_paper_reproduction(const ReproductionInputs& in, const std:
     j["paper"] = {{"pendulum", row.pendulum}, {"cart", row.cart}};
     s321.push_back(j);
     const std::string name(to_string(row.law));
-    names.push_back(name);
-    files.emplace_back("pendulum/trajectory_" + name + ".csv", trajectory_csv(r.trajectory));
-    md += "| " + name + " | " + std::string(to_string(r.status)) + " | " + fmt(row.pendulum) + " | " +
+    rep.pendulum_laws.push_back(name);
+    rep.files.emplace_back("pendulum/trajectory_" + name + ".csv", trajectory_csv(r.trajectory));
+    rep.md += "| " + name + " | " + std::string(to_string(r.status)) + " | " + fmt(row.pendulum) + " | " +
           fmt(r.metrics.settling_time_x1) + " | " + fmt(row.cart) + " | " + fmt(r.metrics.settling_time_x3) + " | " +
           fmt(r.metrics.overshoot_x1) + " | " + fmt(r.metrics.chattering_tv) + " | " + fmt(r.metrics.max_abs_u) + " |\n";
   }
-  result["section_3_2_1"] = s321;
-  md += "\n![Figs. 5-7](pendulum/trajectories.png)\n\n";
+  rep.result["section_3_2_1"] = s321;
+  rep.md += "\n![Figs. 5-7](pendulum/trajectories.png)\n\n";
+}
 
-  // ---- Section 3.2.2 ----
-  md += "## Figs. 8-10: d = 0.2 sin t, standard against printed observer (Section 3.2.2)\n\n";
-  md += "The printed (26) puts a derivative on d_hat; taken literally its error dynamics do not converge. "
+// Figs. 8-10 (Section 3.2.2): d = 0.2 sin t, standard against printed observer.
+void reproduce_section_3_2_2(const Study& disturbed, Reproduction& rep) {
+  rep.md += "## Figs. 8-10: d = 0.2 sin t, standard against printed observer (Section 3.2.2)\n\n";
+  rep.md += "The printed (26) puts a derivative on d_hat; taken literally its error dynamics do not converge. "
         "RMS of d - d_hat over the second half of the horizon:\n\n";
-  md += "| law | observer | status | observer RMS error | pendulum settling (s) | final x3 (m) |\n|---|---|---|---|---|---|\n";
+  rep.md += "| law | observer | status | observer RMS error | pendulum settling (s) | final x3 (m) |\n|---|---|---|---|---|---|\n";
   nlohmann::json s322 = nlohmann::json::array();
   for (ObserverKind kind : {ObserverKind::standard, ObserverKind::printed}) {
     for (LawKind law : disturbed.laws) {
@@ -159,23 +158,41 @@ nlohmann::json write_paper_reproduction(const ReproductionInputs& in, const std:
       const SimulationResult r = simulate(spec);
       s322.push_back(simulation_to_json(spec, r));
       if (law == LawKind::pdprl)
-        files.emplace_back(std::string("observer/trajectory_") + std::string(to_string(kind)) + ".csv", trajectory_csv(r.trajectory));
-      md += "| " + std::string(to_string(law)) + " | " + std::string(to_string(kind)) + " | " +
+        rep.files.emplace_back(std::string("observer/trajectory_") + std::string(to_string(kind)) + ".csv", trajectory_csv(r.trajectory));
+      rep.md += "| " + std::string(to_string(law)) + " | " + std::string(to_string(kind)) + " | " +
             std::string(to_string(r.status)) + " | " + fmt(r.metrics.observer_rms_error) + " | " +
             fmt(r.metrics.settling_time_x1) + " | " + fmt(r.final_state[2]) + " |\n";
     }
   }
-  result["section_3_2_2"] = s322;
-  md += "\nThe observer error obeys x2_tilde' = d - d_hat whatever the controller does (u cancels), so its RMS "
+  rep.result["section_3_2_2"] = s322;
+  rep.md += "\nThe observer error obeys x2_tilde' = d - d_hat whatever the controller does (u cancels), so its RMS "
         "error is the same for every law: a check of the implementation.\n\n![Fig. 10](observer/observer.png)\n";
+}
 
-  for (const auto& [path, content] : files) write_file_atomic(out / path, content);
+}  // namespace
+
+nlohmann::json write_paper_reproduction(const ReproductionInputs& in, const std::filesystem::path& out) {
+  // Read every study first: a refused study writes nothing.
+  const Study reaching = load_study(in.reaching_study);
+  const Study pendulum = load_study(in.pendulum_study);
+  const Study disturbed = load_study(in.disturbed_study);
+
+  Reproduction r;
+  r.md = "# smctune: reproduction of the paper's simulations\n\n";
+  r.md += "Regenerate with `smctune reproduce` (studies `" + in.reaching_study.string() + "`, `" +
+        in.pendulum_study.string() + "`, `" + in.disturbed_study.string() + "`). smctune " SMCTUNE_VERSION ".\n\n";
+
+  reproduce_fig4(reaching, r);
+  reproduce_section_3_2_1(pendulum, r);
+  reproduce_section_3_2_2(disturbed, r);
+
+  for (const auto& [path, content] : r.files) write_file_atomic(out / path, content);
   render_gnuplot(out / "reaching.gp", reaching_plot_script());
-  render_gnuplot(out / "pendulum" / "trajectories.gp", trajectory_plot_script(names, "trajectories", "Section 3.2.1 (d = 0)"));
+  render_gnuplot(out / "pendulum" / "trajectories.gp", trajectory_plot_script(r.pendulum_laws, "trajectories", "Section 3.2.1 (d = 0)"));
   render_gnuplot(out / "observer" / "observer.gp", observer_plot_script());
-  write_file_atomic(out / "reproduce.json", result.dump(2) + "\n");
-  write_file_atomic(out / "report.md", md);
-  return result;
+  write_file_atomic(out / "reproduce.json", r.result.dump(2) + "\n");
+  write_file_atomic(out / "report.md", r.md);
+  return r.result;
 }
 
 }  // namespace smctune

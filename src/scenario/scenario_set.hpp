@@ -42,14 +42,12 @@
 #include <string_view>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "model/plant_model.hpp"
+#include "scenario/scenario_set_spec.hpp"
 #include "sim/disturbance.hpp"
+#include "sim/simulation.hpp"
 
 namespace smctune {
-
-struct Study;
 
 struct Scenario {
   std::size_t id = 0;
@@ -67,18 +65,33 @@ struct ScenarioSet {
   std::vector<Scenario> scenarios;            // scenarios[i].id == i
 };
 
-/// The set `name` (empty: [scenarios].default, else the only set, else "base"). Throws
-/// StudyError (file:line:col, key, rule, value) for bad input or an unknown name.
-ScenarioSet resolve_scenario_set(const Study& study, std::string_view name = {});
+/// The study's own scenario, which every set varies: the base plant, x0, Ts and
+/// [[disturbance]] terms (noise seeds as the study derived them), and the horizon every
+/// scenario's Ts must fit in.
+struct ScenarioBase {
+  PlantParams plant;
+  PlantState<double> x0{};                    // rad, rad/s, m, m/s
+  double Ts = 1e-3;                           // s
+  double horizon = 10.0;                      // s
+  std::vector<DisturbanceTerm> disturbance;
+};
 
-/// Names of the sets the study defines (alphabetical: TOML tables are unordered).
-std::vector<std::string> scenario_set_names(const Study& study);
+/// The set `name` of `spec` (empty: spec.default_name, else the only set, else "base")
+/// around `base`; `seed` is the study's seed (random axes without their own, noise
+/// streams). Throws StudyError (file:line:col, key, rule, value) for an unknown name or
+/// a scenario whose Ts exceeds the horizon.
+ScenarioSet resolve_scenario_set(const ScenarioSetSpec& spec, const ScenarioBase& base, std::uint64_t seed,
+                                 std::string_view name = {});
+
+/// Names of the sets `spec` defines (alphabetical: TOML tables are unordered).
+std::vector<std::string> scenario_set_names(const ScenarioSetSpec& spec);
+
+/// The closed-loop run of `scenario` on top of `base`: the scenario's true plant, x0,
+/// Ts and disturbance replace base's; controller, model (the nominal plant the
+/// controller assumes, when set), horizon and the other options stay base's.
+ClosedLoopSpec scenario_closed_loop(ClosedLoopSpec base, const Scenario& scenario);
 
 /// One row per scenario: id, x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance,
 /// disturbance_scale (17 significant digits; x1_deg, derived from x1, with 15).
 std::string scenarios_csv(const ScenarioSet& set);
-
-/// Section validator for study_sections.cpp: refuses a bad [scenarios] table.
-void validate_scenarios_section(const toml::table& section, const std::string& origin);
-
 }  // namespace smctune

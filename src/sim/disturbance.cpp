@@ -1,24 +1,33 @@
 #include "sim/disturbance.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
+#include "util/seed_mixing.hpp"
+
 namespace smctune {
-namespace {
 
-// SplitMix64: a tiny, fully specified generator, so noise is identical everywhere.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
-
-}  // namespace
+Validation DisturbanceTerm::Validate() const {
+  const auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  const auto finite = [&](const char* key, double v) -> Validation {
+    if (std::isfinite(v)) return std::nullopt;
+    return RuleViolation{key, std::string(key) + " finite", text(v)};
+  };
+  for (const auto& [key, v] : {std::pair{"value", value}, std::pair{"t_step", t_step}, std::pair{"amplitude", amplitude},
+                               std::pair{"omega", omega}, std::pair{"phase", phase}, std::pair{"rms", rms},
+                               std::pair{"omega_c", omega_c}})
+    if (auto broken = finite(key, v)) return broken;
+  if (rms < 0.0) return RuleViolation{"rms", "rms >= 0", text(rms)};
+  if (!(omega_c > 0.0)) return RuleViolation{"omega_c", "omega_c > 0", text(omega_c)};
+  if (components < 1 || components > 100000)
+    return RuleViolation{"components", "1 <= components <= 100000", std::to_string(components)};
+  return std::nullopt;
+}
 
 std::string to_string(DisturbanceTerm::Kind kind) {
   switch (kind) {

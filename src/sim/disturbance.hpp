@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "util/rule_violation.hpp"
+
 namespace smctune {
 
 struct DisturbanceTerm {
@@ -32,6 +34,11 @@ struct DisturbanceTerm {
   int components = 32;      // noise: number of sines M
   std::uint64_t seed = 0;   // noise stream
   bool seed_from_study = false;  // derived from the study seed (re-derived when it changes)
+
+  /// The one rule set of a term, for [[disturbance]] and [scenarios.disturbances] alike:
+  /// value, t_step, amplitude, omega, phase finite; rms finite and >= 0; omega_c finite
+  /// and > 0; 1 <= components <= 100000. The key is the field's name.
+  Validation Validate() const;
 };
 
 std::string to_string(DisturbanceTerm::Kind kind);

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "study/study_error.hpp"
+#include "util/rule_violation.hpp"
 
 namespace smctune::section_input {
 
@@ -66,6 +67,19 @@ inline std::int64_t require_integer(const toml::node& node, const std::string& o
 inline std::string require_string(const toml::node& node, const std::string& origin, const std::string& key) {
   if (auto v = node.value_exact<std::string>()) return *v;
   refuse(where(origin, node), key, "expected a string", node_text(node));
+}
+
+/// Refuses a settings struct's broken rule (Validate()) at the node of its key inside
+/// `section` (the first path component), else at the section: key prefix + key, rule,
+/// and the value as written there (else as Validate formatted it). Nothing when valid.
+inline void refuse_violation(const Validation& broken, const toml::table& section, const std::string& origin,
+                             const std::string& prefix) {
+  if (!broken) return;
+  const std::string head = broken->key.substr(0, broken->key.find_first_of(".["));
+  const toml::node* at = section.get(head);
+  const bool exact = at && head == broken->key && !at->is_table() && !at->is_array();
+  refuse(where(origin, at ? *at : static_cast<const toml::node&>(section)), prefix + broken->key, broken->rule,
+         exact ? node_text(*at) : broken->value);
 }
 
 }  // namespace smctune::section_input

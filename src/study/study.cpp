@@ -10,9 +10,10 @@
 #include <stdexcept>
 #include <variant>
 
+#include "sim/controller_parameters.hpp"
 #include "study/section_input.hpp"
+#include "study/sections.hpp"
 #include "study/study_error.hpp"
-#include "study/study_sections.hpp"
 
 namespace smctune {
 namespace {
@@ -106,11 +107,8 @@ Rule one_of(std::vector<std::string> choices) {
   };
 }
 
-LawKind law_from(const std::string& s) {
-  if (s == "fprl") return LawKind::fprl;
-  if (s == "dprl") return LawKind::dprl;
-  return LawKind::pdprl;
-}
+// Only called after one_of({fprl, dprl, pdprl}) has accepted `s`.
+LawKind law_from(const std::string& s) { return *parse_law_kind(s); }
 
 struct ParameterSpec {
   std::string section;
@@ -188,25 +186,31 @@ const std::vector<ParameterSpec>& parameter_specs() {
                  }});
     p.push_back({"controller", "fixed_time", ValueType::boolean, any(),
                  [](Study& s, const Value& v) { s.fixed_time = std::get<bool>(v); }});
-    real("controller", "k", positive("k"), REAL_FIELD(controller.gains.k));
-    real("controller", "k1", positive("k1"), REAL_FIELD(controller.gains.k1));
-    real("controller", "k2", positive("k2"), REAL_FIELD(controller.gains.k2));
-    real("controller", "eps1", positive("eps1"), REAL_FIELD(controller.gains.eps1));
-    real("controller", "eps2", positive("eps2"), REAL_FIELD(controller.gains.eps2));
-    real("controller", "alpha1", open_interval("alpha1", 0.0, 1.0), REAL_FIELD(controller.gains.alpha1));
-    real("controller", "alpha2", greater_than("alpha2", 1.0), REAL_FIELD(controller.gains.alpha2));
-    real("controller", "beta1", greater_than("beta1", 1.0), REAL_FIELD(controller.gains.beta1));
-    real("controller", "beta2", open_interval("beta2", 0.0, 1.0), REAL_FIELD(controller.gains.beta2));
-    real("controller", "r", greater_than("r", 1.0), REAL_FIELD(controller.gains.r));
-    real("controller", "r1", open_interval("r1", 0.0, 1.0), REAL_FIELD(controller.gains.r1));
-    real("controller", "lambda1", positive("lambda1"), REAL_FIELD(controller.surfaces.lambda1));
-    real("controller", "lambda2", positive("lambda2"), REAL_FIELD(controller.surfaces.lambda2));
-    real("controller", "gamma1", open_interval("gamma1", 1.0, 2.0), REAL_FIELD(controller.surfaces.gamma1));
-    real("controller", "gamma2", open_interval("gamma2", 1.0, 2.0), REAL_FIELD(controller.surfaces.gamma2));
-    real("controller", "p", open_interval("p", 0.0, 1.0), REAL_FIELD(controller.surfaces.p));
-    real("controller", "phi_s", positive("phi_s"), REAL_FIELD(controller.surfaces.phi_s));
-    real("controller", "obs_a", positive("obs_a"), REAL_FIELD(controller.observer_gains.obs_a));
-    real("controller", "obs_b", positive("obs_b"), REAL_FIELD(controller.observer_gains.obs_b));
+    // The controller's real parameters: the field map is sim/controller_parameters.
+    const std::vector<std::pair<std::string, Rule>> controller_rules = {
+        {"k", positive("k")},
+        {"k1", positive("k1")},
+        {"k2", positive("k2")},
+        {"eps1", positive("eps1")},
+        {"eps2", positive("eps2")},
+        {"alpha1", open_interval("alpha1", 0.0, 1.0)},
+        {"alpha2", greater_than("alpha2", 1.0)},
+        {"beta1", greater_than("beta1", 1.0)},
+        {"beta2", open_interval("beta2", 0.0, 1.0)},
+        {"r", greater_than("r", 1.0)},
+        {"r1", open_interval("r1", 0.0, 1.0)},
+        {"lambda1", positive("lambda1")},
+        {"lambda2", positive("lambda2")},
+        {"gamma1", open_interval("gamma1", 1.0, 2.0)},
+        {"gamma2", open_interval("gamma2", 1.0, 2.0)},
+        {"p", open_interval("p", 0.0, 1.0)},
+        {"phi_s", positive("phi_s")},
+        {"obs_a", positive("obs_a")},
+        {"obs_b", positive("obs_b")},
+    };
+    for (const auto& [name, rule] : controller_rules)
+      real("controller", name, rule,
+           [name = name](Study& s, const Value& v) { controller_parameter(s.controller, name) = as_real(v); });
     return p;
   }();
   return specs;
@@ -270,59 +274,35 @@ void apply(Study& study, const ParameterSpec& spec, const Value& v, const std::s
   spec.set(study, v);
 }
 
-// [[disturbance]] entries: one table per term.
+// [[disturbance]]: the terms, each noise term without its own seed on the study's stream.
 void parse_disturbance(Study& study, const toml::node& node, const std::string& origin) {
-  const auto* array = node.as_array();
-  if (!array) refuse(where(origin, node.source()), "disturbance", "expected an array of tables ([[disturbance]])", node_text(node));
   std::uint64_t index = 0;
-  for (const auto& entry : *array) {
-    const auto* t = entry.as_table();
-    const std::string at = where(origin, entry.source());
-    if (!t) refuse(at, "disturbance", "expected a table", node_text(entry));
-    DisturbanceTerm term;
-    term.seed = disturbance_seed(study.seed, index++);
-    term.seed_from_study = true;
-    const auto* type = t->get("type");
-    if (!type) refuse(at, "disturbance.type", "required: one of {constant, step, sine, noise}", "nothing");
-    const auto kind = type->value_exact<std::string>();
-    if (kind == "constant") term.kind = DisturbanceTerm::Kind::constant;
-    else if (kind == "step") term.kind = DisturbanceTerm::Kind::step;
-    else if (kind == "sine") term.kind = DisturbanceTerm::Kind::sine;
-    else if (kind == "noise") term.kind = DisturbanceTerm::Kind::noise;
-    else refuse(where(origin, type->source()), "disturbance.type", "one of {constant, step, sine, noise}", node_text(*type));
-    for (const auto& [k, v] : *t) {
-      const std::string key(k.str());
-      const std::string kat = where(origin, v.source());
-      const std::string full = "disturbance." + key;
-      const auto number = [&](Rule rule) {
-        const double x = as_real(to_value(v, ValueType::real, kat, full));
-        if (auto broken = rule(x)) refuse(kat, full, *broken, describe(x));
-        return x;
-      };
-      if (key == "type") continue;
-      if (key == "value" && (term.kind == DisturbanceTerm::Kind::constant || term.kind == DisturbanceTerm::Kind::step))
-        term.value = number(finite_number("value"));
-      else if (key == "t_step" && term.kind == DisturbanceTerm::Kind::step) term.t_step = number(finite_number("t_step"));
-      else if (key == "amplitude" && term.kind == DisturbanceTerm::Kind::sine) term.amplitude = number(finite_number("amplitude"));
-      else if (key == "omega" && term.kind == DisturbanceTerm::Kind::sine) term.omega = number(finite_number("omega"));
-      else if (key == "phase" && term.kind == DisturbanceTerm::Kind::sine) term.phase = number(finite_number("phase"));
-      else if (key == "rms" && term.kind == DisturbanceTerm::Kind::noise) term.rms = number(greater_than("rms", -1e-300));
-      else if (key == "omega_c" && term.kind == DisturbanceTerm::Kind::noise) term.omega_c = number(positive("omega_c"));
-      else if (key == "components" && term.kind == DisturbanceTerm::Kind::noise) {
-        const auto c = to_value(v, ValueType::integer, kat, full);
-        if (auto broken = integer_at_least("components", 1)(c)) refuse(kat, full, *broken, describe(c));
-        term.components = static_cast<int>(std::get<std::int64_t>(c));
-      } else if (key == "seed" && term.kind == DisturbanceTerm::Kind::noise) {
-        const auto c = to_value(v, ValueType::integer, kat, full);
-        if (auto broken = integer_at_least("seed", 0)(c)) refuse(kat, full, *broken, describe(c));
-        term.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(c));
-        term.seed_from_study = false;
-      } else {
-        refuse(kat, full, "unknown key for a " + to_string(term.kind) + " term", node_text(v));
-      }
-    }
+  for (DisturbanceTerm term : parse_disturbance_list(node, origin)) {
+    if (term.seed_from_study) term.seed = disturbance_seed(study.seed, index);
+    ++index;
     study.disturbance.push_back(term);
   }
+}
+
+// The module sections, each read once by its own file (study/<name>_section.cpp).
+struct ModuleSection {
+  std::string_view name;
+  void (*read)(Study& study, const toml::table& section, const std::string& origin);
+};
+
+constexpr ModuleSection module_sections[] = {
+    {"fit", [](Study& s, const toml::table& t, const std::string& o) { s.fit = parse_fit_section(t, o); }},
+    {"objective", [](Study& s, const toml::table& t, const std::string& o) { s.objective = parse_objective_section(t, o); }},
+    {"pareto", [](Study& s, const toml::table& t, const std::string& o) { s.pareto = parse_pareto_section(t, o); }},
+    {"reach", [](Study& s, const toml::table& t, const std::string& o) { s.reach = parse_reach_section(t, o); }},
+    {"scenarios", [](Study& s, const toml::table& t, const std::string& o) { s.scenarios = parse_scenarios_section(t, o); }},
+    {"tune", [](Study& s, const toml::table& t, const std::string& o) { s.tune = parse_tune_section(t, o); }},
+};
+
+const ModuleSection* find_module_section(std::string_view name) {
+  for (const auto& s : module_sections)
+    if (s.name == name) return &s;
+  return nullptr;
 }
 
 constexpr std::string_view core_sections[] = {"study", "plant", "initial", "simulation", "controller"};
@@ -340,6 +320,37 @@ ClosedLoopSpec Study::closed_loop(LawKind law) const {
   return spec;
 }
 
+ScenarioBase Study::scenario_base() const {
+  ScenarioBase base;
+  base.plant = plant;
+  base.x0 = x0;
+  base.Ts = simulation.Ts;
+  base.horizon = simulation.horizon;
+  base.disturbance = disturbance;
+  return base;
+}
+
+std::string Study::origin() const { return source.empty() ? std::string("study") : source.string(); }
+
+EvaluationInputs evaluation_inputs(const Study& study, std::string_view scenario_set) {
+  EvaluationInputs in;
+  in.scenarios = study.scenarios;
+  in.scenario_set = std::string(scenario_set);
+  in.base = study.scenario_base();
+  in.seed = study.seed;
+  in.baseline = study.controller;
+  in.simulation = study.simulation;
+  in.laws = study.laws;
+  in.objective = study.objective;
+  return in;
+}
+
+ScenarioSet resolve_scenario_set(const Study& study, std::string_view name) {
+  return resolve_scenario_set(study.scenarios, study.scenario_base(), study.seed, name);
+}
+
+std::vector<std::string> scenario_set_names(const Study& study) { return scenario_set_names(study.scenarios); }
+
 Study parse_study(std::string_view text, const std::string& origin) {
   toml::table doc;
   try {
@@ -352,6 +363,8 @@ Study parse_study(std::string_view text, const std::string& origin) {
   }
   Study study;
   study.source = origin;
+  study.scenarios.origin = origin;
+  study.objective.metrics_at = origin;
   // The seed first: noise terms derive their streams from it.
   if (const auto* s = doc["study"]["seed"].node()) {
     apply(study, *find_spec("study", "seed"), to_value(*s, ValueType::integer, where(origin, s->source()), "study.seed"),
@@ -367,15 +380,15 @@ Study parse_study(std::string_view text, const std::string& origin) {
     }
     const bool core = std::find(std::begin(core_sections), std::end(core_sections), section) != std::end(core_sections);
     if (!core) {
-      const StudySectionParser* parser = find_study_section(section);
-      if (!parser) {
+      const ModuleSection* reader = find_module_section(section);
+      if (!reader) {
         std::string known = "known sections: study, plant, initial, simulation, controller, disturbance";
-        for (const auto& s : study_sections()) known += std::string(", ") + std::string(s.name);
+        for (const auto& s : module_sections) known += std::string(", ") + std::string(s.name);
         refuse(at, section, known, node_text(section_node));
       }
       const auto* table = section_node.as_table();
       if (!table) refuse(at, section, "expected a table", node_text(section_node));
-      parser->validate(*table, origin);
+      reader->read(study, *table, origin);
       continue;
     }
     const auto* table = section_node.as_table();
@@ -391,9 +404,9 @@ Study parse_study(std::string_view text, const std::string& origin) {
         x1_seen = true;
       }
       apply(study, *spec, to_value(v, spec->type, kat, section + "." + key), kat);
+      study.key_locations[section + "." + key] = kat;
     }
   }
-  study.document = std::move(doc);
   validate_study(study);
   return study;
 }
@@ -404,15 +417,15 @@ Study load_study(const std::filesystem::path& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   Study study = parse_study(buffer.str(), path.string());
-  if (!study.document.contains("study") || !study.document["study"]["name"]) study.name = path.stem().string();
+  if (!study.key_locations.contains("study.name")) study.name = path.stem().string();
   return study;
 }
 
 void validate_study(const Study& study) {
-  const std::string origin = study.source.empty() ? std::string("study") : study.source.string();
+  const std::string origin = study.origin();
   const auto at_key = [&](std::string_view section, std::string_view key) {
-    if (const auto* n = study.document[section][key].node()) return where(origin, n->source());
-    return origin;
+    const auto it = study.key_locations.find(std::string(section) + "." + std::string(key));
+    return it != study.key_locations.end() ? it->second : origin;
   };
   const ReachingGains& g = study.controller.gains;
   const bool uses_pdprl = std::find(study.laws.begin(), study.laws.end(), LawKind::pdprl) != study.laws.end();
@@ -439,7 +452,7 @@ void validate_study(const Study& study) {
     refuse(at_key("simulation", "Ts"), "simulation.Ts", "Ts <= horizon", std::to_string(study.simulation.Ts));
   if (study.laws.empty()) refuse(at_key("controller", "laws"), "controller.laws", "at least one law", "[]");
   if (!(std::abs(study.x0[0]) < study.simulation.fall_limit)) {
-    const bool deg = static_cast<bool>(study.document["initial"]["x1_deg"]);
+    const bool deg = study.key_locations.contains("initial.x1_deg");
     refuse(at_key("initial", deg ? "x1_deg" : "x1"), deg ? "initial.x1_deg" : "initial.x1",
            "|x1(0)| < fall_limit (" + std::to_string(study.simulation.fall_limit) + " rad)", std::to_string(study.x0[0]) + " rad");
   }

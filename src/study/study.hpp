@@ -1,6 +1,6 @@
 #pragma once
 // A study: one declarative TOML file (studies/*.toml) that fully defines a reproducible
-// run (DESIGN.md "Data flow"). Sections handled here:
+// run, read once into typed settings (TOML never leaves src/study/). Core sections:
 //
 //   [study]        name, description, seed
 //   [plant]        type = "cart_pendulum" | "overhead_crane", g, L, m1, m2
@@ -12,11 +12,19 @@
 //                  gamma1, gamma2, p, phi_s, obs_a, obs_b
 //   [[disturbance]] type = "constant" | "step" | "sine" | "noise" and its parameters
 //
-// Other sections ([reach], [fit], [scenarios], [objective], [tune], ...) belong to the
-// modules that use them; their parsers are called from load_study() so that a typo in
-// any section refuses the whole file before anything runs. Every scalar parameter of
-// the DESIGN.md list can be overridden with `--set name=value` (apply_override), which
-// is validated by the same rules.
+// The other sections are settings structs owned by the modules that use them, each read
+// by its own file src/study/<section>_section.cpp, once, in parse_study():
+//
+//   [scenarios]  ScenarioSetSpec   (scenario/scenario_set_spec.hpp)
+//   [objective]  ObjectiveSpec     (evaluate/objective_spec.hpp)
+//   [reach]      ReachSettings     (sim/reach_settings.hpp)
+//   [fit]        FitSettings       (fit/fit_settings.hpp)
+//   [tune]       TuneSettings      (tune/tune_settings.hpp)
+//   [pareto]     ParetoSettings    (tune/pareto_settings.hpp)
+//
+// so a typo in any section refuses the whole file before anything runs. Every scalar
+// parameter (docs/parameters.md) can be overridden with `--set name=value`
+// (apply_override), which is validated by the same rules.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -24,12 +32,16 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "control/reaching_law.hpp"
+#include "evaluate/evaluation_inputs.hpp"
+#include "fit/fit_settings.hpp"
 #include "model/plant_model.hpp"
+#include "scenario/scenario_set.hpp"
 #include "sim/disturbance.hpp"
+#include "sim/reach_settings.hpp"
 #include "sim/simulation.hpp"
+#include "tune/pareto_settings.hpp"
+#include "tune/tune_settings.hpp"
 
 namespace smctune {
 
@@ -47,11 +59,33 @@ struct Study {
   std::vector<DisturbanceTerm> disturbance;
   bool fixed_time = false;                  // require alpha1 + alpha2 = 2, beta1 + beta2 = 2
 
-  toml::table document;                     // the parsed file, for the modules' sections
+  ScenarioSetSpec scenarios;                // [scenarios]; no sets: the base scenario alone
+  ObjectiveSpec objective;                  // [objective]; its defaults when absent
+  ReachSettings reach;                      // [reach]
+  FitSettings fit;                          // [fit]
+  std::optional<TuneSettings> tune;         // [tune], when the file has one
+  std::optional<ParetoSettings> pareto;     // [pareto], when the file has one
+
+  // Where each key of the core sections was written ("section.key" -> "file:line:col"),
+  // for the cross-key refusals of validate_study after --set.
+  std::map<std::string, std::string> key_locations;
 
   /// The closed-loop spec of one law of this study.
   ClosedLoopSpec closed_loop(LawKind law) const;
+  /// The study's own scenario (what every scenario set varies).
+  ScenarioBase scenario_base() const;
+  /// origin for messages: the file, or "study" when built in code.
+  std::string origin() const;
 };
+
+/// What an Evaluator of the study's set `scenario_set` (empty: the default) needs.
+EvaluationInputs evaluation_inputs(const Study& study, std::string_view scenario_set = {});
+
+/// resolve_scenario_set(study.scenarios, study.scenario_base(), study.seed, name).
+ScenarioSet resolve_scenario_set(const Study& study, std::string_view name = {});
+
+/// Names of the sets of the study's [scenarios] (alphabetical).
+std::vector<std::string> scenario_set_names(const Study& study);
 
 /// Reads and validates a study file. Throws StudyError (file:line:col, key, rule, value).
 Study load_study(const std::filesystem::path& path);

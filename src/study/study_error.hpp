@@ -1,15 +1,4 @@
 #pragma once
-// A refused study file or --set flag: the message names where (file:line:column or
-// "--set name=value"), the key, the rule broken and the value found, e.g.
-//   studies/x.toml:14:1: key 'alpha1': rule 0 < alpha1 < 1, got 1.3
-#include <stdexcept>
-#include <string>
-
-namespace smctune {
-
-class StudyError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-}  // namespace smctune
+// StudyError lives in util/ (library modules throw it too); this header keeps the
+// study-side spelling.
+#include "util/study_error.hpp"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "study/study_error.hpp"
-#include "tune/controller_parameters.hpp"
+#include "util/study_error.hpp"
+#include "sim/controller_parameters.hpp"
 
 namespace smctune {
 
@@ -35,12 +35,13 @@ double on_fixed_time_grid(double a) {
   return std::clamp(std::round(a / grid) * grid, grid, 1.0 - grid);
 }
 
-ParameterSpace ParameterSpace::build(const Study& study, const TuneSettings& settings) {
+ParameterSpace ParameterSpace::build(const ControllerSpec& baseline, bool study_fixed_time,
+                                     const TuneSettings& settings) {
   ParameterSpace space;
   space.law_ = settings.law;
   space.constraint_ = settings.constraint;
-  space.fixed_time_ = settings.fixed_time.value_or(study.fixed_time);
-  space.baseline_ = study.controller;
+  space.fixed_time_ = settings.fixed_time.value_or(study_fixed_time);
+  space.baseline_ = baseline;
   space.baseline_.law = settings.law;
   space.base_ = space.baseline_;
 
@@ -58,7 +59,7 @@ ParameterSpace ParameterSpace::build(const Study& study, const TuneSettings& set
         refuse(settings.at, std::string("free.") + name,
                "under fixed_time (from [controller]) alpha2 = 2 - alpha1 and beta1 = 2 - beta2 are computed", name);
 
-  const ReachingGains& g0 = study.controller.gains;
+  const ReachingGains& g0 = baseline.gains;
   space.fixed_eps1_share_ = g0.eps1 / (g0.k + g0.k1 + g0.k2);
   for (const auto& f : settings.fixed) {
     if (f.name == "eps1_share") space.fixed_eps1_share_ = f.value;

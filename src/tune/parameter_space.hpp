@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "study/study.hpp"
+#include "sim/simulation.hpp"
 #include "tune/tune_settings.hpp"
 
 namespace smctune {
@@ -37,8 +37,10 @@ struct SpaceCoordinate {
 
 class ParameterSpace {
  public:
-  /// The space of `settings` around the study's controller (throws StudyError).
-  static ParameterSpace build(const Study& study, const TuneSettings& settings);
+  /// The space of `settings` around `baseline` (the study's controller); fixed_time
+  /// unset in the settings falls back to `study_fixed_time` ([controller].fixed_time).
+  /// Throws StudyError.
+  static ParameterSpace build(const ControllerSpec& baseline, bool study_fixed_time, const TuneSettings& settings);
 
   std::size_t dimension() const { return coordinates_.size(); }
   const std::vector<SpaceCoordinate>& coordinates() const { return coordinates_; }

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "sim/reaching_time.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 namespace {
@@ -58,22 +58,15 @@ double ReachTimeConstraint::penalty(const ReachingGains& gains) const {
   return weight_ * std::max(0.0, t / max_ - 1.0);
 }
 
-nlohmann::json ReachTimeConstraint::to_json(const ReachingGains& gains) const {
-  const double t = reach_time(gains);
-  const auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  nlohmann::json j = {{"model", surrogate_ ? "surrogate" : "exact"},
-                      {"reach_time_max", max_},
-                      {"reach_time", finite_or_null(t)},
-                      {"residual", finite_or_null(t - max_)},
-                      {"penalty", penalty(gains)},
-                      {"exact_reach_time", finite_or_null(exact_supremum(law_, gains))}};
-  if (surrogate_) {
-    j["surrogate"] = {{"structure", to_string(surrogate_->structure)},
-                      {"c", surrogate_->c},
-                      {"r2_holdout", surrogate_->r2_holdout},
-                      {"max_rel_error_holdout", surrogate_->max_rel_error_holdout}};
-  }
-  return j;
+ReachTimeCheck ReachTimeConstraint::check(const ReachingGains& gains) const {
+  ReachTimeCheck c;
+  c.surrogate = surrogate_.has_value();
+  c.reach_time_max = max_;
+  c.reach_time = reach_time(gains);
+  c.penalty = penalty(gains);
+  c.exact_reach_time = exact_supremum(law_, gains);
+  c.model = surrogate_;
+  return c;
 }
 
 }  // namespace smctune

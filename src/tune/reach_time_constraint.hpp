@@ -16,13 +16,21 @@
 #include <cstdint>
 #include <optional>
 
-#include <nlohmann/json.hpp>
-
 #include "control/reaching_gains.hpp"
 #include "fit/gain_surrogate.hpp"
 #include "tune/tune_settings.hpp"
 
 namespace smctune {
+
+/// The constraint evaluated at one gain set (report/ formats it as JSON).
+struct ReachTimeCheck {
+  bool surrogate = false;          // model: surrogate (else exact)
+  double reach_time_max = 0.0;     // s
+  double reach_time = 0.0;         // T_inf by the model (s); +inf when uncomputable
+  double penalty = 0.0;            // finite
+  double exact_reach_time = 0.0;   // T_inf by quadrature (s); +inf when uncomputable
+  std::optional<SurrogateModel> model;  // the fitted surrogate, when used
+};
 
 class ReachTimeConstraint {
  public:
@@ -35,9 +43,8 @@ class ReachTimeConstraint {
   double reach_time(const ReachingGains& gains) const;
   /// reach_time_penalty max(0, T_inf / reach_time_max - 1); finite.
   double penalty(const ReachingGains& gains) const;
-  /// {"model", "reach_time_max", "reach_time", "residual" (T_inf - max), "penalty", and
-  /// for the surrogate its coefficients and held-out scores, plus the exact value}.
-  nlohmann::json to_json(const ReachingGains& gains) const;
+  /// Every figure of the constraint at `gains` (model, limit, T_inf, penalty, exact T_inf).
+  ReachTimeCheck check(const ReachingGains& gains) const;
 
  private:
   ReachTimeConstraint() = default;

@@ -1,5 +1,5 @@
 #pragma once
-// The [tune] section of a study: what `smctune tune` searches and how (issue 4).
+// The [tune] settings of a study: what `smctune tune` searches and how (issue 4).
 //
 //   [tune]
 //   law = "pdprl"                  # the law whose gains are tuned (fprl | dprl | pdprl)
@@ -40,16 +40,16 @@
 //   local_max_evaluations = 100    # budget of each local run (MLSL) / subproblem (AUGLAG)
 //
 // The decision vector is the unit box: coordinate i maps linearly (or logarithmically)
-// onto [lower_i, upper_i]. Every rule is checked when the study is read; a broken one
-// throws StudyError "file:line:col: key 'tune.free.k.lower': rule ..., got ...".
+// onto [lower_i, upper_i]. Every rule is checked when the study is read (study/
+// tune_section.cpp; the cross-key rules are Validate()); a broken one throws StudyError
+// "file:line:col: key 'tune.free.k.lower': rule ..., got ...".
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "control/reaching_law.hpp"
+#include "util/rule_violation.hpp"
 
 namespace smctune {
 
@@ -107,14 +107,13 @@ struct TuneSettings {
   std::string at;                             // file:line:col of [tune]
 
   long total_evaluation_budget() const;
+
+  /// The cross-key rules: at least one free parameter, none both free and fixed, the
+  /// constraint mode's parameters (eps1_share under eliminate, equality-capable
+  /// algorithms under equality), fixed_time's computed exponents, the reach-time model's
+  /// law. Keys inside [tune] ("free.eps1", "stage[0].algorithm", ...).
+  Validation Validate() const;
 };
-
-/// Parses and validates a [tune] table. Throws StudyError naming file:line:col, key,
-/// rule and value.
-TuneSettings parse_tune_settings(const toml::table& section, const std::string& origin);
-
-/// The registry hook (study_sections.cpp): parse_tune_settings, result discarded.
-void validate_tune_section(const toml::table& section, const std::string& origin);
 
 std::string_view to_string(ConstraintMode mode);
 

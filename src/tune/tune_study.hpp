@@ -1,51 +1,94 @@
 #pragma once
-// `smctune tune STUDY` as a library call (STYLE 14): tunes the study's [tune] law over
-// its scenario set with the study's weighted cost (src/evaluate/), then evaluates the
-// tuned and the baseline gains (the study's [controller], i.e. the paper's) on the
-// tuning set and on the held-out set, and writes into out_dir, atomically:
+// `smctune tune STUDY` as a library call (STYLE 14): tunes the [tune] law over the
+// tuning set with the study's weighted cost (src/evaluate/), then evaluates the tuned
+// and the baseline gains (the study's [controller], i.e. the paper's) on the tuning set
+// and on the held-out set. Typed in, typed out: study/ builds the TuneProblem
+// (tune_problem(study)), report/ writes the TuneStudyResult (tuned.json, history.csv,
+// comparison.csv: report/tune_report.hpp), cli/ opens the checkpoint and adds the
+// provenance.
 //
-//   evaluations.log   the append-only checkpoint (tune/evaluation_log.hpp)
-//   tuned.json        gains, residuals, settings, stages, evaluations, termination,
-//                     aggregated and per-scenario objectives, the comparison, and a
-//                     separate "provenance" object (wall time, git commit, versions,
-//                     threads, replayed evaluations): everything outside "provenance"
-//                     is byte-identical for the same study and seed at any thread
-//                     count, and after --resume
-//   history.csv       one row per evaluation: index, stage, algorithm, cost, best so
-//                     far, the searched values, the logged objectives
-//   comparison.csv    set, metric, baseline, tuned, relative improvement
-//                     (baseline - tuned) / baseline (> 0: the tuned gains are better)
-//
-// Order of work: every input is validated (StudyError) before the log is opened, so a
-// refused run writes nothing. An interrupt still writes the three result files, from
-// the best point so far, with termination "interrupted".
+// Order of work: every input is validated (StudyError) when the problem is built, before
+// the checkpoint is opened, so a refused run writes nothing. An interrupt still returns
+// a result, from the best point so far, with termination "interrupted".
 #include <atomic>
-#include <filesystem>
+#include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "study/study.hpp"
+#include "evaluate/evaluator.hpp"
+#include "tune/evaluation_checkpoint.hpp"
+#include "tune/parameter_space.hpp"
 #include "tune/progress_reporter.hpp"
+#include "tune/reach_time_constraint.hpp"
+#include "tune/tune_settings.hpp"
 #include "tune/tuner.hpp"
 
 namespace smctune {
 
+/// One tuning run's inputs. The evaluators are built once here (scenarios resolved,
+/// baseline scales computed), so a bad set refuses before anything is written.
+struct TuneProblem {
+  std::string study;                            // the study's name
+  std::uint64_t seed = 1;
+  TuneSettings settings;
+  ParameterSpace space;                         // settings around the study's controller
+  std::shared_ptr<const Evaluator> tuning;      // the [tune].scenario_set
+  std::shared_ptr<const Evaluator> heldout;     // the [tune].heldout_set; null: none
+  std::optional<ReachTimeConstraint> reach_limit;
+
+  /// Builds space, evaluators and the reach-time constraint. Throws StudyError.
+  static TuneProblem build(std::string study, std::uint64_t seed, const TuneSettings& settings,
+                           const ControllerSpec& baseline, bool study_fixed_time, const EvaluationInputs& tuning,
+                           const std::optional<EvaluationInputs>& heldout);
+};
+
 struct TuneStudyOptions {
-  std::filesystem::path out_dir;
-  bool resume = false;
-  std::string fingerprint_text;                 // what makes two runs the same run
+  EvaluationCheckpoint* checkpoint = nullptr;   // null: no checkpoint (nothing resumable)
   const std::atomic<bool>* interrupt = nullptr;
   ProgressMode progress = ProgressMode::none;
-  int threads = 0;                              // provenance only (0: all cores)
+};
+
+/// The tuned or the baseline gains on one scenario set.
+struct SetComparison {
+  std::shared_ptr<const Evaluator> evaluator;   // the set (name, cost terms)
+  Evaluation tuned;
+  Evaluation baseline;
 };
 
 struct TuneStudyResult {
+  std::string study;
+  std::uint64_t seed = 1;
+  TuneSettings settings;
+  ParameterSpace space;
+  std::vector<std::string> objective_names;     // logged with every evaluation
   TuneSummary summary;
-  nlohmann::json document;       // tuned.json
-  std::string comparison_table;  // human-readable, for stdout
+  ControllerSpec tuned;                         // space.controller(summary.best_decision)
+  SetComparison tuning;
+  std::optional<SetComparison> heldout;
+  std::optional<ReachTimeCheck> reach_time;           // tuned gains
+  std::optional<ReachTimeCheck> baseline_reach_time;  // baseline gains
 };
 
-TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options);
+/// The objectives logged with every evaluation: failures, then each objective's mean.
+std::vector<std::string> logged_objective_names();
+
+/// One metric of the comparison of the baseline and the tuned gains on a set.
+struct ComparedMetric {
+  std::string name;
+  double baseline;
+  double tuned;
+};
+
+/// cost, the means of settling_time_x1, settling_time_x3, chattering_tv,
+/// chattering_energy, overshoot_x1, max_abs_u, and failures.
+std::vector<ComparedMetric> compared_metrics(const Evaluation& baseline, const Evaluation& tuned);
+
+/// (baseline - tuned) / |baseline|; against a zero baseline (e.g. no failures) any
+/// positive tuned value reads as -1 (-100 %), never -inf, so no output holds a non-finite.
+double relative_improvement(double baseline, double tuned);
+
+TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& options);
 
 }  // namespace smctune

@@ -5,24 +5,19 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <sstream>
 
 #include <nlopt.hpp>
 
 #include "tune/constraint_residuals.hpp"
 #include "tune/nlopt_algorithm.hpp"
+#include "util/seed_mixing.hpp"
 
 namespace smctune {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 std::string result_name(nlopt::result r) {
   switch (r) {
@@ -41,15 +36,15 @@ std::string result_name(nlopt::result r) {
   }
 }
 
-std::string termination_of(nlopt::result r) {
+Termination termination_of(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "converged";
-    case nlopt::STOPVAL_REACHED: return "stop value";
-    case nlopt::FTOL_REACHED: return "tolerance (ftol_rel)";
-    case nlopt::XTOL_REACHED: return "tolerance (xtol_rel)";
-    case nlopt::MAXEVAL_REACHED: return "evaluation budget";
-    case nlopt::MAXTIME_REACHED: return "time budget";
-    default: return result_name(r);
+    case nlopt::SUCCESS: return {TuneTermination::converged, {}};
+    case nlopt::STOPVAL_REACHED: return {TuneTermination::stop_value, {}};
+    case nlopt::FTOL_REACHED: return {TuneTermination::ftol_reached, {}};
+    case nlopt::XTOL_REACHED: return {TuneTermination::xtol_reached, {}};
+    case nlopt::MAXEVAL_REACHED: return {TuneTermination::evaluation_budget, {}};
+    case nlopt::MAXTIME_REACHED: return {TuneTermination::time_budget, {}};
+    default: return {TuneTermination::other_result, result_name(r)};
   }
 }
 
@@ -79,15 +74,15 @@ struct RunState {
   Clock::time_point run_deadline = Clock::time_point::max();
   std::exception_ptr error;
   std::vector<double> error_point;
-  std::string stop_reason;  // why we force-stopped NLopt ("" if we did not)
+  std::optional<TuneTermination> stop_reason;  // why we force-stopped NLopt (nothing if we did not)
 
   // A finite value to hand NLopt when it must not use this call (we are stopping).
   double stopping_value() const {
     return summary.best_index >= 0 ? summary.best_cost : settings.nonfinite_cost;
   }
 
-  void stop(const std::string& reason) {
-    if (stop_reason.empty()) stop_reason = reason;
+  void stop(TuneTermination reason) {
+    if (!stop_reason) stop_reason = reason;
     active->force_stop();
   }
 
@@ -102,20 +97,20 @@ struct RunState {
 
   double evaluate(const std::vector<double>& y) {
     if (options.interrupt && options.interrupt->load()) {
-      stop("interrupted");
+      stop(TuneTermination::interrupted);
       return stopping_value();
     }
     if (stage_evaluations >= stage_cap) {
-      stop("evaluation budget");
+      stop(TuneTermination::evaluation_budget);
       return stopping_value();
     }
     const auto now = Clock::now();
     if (now >= run_deadline) {
-      stop("time budget");
+      stop(TuneTermination::time_budget);
       return stopping_value();
     }
     if (now >= stage_deadline) {
-      stop("time budget");
+      stop(TuneTermination::time_budget);
       return stopping_value();
     }
     EvaluationRecord record;
@@ -153,7 +148,7 @@ struct RunState {
                                summary.best_cost, stage, static_cast<int>(settings.stages.size()),
                                settings.stages[static_cast<std::size_t>(stage)].algorithm, replayed);
     // A SIGINT that arrived during the evaluation stops the run now (the record is logged).
-    if (options.interrupt && options.interrupt->load()) stop("interrupted");
+    if (options.interrupt && options.interrupt->load()) stop(TuneTermination::interrupted);
     return record.cost;
   }
 };
@@ -167,7 +162,7 @@ double objective_callback(const std::vector<double>& y, std::vector<double>& gra
     if (!state->error) {
       state->error = std::current_exception();
       state->error_point = y;
-      state->stop_reason = "failed";
+      state->stop_reason = TuneTermination::failed;
     }
     state->active->force_stop();
     return state->stopping_value();
@@ -183,7 +178,7 @@ double continuity_callback(const std::vector<double>& y, std::vector<double>& gr
     if (!state->error) {
       state->error = std::current_exception();
       state->error_point = y;
-      state->stop_reason = "failed";
+      state->stop_reason = TuneTermination::failed;
     }
     state->active->force_stop();
     return 0.0;
@@ -197,7 +192,110 @@ void configure_stopping(nlopt::opt& opt, const TuneStage& stage, long cap, doubl
   if (stage.xtol_rel > 0.0) opt.set_xtol_rel(stage.xtol_rel);
 }
 
+// NLopt for a stage: the unit box, the objective, the stopping rules (the stage's and
+// what is left of the run's time budget), population, initial step, the local optimiser
+// and the equality constraint when the space has one.
+void configure_stage(RunState& state, nlopt::opt& opt, const TuneStage& stage, const NloptAlgorithmInfo& info) {
+  const ParameterSpace& space = state.space;
+  const TuneSettings& settings = state.settings;
+  const std::size_t n = space.dimension();
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_min_objective(objective_callback, &state);
+  double max_time = stage.max_time;
+  if (settings.max_time > 0.0) {
+    const double left = settings.max_time - std::chrono::duration<double>(Clock::now() - state.start).count();
+    max_time = max_time > 0.0 ? std::min(max_time, std::max(left, 1e-3)) : std::max(left, 1e-3);
+  }
+  configure_stopping(opt, stage, stage.max_evaluations, max_time);
+  if (stage.population > 0) opt.set_population(static_cast<unsigned>(stage.population));
+  if (stage.initial_step > 0.0 && !info.global) opt.set_initial_step(stage.initial_step);
+  if (info.needs_local) {
+    const NloptAlgorithmInfo& local_info = *find_nlopt_algorithm(stage.local);
+    nlopt::opt local(local_info.id, static_cast<unsigned>(n));
+    local.set_lower_bounds(std::vector<double>(n, 0.0));
+    local.set_upper_bounds(std::vector<double>(n, 1.0));
+    local.set_maxeval(static_cast<int>(stage.local_max_evaluations));
+    local.set_xtol_rel(stage.xtol_rel > 0.0 ? stage.xtol_rel : 1e-4);
+    if (stage.ftol_rel > 0.0) local.set_ftol_rel(stage.ftol_rel);
+    if (stage.initial_step > 0.0) local.set_initial_step(stage.initial_step);
+    opt.set_local_optimizer(local);
+  }
+  if (space.has_equality_constraint()) opt.add_equality_constraint(continuity_callback, &state, settings.equality_tolerance);
+}
+
+// Runs stage i from the best point so far and records how it ended.
+void run_stage(RunState& state, nlopt::opt& opt, std::size_t i, const TuneStage& stage, StageSummary& ss) {
+  state.active = &opt;
+  state.stage = static_cast<int>(i);
+  state.stage_evaluations = 0;
+  state.stage_cap = stage.max_evaluations;
+  state.stage_deadline = stage.max_time > 0.0
+                             ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stage.max_time))
+                             : Clock::time_point::max();
+  std::vector<double> x = state.summary.best_index >= 0 ? state.summary.best_decision : state.summary.start_decision;
+  double f = 0.0;
+  try {
+    const nlopt::result r = opt.optimize(x, f);
+    ss.nlopt_result = result_name(r);
+    ss.termination = termination_of(r);
+  } catch (const nlopt::forced_stop&) {
+    ss.nlopt_result = "FORCED_STOP";
+    ss.termination = {state.stop_reason.value_or(TuneTermination::forced_stop), {}};
+  } catch (const nlopt::roundoff_limited&) {
+    ss.nlopt_result = "ROUNDOFF_LIMITED";
+    ss.termination = {TuneTermination::roundoff_limited, {}};
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("NLopt refused stage " + std::to_string(i) + " (" + stage.algorithm + "): " + e.what());
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    ss.nlopt_result = "FAILURE";
+    ss.termination = {TuneTermination::nlopt_failure, e.what()};
+  }
+  state.active = nullptr;
+  ss.evaluations = state.stage_evaluations;
+  ss.best_cost = state.summary.best_cost;
+}
+
+// The evaluation that threw, named with its index, stage and point, as TuneEvaluationError.
+[[noreturn]] void rethrow_evaluation_error(const RunState& state) {
+  const TuneSettings& settings = state.settings;
+  std::ostringstream os;
+  const long index = static_cast<long>(state.summary.history.size());
+  os << "evaluation " << index << " (stage " << state.stage << ", " << settings.stages[static_cast<std::size_t>(state.stage)].algorithm
+     << ") at " << state.describe_point(state.error_point)
+     << " threw; the run was stopped with NLopt force_stop after " << index << " completed evaluations";
+  try {
+    std::rethrow_exception(state.error);
+  } catch (const std::exception& e) {
+    os << ": " << e.what();
+  } catch (...) {
+    os << ": unknown exception";
+  }
+  throw TuneEvaluationError(os.str());
+}
+
 }  // namespace
+
+std::string Termination::text() const {
+  switch (reason) {
+    case TuneTermination::converged: return "converged";
+    case TuneTermination::stop_value: return "stop value";
+    case TuneTermination::ftol_reached: return "tolerance (ftol_rel)";
+    case TuneTermination::xtol_reached: return "tolerance (xtol_rel)";
+    case TuneTermination::evaluation_budget: return "evaluation budget";
+    case TuneTermination::time_budget: return "time budget";
+    case TuneTermination::forced_stop: return "forced stop";
+    case TuneTermination::roundoff_limited: return "roundoff limited";
+    case TuneTermination::interrupted: return "interrupted";
+    case TuneTermination::failed: return "failed";
+    case TuneTermination::nlopt_failure: return "nlopt failure: " + detail;
+    case TuneTermination::other_result: return detail;
+    case TuneTermination::not_run: break;
+  }
+  return "not run";
+}
 
 std::uint64_t stage_seed(std::uint64_t seed, std::size_t stage) {
   return splitmix64(splitmix64(seed) + static_cast<std::uint64_t>(stage));
@@ -210,7 +308,6 @@ TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const
   if (options.log && !options.log->replay().empty()) state.replay = &options.log->replay();
   if (settings.max_time > 0.0)
     state.run_deadline = state.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings.max_time));
-  const std::size_t n = space.dimension();
   state.summary.start_decision = space.decision(space.baseline());
 
   for (std::size_t i = 0; i < settings.stages.size(); ++i) {
@@ -220,98 +317,30 @@ TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const
     ss.algorithm = stage.algorithm;
     ss.local = stage.local;
     ss.first_evaluation = static_cast<long>(state.summary.history.size());
-    if (state.error || !state.stop_reason.empty()) {
-      ss.termination = "not run";
+    if (state.error || state.stop_reason) {
+      ss.termination = {TuneTermination::not_run, {}};
       ss.best_cost = state.summary.best_cost;
       state.summary.stages.push_back(ss);
       continue;
     }
     ss.nlopt_seed = stage_seed(options.seed, i);
     nlopt::srand(static_cast<unsigned long>(ss.nlopt_seed));
-
-    nlopt::opt opt(info.id, static_cast<unsigned>(n));
-    opt.set_lower_bounds(std::vector<double>(n, 0.0));
-    opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_min_objective(objective_callback, &state);
-    double max_time = stage.max_time;
-    if (settings.max_time > 0.0) {
-      const double left = settings.max_time - std::chrono::duration<double>(Clock::now() - state.start).count();
-      max_time = max_time > 0.0 ? std::min(max_time, std::max(left, 1e-3)) : std::max(left, 1e-3);
-    }
-    configure_stopping(opt, stage, stage.max_evaluations, max_time);
-    if (stage.population > 0) opt.set_population(static_cast<unsigned>(stage.population));
-    if (stage.initial_step > 0.0 && !info.global) opt.set_initial_step(stage.initial_step);
-    if (info.needs_local) {
-      const NloptAlgorithmInfo& local_info = *find_nlopt_algorithm(stage.local);
-      nlopt::opt local(local_info.id, static_cast<unsigned>(n));
-      local.set_lower_bounds(std::vector<double>(n, 0.0));
-      local.set_upper_bounds(std::vector<double>(n, 1.0));
-      local.set_maxeval(static_cast<int>(stage.local_max_evaluations));
-      local.set_xtol_rel(stage.xtol_rel > 0.0 ? stage.xtol_rel : 1e-4);
-      if (stage.ftol_rel > 0.0) local.set_ftol_rel(stage.ftol_rel);
-      if (stage.initial_step > 0.0) local.set_initial_step(stage.initial_step);
-      opt.set_local_optimizer(local);
-    }
-    if (space.has_equality_constraint()) opt.add_equality_constraint(continuity_callback, &state, settings.equality_tolerance);
-
-    state.active = &opt;
-    state.stage = static_cast<int>(i);
-    state.stage_evaluations = 0;
-    state.stage_cap = stage.max_evaluations;
-    state.stage_deadline = stage.max_time > 0.0
-                               ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stage.max_time))
-                               : Clock::time_point::max();
-    std::vector<double> x = state.summary.best_index >= 0 ? state.summary.best_decision : state.summary.start_decision;
-    double f = 0.0;
-    try {
-      const nlopt::result r = opt.optimize(x, f);
-      ss.nlopt_result = result_name(r);
-      ss.termination = termination_of(r);
-    } catch (const nlopt::forced_stop&) {
-      ss.nlopt_result = "FORCED_STOP";
-      ss.termination = state.stop_reason.empty() ? "forced stop" : state.stop_reason;
-    } catch (const nlopt::roundoff_limited&) {
-      ss.nlopt_result = "ROUNDOFF_LIMITED";
-      ss.termination = "roundoff limited";
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("NLopt refused stage " + std::to_string(i) + " (" + stage.algorithm + "): " + e.what());
-    } catch (const std::bad_alloc&) {
-      throw;
-    } catch (const std::runtime_error& e) {
-      ss.nlopt_result = "FAILURE";
-      ss.termination = std::string("nlopt failure: ") + e.what();
-    }
-    state.active = nullptr;
-    ss.evaluations = state.stage_evaluations;
-    ss.best_cost = state.summary.best_cost;
+    nlopt::opt opt(info.id, static_cast<unsigned>(space.dimension()));
+    configure_stage(state, opt, stage, info);
+    run_stage(state, opt, i, stage, ss);
     state.summary.stages.push_back(ss);
     // Our own caps stop the stage, not the run; interrupts, time and failures stop both.
-    if (state.stop_reason == "evaluation budget") state.stop_reason.clear();
-    if (state.stop_reason == "time budget" && Clock::now() < state.run_deadline) state.stop_reason.clear();
+    if (state.stop_reason == TuneTermination::evaluation_budget) state.stop_reason.reset();
+    if (state.stop_reason == TuneTermination::time_budget && Clock::now() < state.run_deadline) state.stop_reason.reset();
   }
   state.summary.wall_time = std::chrono::duration<double>(Clock::now() - state.start).count();
   if (options.log) options.log->sync();
-
-  if (state.error) {
-    std::ostringstream os;
-    const long index = static_cast<long>(state.summary.history.size());
-    os << "evaluation " << index << " (stage " << state.stage << ", " << settings.stages[static_cast<std::size_t>(state.stage)].algorithm
-       << ") at " << state.describe_point(state.error_point)
-       << " threw; the run was stopped with NLopt force_stop after " << index << " completed evaluations";
-    try {
-      std::rethrow_exception(state.error);
-    } catch (const std::exception& e) {
-      os << ": " << e.what();
-    } catch (...) {
-      os << ": unknown exception";
-    }
-    throw TuneEvaluationError(os.str());
-  }
+  if (state.error) rethrow_evaluation_error(state);
   TuneSummary& s = state.summary;
-  s.interrupted = state.stop_reason == "interrupted";
-  if (s.interrupted) s.termination = "interrupted";
-  else if (state.stop_reason == "time budget") s.termination = "time budget";
-  else s.termination = s.stages.empty() ? "not run" : s.stages.back().termination;
+  s.interrupted = state.stop_reason == TuneTermination::interrupted;
+  if (s.interrupted) s.termination = {TuneTermination::interrupted, {}};
+  else if (state.stop_reason == TuneTermination::time_budget) s.termination = {TuneTermination::time_budget, {}};
+  else s.termination = s.stages.empty() ? Termination{TuneTermination::not_run, {}} : s.stages.back().termination;
   if (s.best_index < 0) {  // nothing evaluated (interrupted before the first evaluation)
     s.best_decision = s.start_decision;
     s.best_cost = settings.nonfinite_cost;

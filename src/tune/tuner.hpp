@@ -11,7 +11,7 @@
 // - No exception crosses the NLopt callback: it is caught, the run is stopped with
 //   force_stop(), and rethrown as TuneEvaluationError (naming the evaluation, stage and
 //   point) once optimize() has returned.
-// - Every evaluation is appended to the EvaluationLog before NLopt sees its cost; with
+// - Every evaluation is appended to the checkpoint (EvaluationCheckpoint) before NLopt sees its cost; with
 //   resume, the log's records are replayed as a cache (same seed => same path, same bits).
 // - `interrupt` (set by a SIGINT handler) stops the run after the evaluation in
 //   progress; the summary then says "interrupted" and holds the best point so far.
@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "tune/evaluation_log.hpp"
+#include "tune/evaluation_checkpoint.hpp"
 #include "tune/parameter_space.hpp"
 #include "tune/progress_reporter.hpp"
 #include "tune/tune_settings.hpp"
@@ -33,9 +33,38 @@ namespace smctune {
 
 struct TuneRunOptions {
   std::uint64_t seed = 1;
-  EvaluationLog* log = nullptr;                 // null: no checkpoint
+  EvaluationCheckpoint* log = nullptr;          // null: no checkpoint
   const std::atomic<bool>* interrupt = nullptr;  // null: not interruptible
   ProgressReporter* progress = nullptr;          // null: silent
+};
+
+/// Why a stage (or the run) stopped.
+enum class TuneTermination {
+  converged,          // NLopt SUCCESS
+  stop_value,         // STOPVAL_REACHED
+  ftol_reached,       // tolerance (ftol_rel)
+  xtol_reached,       // tolerance (xtol_rel)
+  evaluation_budget,  // max_evaluations (NLopt's or our own cap)
+  time_budget,        // max_time of the stage or the run
+  forced_stop,        // NLopt FORCED_STOP without a reason of ours
+  roundoff_limited,   // ROUNDOFF_LIMITED
+  interrupted,        // SIGINT
+  failed,             // an evaluation threw (TuneEvaluationError follows)
+  nlopt_failure,      // NLopt threw a runtime error (detail: its message)
+  other_result,       // any other NLopt result code (detail: its name)
+  not_run,            // an earlier stage stopped the run
+};
+
+/// A termination and, for nlopt_failure and other_result, its detail.
+struct Termination {
+  TuneTermination reason = TuneTermination::not_run;
+  std::string detail;
+
+  /// As outputs print it: "converged", "stop value", "tolerance (ftol_rel)",
+  /// "tolerance (xtol_rel)", "evaluation budget", "time budget", "forced stop",
+  /// "roundoff limited", "interrupted", "failed", "nlopt failure: <detail>", <detail>,
+  /// "not run".
+  std::string text() const;
 };
 
 struct StageSummary {
@@ -46,9 +75,7 @@ struct StageSummary {
   long first_evaluation = 0;     // index of its first evaluation in the history
   double best_cost = 0.0;        // best over the run when the stage ended
   std::string nlopt_result;      // NLopt's return code (or the exception it threw)
-  std::string termination;       // evaluation budget | time budget | tolerance (...) |
-                                 // converged | stop value | roundoff limited |
-                                 // interrupted | failed | not run
+  Termination termination;
 };
 
 struct TuneSummary {
@@ -58,7 +85,7 @@ struct TuneSummary {
   std::vector<double> best_decision;
   double best_cost = 0.0;
   std::vector<StageSummary> stages;
-  std::string termination;  // the run's: interrupted, time budget, or the last stage's
+  Termination termination;  // the run's: interrupted, time budget, or the last stage's
   bool interrupted = false;
   long replayed = 0;        // evaluations taken from the log (provenance)
   double wall_time = 0.0;   // s (provenance)

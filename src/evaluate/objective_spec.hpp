@@ -1,5 +1,5 @@
 #pragma once
-// The study's [objective] table: which objectives enter the scalar cost, how each is
+// The study's [objective] settings: which objectives enter the scalar cost, how each is
 // aggregated over the scenario set and normalised (objectives/weighted_cost.hpp), and
 // the definitions the objectives use (objectives/metric_settings.hpp):
 //
@@ -24,11 +24,10 @@
 // aggregate: mean (default) | max | percentile (q in (0, 100], default 90) | cvar
 // (alpha in (0, 1), default 0.9). scale: a number > 0 (objective units, default 1) or
 // "baseline". weight >= 0. Without [objective] the cost is the mean settling_time_x1
-// plus the failure term. Bad input is refused with file:line:col, key, rule and value.
+// plus the failure term (ObjectiveSpec's defaults). study/objective_section.cpp reads it;
+// bad input is refused with file:line:col, key, rule and value.
 #include <optional>
 #include <string>
-
-#include <toml++/toml.h>
 
 #include "control/reaching_law.hpp"
 #include "objectives/metric_settings.hpp"
@@ -36,19 +35,14 @@
 
 namespace smctune {
 
-struct Study;
-
-struct ObjectiveSection {
-  WeightedCost cost;
+struct ObjectiveSpec {
+  WeightedCost cost = default_cost();   // without [objective.terms]: mean settling_time_x1
   MetricSettings metrics;
   std::optional<LawKind> baseline_law;  // scales of "baseline" terms from this law (else the evaluated law)
-  std::string metrics_at;  // location of [objective.metrics] (or the file) for later refusals
+  std::string metrics_at = "study";      // location of [objective.metrics] (or the file) for later refusals
+
+  /// One term, mean settling_time_x1 with weight 1 and scale 1, and the failure term.
+  static WeightedCost default_cost();
 };
-
-/// The study's [objective] table (defaults when absent). Throws StudyError.
-ObjectiveSection objective_section(const Study& study);
-
-/// Section validator for study_sections.cpp.
-void validate_objective_section(const toml::table& section, const std::string& origin);
 
 }  // namespace smctune

@@ -1,10 +1,10 @@
-#include "evaluate/objective_section.hpp"
+// [objective] -> ObjectiveSpec (evaluate/objective_spec.hpp describes the section).
 
 #include <cmath>
 
 #include "objectives/objective_catalog.hpp"
 #include "study/section_input.hpp"
-#include "study/study.hpp"
+#include "study/sections.hpp"
 
 namespace smctune {
 namespace {
@@ -136,24 +136,22 @@ void parse_metrics(MetricSettings& m, const toml::table& t, const std::string& o
            number_text(m.rise_to) + " >= " + number_text(m.rise_from));
 }
 
-ObjectiveSection parse(const toml::table* section, const std::string& origin) {
-  ObjectiveSection out;
+}  // namespace
+
+ObjectiveSpec parse_objective_section(const toml::table& section, const std::string& origin) {
+  ObjectiveSpec out;
   out.metrics_at = origin;
-  if (!section) {
-    out.cost.terms.push_back(CostTerm{*find_objective("settling_time_x1"), 1.0, Aggregate{}, 1.0, false});
-    return out;
-  }
+  const WeightedCost defaults = out.cost;
+  out.cost.terms.clear();
   bool has_terms = false;
-  for (const auto& [k, v] : *section) {
+  for (const auto& [k, v] : section) {
     const std::string key(k.str());
     if (key == "failure_weight") {
       out.cost.failure_weight = non_negative(v, origin, "objective.failure_weight");
     } else if (key == "baseline_law") {
       const std::string law = require_string(v, origin, "objective.baseline_law");
-      if (law == "fprl") out.baseline_law = LawKind::fprl;
-      else if (law == "dprl") out.baseline_law = LawKind::dprl;
-      else if (law == "pdprl") out.baseline_law = LawKind::pdprl;
-      else refuse(where(origin, v), "objective.baseline_law", "one of {fprl, dprl, pdprl}", node_text(v));
+      out.baseline_law = parse_law_kind(law);
+      if (!out.baseline_law) refuse(where(origin, v), "objective.baseline_law", std::string(law_kind_rule), node_text(v));
     } else if (key == "terms") {
       const auto* t = v.as_table();
       if (!t) refuse(where(origin, v), "objective.terms", "expected a table of objective = weight | {...}", node_text(v));
@@ -170,17 +168,8 @@ ObjectiveSection parse(const toml::table* section, const std::string& origin) {
       refuse(where(origin, v), "objective." + key, "known keys: failure_weight, baseline_law, terms, metrics", node_text(v));
     }
   }
-  if (!has_terms) out.cost.terms.push_back(CostTerm{*find_objective("settling_time_x1"), 1.0, Aggregate{}, 1.0, false});
+  if (!has_terms) out.cost.terms = defaults.terms;
   return out;
 }
-
-}  // namespace
-
-ObjectiveSection objective_section(const Study& study) {
-  const std::string origin = study.source.empty() ? std::string("study") : study.source.string();
-  return parse(study.document["objective"].as_table(), origin);
-}
-
-void validate_objective_section(const toml::table& section, const std::string& origin) { (void)parse(&section, origin); }
 
 }  // namespace smctune

@@ -1,4 +1,4 @@
-#include "evaluate/evaluation_report.hpp"
+#include "report/evaluation_report.hpp"
 
 #include <cstdio>
 

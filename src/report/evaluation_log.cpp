@@ -1,4 +1,4 @@
-#include "tune/evaluation_log.hpp"
+#include "report/evaluation_log.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,7 +12,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 namespace {
@@ -126,15 +126,6 @@ void write_all(int fd, const std::string& text, const std::filesystem::path& pat
 }
 
 }  // namespace
-
-std::uint64_t fnv1a64(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 
 std::string format_evaluation_record(const EvaluationRecord& r) {
   std::string line = std::to_string(r.index) + " " + std::to_string(r.stage);

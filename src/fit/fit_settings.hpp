@@ -1,5 +1,5 @@
 #pragma once
-// The [fit] section of a study file (`smctune fit`, issue 5). Every key is optional:
+// The [fit] settings of a study (`smctune fit`, issue 5). Every key is optional:
 //
 //   [fit]
 //   s0_min = 1e-3            # log grid of s0 for the exact curve and the model fits
@@ -22,17 +22,16 @@
 //   closed_loop = true       # measure s1's reaching time in the study's closed loop
 //   scenario_set = ""        # the [scenarios] set to run (default: the study's default)
 //
-// Failure behaviour: unknown keys, wrong types and values outside their rule throw
-// StudyError "file:line:col: key 'fit.points': rule points >= 8, got 3".
+// Failure behaviour: Validate() names the broken rule (key, rule, value); study/ refuses
+// the file with "file:line:col: key 'fit.points': rule 8 <= points <= 100000, got 3".
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 
-#include <toml++/toml.h>
-
 #include "fit/gain_surrogate.hpp"
 #include "fit/reaching_time_model.hpp"
+#include "util/rule_violation.hpp"
 
 namespace smctune {
 
@@ -48,12 +47,9 @@ struct FitSettings {
   GainSamplingRanges ranges;
   bool closed_loop = true;
   std::string scenario_set;
+
+  /// Every rule of the header comment; keys as in [fit] (e.g. "points").
+  Validation Validate() const;
 };
-
-/// Typed view of [fit]; nullptr gives the defaults. Throws StudyError.
-FitSettings parse_fit_section(const toml::table* section, const std::string& origin);
-
-/// The study-section hook (study/study_sections.cpp): parses and discards.
-void validate_fit_section(const toml::table& section, const std::string& origin);
 
 }  // namespace smctune

@@ -22,17 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "tune/evaluation_checkpoint.hpp"
+#include "util/seed_mixing.hpp"
+
 namespace smctune {
 
-struct EvaluationRecord {
-  long index = 0;                  // 0-based, over the whole run
-  int stage = 0;                   // 0-based index into [[tune.stage]]
-  std::vector<double> decision;    // y in the unit box
-  double cost = 0.0;               // as handed to NLopt (finite)
-  std::vector<double> objectives;  // as the cost returned them (may be non-finite)
-};
-
-class EvaluationLog {
+class EvaluationLog final : public EvaluationCheckpoint {
  public:
   /// Opens `path` for appending. resume = false: truncates and writes the header.
   /// resume = true: reads the existing records (refusing a different fingerprint,
@@ -45,13 +40,13 @@ class EvaluationLog {
   EvaluationLog& operator=(const EvaluationLog&) = delete;
 
   /// Records read back for replay (empty unless resuming).
-  const std::vector<EvaluationRecord>& replay() const { return replay_; }
+  const std::vector<EvaluationRecord>& replay() const override { return replay_; }
 
   /// Appends one record as a single write(2). Throws std::runtime_error on failure.
-  void append(const EvaluationRecord& record);
+  void append(const EvaluationRecord& record) override;
 
   /// fdatasync(2): the records written so far survive a crash of the machine.
-  void sync();
+  void sync() override;
 
   const std::filesystem::path& path() const { return path_; }
 
@@ -61,13 +56,15 @@ class EvaluationLog {
   std::vector<EvaluationRecord> replay_;
 };
 
+/// The fingerprint a log carries for the run described by `text` (study text, overrides,
+/// seed, version): FNV-1a 64 from the basis 1469598103934665603, the value every log
+/// written so far used, so those logs still resume.
+constexpr std::uint64_t evaluation_log_fingerprint(std::string_view text) { return fnv1a64(text, 1469598103934665603ULL); }
+
 /// Reads a log's records (used by tests and by resume); a partial last line is ignored.
 std::vector<EvaluationRecord> read_evaluation_log(const std::filesystem::path& path, std::uint64_t* fingerprint = nullptr);
 
 /// One record as its log line, with the trailing newline.
 std::string format_evaluation_record(const EvaluationRecord& record);
-
-/// 64-bit FNV-1a of a text (the run fingerprint).
-std::uint64_t fnv1a64(std::string_view text);
 
 }  // namespace smctune

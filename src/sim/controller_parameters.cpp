@@ -1,4 +1,4 @@
-#include "tune/controller_parameters.hpp"
+#include "sim/controller_parameters.hpp"
 
 #include <array>
 #include <stdexcept>

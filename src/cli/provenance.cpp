@@ -1,0 +1,51 @@
+#include "cli/provenance.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <nlopt.hpp>
+#include <tbb/version.h>
+
+#include "study/study_problems.hpp"
+
+namespace smctune::cli {
+namespace {
+
+std::string command_output(const char* command) {
+  std::string out;
+  if (FILE* p = ::popen(command, "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    ::pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+Provenance gather_provenance(int threads, bool resumed) {
+  Provenance p;
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt::version(major, minor, bugfix);
+  const std::string commit = command_output("git rev-parse HEAD 2>/dev/null");
+  const std::string dirty = command_output("git status --porcelain --untracked-files=no 2>/dev/null | head -1");
+  p.git_commit = commit.empty() ? "unknown" : commit;
+  p.git_dirty = !dirty.empty();
+  p.smctune = SMCTUNE_VERSION;
+  p.nlopt = std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix);
+  p.tbb = std::to_string(TBB_VERSION_MAJOR) + "." + std::to_string(TBB_VERSION_MINOR);
+  p.eigen = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+            std::to_string(EIGEN_MINOR_VERSION);
+  p.tomlplusplus = toml_library_version();
+  p.nlohmann_json = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) +
+                    "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
+  p.compiler = __VERSION__;
+  p.threads = threads;
+  p.resumed = resumed;
+  return p;
+}
+
+}  // namespace smctune::cli

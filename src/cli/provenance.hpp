@@ -1,0 +1,12 @@
+#pragma once
+// Provenance of a run, gathered once per command: the git commit of the working
+// directory and whether tracked files are modified (`git rev-parse`, `git status`;
+// "unknown" and false outside a checkout or without git), the versions of smctune and
+// of the libraries it was built with, the compiler, --threads and --resume.
+#include "report/provenance.hpp"
+
+namespace smctune::cli {
+
+Provenance gather_provenance(int threads, bool resumed);
+
+}  // namespace smctune::cli

@@ -1,0 +1,23 @@
+#pragma once
+// Where and with what a result was computed: gathered once per run by the command line
+// (src/cli/provenance.cpp) and written by report/ into a separate "provenance" object,
+// outside which every output is byte-identical for the same study and seed.
+#include <string>
+
+namespace smctune {
+
+struct Provenance {
+  std::string git_commit = "unknown";   // of the working directory, "unknown" outside a checkout
+  bool git_dirty = false;               // tracked files modified
+  std::string smctune;                  // versions
+  std::string nlopt;
+  std::string tbb;
+  std::string eigen;
+  std::string tomlplusplus;
+  std::string nlohmann_json;
+  std::string compiler;
+  int threads = 0;                      // --threads (0: all cores)
+  bool resumed = false;                 // --resume
+};
+
+}  // namespace smctune

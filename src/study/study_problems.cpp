@@ -1,0 +1,52 @@
+#include "study/study_problems.hpp"
+
+#include <toml++/toml.h>
+
+#include "study/study_error.hpp"
+
+namespace smctune {
+
+TuneProblem tune_problem(const Study& study) {
+  if (!study.tune)
+    throw StudyError(study.origin() + ": key 'tune': rule `smctune tune` needs a [tune] section, got none");
+  const TuneSettings& settings = *study.tune;
+  std::optional<EvaluationInputs> heldout;
+  if (!settings.heldout_set.empty()) heldout = evaluation_inputs(study, settings.heldout_set);
+  return TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time,
+                            evaluation_inputs(study, settings.scenario_set), heldout);
+}
+
+ParetoProblem pareto_problem(const Study& study) {
+  if (!study.pareto)
+    throw StudyError(study.origin() + ": key 'pareto': rule `smctune pareto` needs a [pareto] section, got none");
+  if (!study.tune)
+    throw StudyError(study.origin() +
+                     ": key 'tune': rule `smctune pareto` searches with the study's [tune] section, got none");
+  ParetoProblem p;
+  p.study = study.name;
+  p.seed = study.seed;
+  p.settings = *study.pareto;
+  p.tune = *study.tune;
+  p.baseline = study.controller;
+  p.study_fixed_time = study.fixed_time;
+  p.tuning = evaluation_inputs(study, p.tune.scenario_set);
+  if (!p.tune.heldout_set.empty()) p.heldout = evaluation_inputs(study, p.tune.heldout_set);
+  return p;
+}
+
+ReachingFitInputs reaching_fit_inputs(const Study& study) {
+  ReachingFitInputs in;
+  in.study = study.name;
+  in.seed = study.seed;
+  in.settings = study.fit;
+  in.laws = study.laws;
+  in.closed_loop = study.closed_loop(study.laws.front());
+  if (in.settings.closed_loop) in.scenarios = resolve_scenario_set(study, in.settings.scenario_set);
+  return in;
+}
+
+std::string toml_library_version() {
+  return std::to_string(TOML_LIB_MAJOR) + "." + std::to_string(TOML_LIB_MINOR) + "." + std::to_string(TOML_LIB_PATCH);
+}
+
+}  // namespace smctune
