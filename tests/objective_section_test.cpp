@@ -57,7 +57,7 @@ highpass_cutoff_hz = 50.0
   const ObjectiveSpec& s = study.objective;
   CHECK(s.cost.failure_weight == 3.0);
   REQUIRE(s.cost.terms.size() == 3);
-  // toml++ keeps keys sorted: chattering_tv, overshoot_x1, settling_time_x1.
+  // Terms are read in key order: chattering_tv, overshoot_x1, settling_time_x1.
   CHECK(s.cost.terms[0].objective == *find_objective("chattering_tv"));
   CHECK(s.cost.terms[0].weight == 0.5);
   CHECK(s.cost.terms[0].aggregate.kind == AggregateKind::mean);
