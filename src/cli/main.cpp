@@ -1,14 +1,20 @@
 // smctune: command-line front end. Parses arguments with CLI11 and calls the library;
-// all logic lives in the library (STYLE 14).
+// all logic lives in the library. Under mpirun or srun, rank 0 runs the command and
+// every other rank serves its evaluations (evaluate/rank_distribution.hpp; docs/cluster.md).
 #include <cstdio>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
+#include "evaluate/evaluator.hpp"
+#include "evaluate/rank_distribution.hpp"
 #include "study/study_error.hpp"
 
 int main(int argc, char** argv) {
+  // Lives until main returns: on rank 0 its destructor stops the workers, on every path.
+  smctune::RankSession ranks(argc, argv);
+  if (ranks.is_worker()) return smctune::Evaluator::serve_ranks(ranks);
   CLI::App app{"smctune: tune decoupled terminal sliding-mode controllers (DTSMC + PDPRL + STDO)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", SMCTUNE_VERSION);

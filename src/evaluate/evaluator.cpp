@@ -3,20 +3,38 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <span>
 #include <stdexcept>
+#include <type_traits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
 #include "control/decoupled_terminal_smc.hpp"
+#include "evaluate/byte_wire.hpp"
 #include "evaluate/objective_section.hpp"
+#include "evaluate/rank_distribution.hpp"
 #include "objectives/failure_penalty.hpp"
 #include "sim/closed_loop.hpp"
 #include "study/study.hpp"
 #include "study/study_error.hpp"
 
 namespace smctune {
+namespace {
+
+// Requests of the rank protocol (evaluate/rank_distribution.hpp).
+constexpr char kSetUpRequest = 'S';    // {id, nominal, per-scenario options, per-scenario plant, x0, terms}
+constexpr char kEvaluateRequest = 'E';  // {id, controller, law} -> the rank's block of outcome slots
+constexpr char kReleaseRequest = 'R';   // {id}
+
+static_assert(std::is_trivially_copyable_v<ScenarioOutcome>);
+static_assert(std::is_trivially_copyable_v<ControllerSpec>);
+static_assert(std::is_trivially_copyable_v<SimulationOptions>);
+
+std::uint64_t g_next_rank_id = 1;  // rank 0 only; used under the exchange's serialisation
+
+}  // namespace
 
 struct Evaluator::Impl {
   ScenarioSet set;
@@ -28,17 +46,26 @@ struct Evaluator::Impl {
   ObjectiveSection objective;
   std::map<LawKind, std::vector<double>> baseline_aggregates;  // A_j of the study's gains, per law
   std::map<LawKind, Evaluation> baseline_evaluations;          // computed for the scales, kept
+  std::uint64_t rank_id = 0;  // rank 0 of several: this evaluator's copy on the workers (0: none)
 
-  // Runs every scenario with one statically composed controller and observer; slot i
-  // receives scenario i. The plant type is fixed by the study; its parameters vary.
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() { release_on_ranks(); }
+
+  // Runs the scenarios of `block` with one statically composed controller and observer;
+  // slots[i - block.begin] receives scenario i. The plant type is fixed by the study; its
+  // parameters vary.
   template <class Controller, class Observer>
-  void run_all(const Controller& controller, const Observer& observer, std::vector<ScenarioOutcome>& slots) const {
+  void run_all(const Controller& controller, const Observer& observer, ScenarioBlock block,
+               std::span<ScenarioOutcome> slots) const {
     // One scenario per task (each is ~1-3 ms of work): the finest load balance, since
     // scenarios differ in cost (noise terms, early failures).
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, set.scenarios.size(), 1),
+        tbb::blocked_range<std::size_t>(block.begin, block.end, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i) run_one(controller, observer, i, slots[i]);
+          for (std::size_t i = range.begin(); i != range.end(); ++i)
+            run_one(controller, observer, i, slots[i - block.begin]);
         },
         tbb::simple_partitioner());
   }
@@ -66,23 +93,113 @@ struct Evaluator::Impl {
   }
 
   template <class Law>
-  void dispatch_modes(const ControllerSpec& c, const Law& law, std::vector<ScenarioOutcome>& slots) const {
+  void dispatch_modes(const ControllerSpec& c, const Law& law, ScenarioBlock block,
+                      std::span<ScenarioOutcome> slots) const {
     const auto with_controller = [&](const auto& controller) {
       switch (c.observer) {
-        case ObserverKind::none: run_all(controller, NoObserver{}, slots); return;
-        case ObserverKind::printed: run_all(controller, PrintedSuperTwistingObserver{c.observer_gains}, slots); return;
+        case ObserverKind::none: run_all(controller, NoObserver{}, block, slots); return;
+        case ObserverKind::printed:
+          run_all(controller, PrintedSuperTwistingObserver{c.observer_gains}, block, slots);
+          return;
         case ObserverKind::standard: break;
       }
-      run_all(controller, SuperTwistingObserver{c.observer_gains}, slots);
+      run_all(controller, SuperTwistingObserver{c.observer_gains}, block, slots);
     };
     if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max});
     else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max});
   }
 
+  // The slots of the scenarios in `block` (slots[i - block.begin]: scenario i).
+  void run_block(const ControllerSpec& c, LawKind law, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
+    with_reaching_law(law, c.gains, [&](const auto& l) { dispatch_modes(c, l, block, slots); });
+  }
+
+  // Every scenario's slot, in scenario order. With several ranks each computes its
+  // contiguous block (block_of) and rank 0 places the replies by block: slot i is
+  // scenario i's outcome whichever rank ran it, so every reduction after this sees the
+  // same values in the same order as one process.
   std::vector<ScenarioOutcome> run(const ControllerSpec& c, LawKind law) const {
-    std::vector<ScenarioOutcome> slots(set.scenarios.size());
-    with_reaching_law(law, c.gains, [&](const auto& l) { dispatch_modes(c, l, slots); });
+    const std::size_t n = set.scenarios.size();
+    std::vector<ScenarioOutcome> slots(n);
+    if (rank_id == 0) {
+      run_block(c, law, {0, n}, slots);
+      return slots;
+    }
+    ByteWriter request;
+    request.put(rank_id);
+    request.put(c);
+    request.put(law);
+    const int ranks = rank_count();
+    const std::vector<std::string> replies = exchange_with_ranks(kEvaluateRequest, request.take(), [&] {
+      const ScenarioBlock mine = block_of(n, 0, ranks);
+      run_block(c, law, mine, std::span(slots).subspan(mine.begin, mine.size()));
+      return std::string();
+    });
+    for (int r = 1; r < ranks; ++r) {
+      const ScenarioBlock block = block_of(n, r, ranks);
+      ByteReader reply(replies[static_cast<std::size_t>(r)]);
+      const auto outcomes = reply.get_vector<ScenarioOutcome>();
+      reply.finish();
+      if (outcomes.size() != block.size())
+        throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
+                        " outcomes for a block of " + std::to_string(block.size()));
+      std::copy(outcomes.begin(), outcomes.end(), slots.begin() + static_cast<std::ptrdiff_t>(block.begin));
+    }
     return slots;
+  }
+
+  // Rank 0 of several: gives every worker a copy of what run_block needs (the resolved
+  // scenarios, their options and disturbances, the nominal model), before any run.
+  void share_with_ranks() {
+    if (rank_count() == 1 || this_rank() != 0) return;
+    ByteWriter w;
+    const std::uint64_t id = g_next_rank_id++;
+    w.put(id);
+    w.put(nominal);
+    w.put_vector(options);
+    w.put<std::uint64_t>(set.scenarios.size());
+    for (const Scenario& s : set.scenarios) {
+      w.put(s.plant);
+      w.put(s.x0);
+      w.put_vector(s.disturbance);
+    }
+    exchange_with_ranks(kSetUpRequest, w.take(), [] { return std::string(); });
+    rank_id = id;
+  }
+
+  void release_on_ranks() noexcept {
+    if (rank_id == 0) return;
+    ByteWriter w;
+    w.put(rank_id);
+    rank_id = 0;
+    try {
+      exchange_with_ranks(kReleaseRequest, w.take(), [] { return std::string(); });
+    } catch (...) {
+      // A worker that cannot drop its copy keeps it until the run ends; nothing to report.
+    }
+  }
+
+  // A worker's copy, from share_with_ranks()'s message: only what run_block reads.
+  static std::unique_ptr<Impl> from_setup(ByteReader& r, std::uint64_t& id) {
+    auto m = std::make_unique<Impl>();
+    id = r.get<std::uint64_t>();
+    m->nominal = r.get<PlantParams>();
+    m->options = r.get_vector<SimulationOptions>();
+    const auto n = r.get<std::uint64_t>();
+    if (n != m->options.size()) throw std::runtime_error("rank message: scenario and option counts differ");
+    m->set.scenarios.resize(static_cast<std::size_t>(n));
+    m->disturbances.reserve(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      Scenario& s = m->set.scenarios[i];
+      s.id = i;
+      s.plant = r.get<PlantParams>();
+      s.x0 = r.get<PlantState<double>>();
+      s.disturbance = r.get_vector<DisturbanceTerm>();
+      s.Ts = m->options[i].Ts;
+      m->disturbances.emplace_back(s.disturbance);
+    }
+    r.finish();
+    return m;
   }
 
   // Reductions in index order, after the parallel part.
@@ -165,6 +282,7 @@ Evaluator::Evaluator(const Study& study, std::string_view scenario_set) : impl_(
                        ", got " + broken->got + " in scenario " + std::to_string(s.id));
     m.options.push_back(o);
   }
+  m.share_with_ranks();  // before the baseline runs below, which are distributed too
   if (m.needs_baseline()) {
     std::vector<LawKind> laws = study.laws;
     if (m.objective.baseline_law) laws.insert(laws.begin(), *m.objective.baseline_law);
@@ -192,6 +310,44 @@ Evaluation Evaluator::evaluate(const ControllerSpec& controller, LawKind law) co
 Evaluation Evaluator::evaluate_baseline(LawKind law) const {
   if (auto it = impl_->baseline_evaluations.find(law); it != impl_->baseline_evaluations.end()) return it->second;
   return impl_->evaluate(impl_->baseline, law);
+}
+
+int Evaluator::serve_ranks(RankSession& session) {
+  std::map<std::uint64_t, std::unique_ptr<Impl>> copies;  // by rank 0's id
+  return session.serve([&copies](char kind, std::string_view payload) -> std::string {
+    ByteReader r(payload);
+    const auto copy_of = [&copies](std::uint64_t id) -> const Impl& {
+      const auto it = copies.find(id);
+      if (it == copies.end()) throw std::runtime_error("rank message: unknown evaluator " + std::to_string(id));
+      return *it->second;
+    };
+    switch (kind) {
+      case kSetUpRequest: {
+        std::uint64_t id = 0;
+        auto copy = Impl::from_setup(r, id);
+        copies[id] = std::move(copy);
+        return {};
+      }
+      case kEvaluateRequest: {
+        const Impl& m = copy_of(r.get<std::uint64_t>());
+        const auto c = r.get<ControllerSpec>();
+        const auto law = r.get<LawKind>();
+        r.finish();
+        const ScenarioBlock block = block_of(m.set.scenarios.size(), this_rank(), rank_count());
+        std::vector<ScenarioOutcome> slots(block.size());
+        m.run_block(c, law, block, slots);
+        ByteWriter w;
+        w.put_vector(slots);
+        return w.take();
+      }
+      case kReleaseRequest: {
+        copies.erase(r.get<std::uint64_t>());
+        r.finish();
+        return {};
+      }
+      default: throw std::runtime_error(std::string("rank message: unknown request kind '") + kind + "'");
+    }
+  });
 }
 
 const ScenarioSet& Evaluator::scenario_set() const { return impl_->set; }

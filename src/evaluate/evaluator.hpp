@@ -32,6 +32,7 @@
 namespace smctune {
 
 struct Study;
+class RankSession;
 
 /// One scenario's run: status and the (failure-penalised when failed) objectives.
 struct ScenarioOutcome {
@@ -81,6 +82,14 @@ class Evaluator {
   const WeightedCost& cost() const;
   const ControllerSpec& baseline_controller() const;
   const SimulationOptions& simulation_options() const;  // shared by every scenario (Ts per scenario)
+
+  /// Several MPI ranks (evaluate/rank_distribution.hpp): an Evaluator built on rank 0
+  /// gives each worker a copy of its scenarios, and every evaluation (the baseline runs
+  /// at construction included) then runs block_of(n, r, ranks) on rank r, the replies
+  /// placed in scenario order before any reduction, so the Evaluation is the same bits
+  /// as one process's. A worker rank calls serve_ranks() instead of running the program:
+  /// it serves rank 0's evaluators until rank 0 stops it, and returns 0.
+  static int serve_ranks(RankSession& session);
 
  private:
   struct Impl;

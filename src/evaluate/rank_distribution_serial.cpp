@@ -1,0 +1,19 @@
+// rank_distribution.hpp without MPI (SMCTUNE_WITH_MPI off or MPI not found): one rank.
+#include "evaluate/rank_distribution.hpp"
+
+namespace smctune {
+
+bool built_with_mpi() { return false; }
+int rank_count() { return 1; }
+int this_rank() { return 0; }
+
+RankSession::RankSession(int&, char**&) {}
+RankSession::~RankSession() = default;
+int RankSession::serve(const RequestHandler&) { return 0; }
+
+std::vector<std::string> exchange_with_ranks(char, std::string_view, const std::function<std::string()>& local) {
+  detail::throw_if_debug_failure(0);
+  return {local()};
+}
+
+}  // namespace smctune
