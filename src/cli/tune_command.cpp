@@ -8,6 +8,8 @@
 // SIGINT: the evaluation in progress finishes and is logged, the partial result (best
 // point so far) is written, exit code 130; `--resume` then continues to the answer an
 // uninterrupted run gives, bit for bit. A second SIGINT restores the default action.
+// Under mpirun with several ranks SIGTERM counts as SIGINT on rank 0: mpirun turns a
+// Ctrl-C into SIGTERM to every rank (the workers ignore it; docs/cluster.md).
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -20,6 +22,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "evaluate/rank_distribution.hpp"
 #include "tune/tune_study.hpp"
 
 namespace smctune::cli {
@@ -57,15 +60,22 @@ void run_tune(const TuneOptions& o) {
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
   struct sigaction previous {};
+  struct sigaction previous_term {};
+  const bool ranks = rank_count() > 1;
   sigaction(SIGINT, &action, &previous);
+  if (ranks) sigaction(SIGTERM, &action, &previous_term);
+  const auto restore = [&] {
+    sigaction(SIGINT, &previous, nullptr);
+    if (ranks) sigaction(SIGTERM, &previous_term, nullptr);
+  };
   TuneStudyResult result;
   try {
     result = tune_study(study, options);
   } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
+    restore();
     throw;
   }
-  sigaction(SIGINT, &previous, nullptr);
+  restore();
 
   if (o.common.json) {
     std::cout << result.document.dump(2) << '\n';

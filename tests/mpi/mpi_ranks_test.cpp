@@ -1,0 +1,280 @@
+// `mpirun -np N smctune evaluate|tune|pareto` end to end against one process (issue 13):
+// every output file and stdout byte-identical (tuned.json outside "provenance"), with
+// uneven and empty blocks; a rank that throws ends the run with exit 1 and its message,
+// promptly; SIGINT to rank 0 leaves a partial result and a log that --resume, again
+// over two ranks, completes to the uninterrupted run's bits. Every mpirun runs under
+// `timeout`, and ctest puts a timeout on each test, so a hang fails instead of waiting.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.hpp"
+
+using namespace smctune;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+// As root (CI) OpenMPI wants --allow-run-as-root; --oversubscribe lets N exceed the
+// cores. Shared memory between ranks without the CMA single-copy path (containers often
+// forbid it).
+const std::string kMpirunFlags = "--allow-run-as-root --oversubscribe --mca btl self,vader";
+const std::string kMpiEnvironment = "OMPI_MCA_btl_vader_single_copy_mechanism=none";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+// smctune <arguments> over `ranks` ranks, from the source directory, killed after 120 s.
+test::CliRun run_ranks(int ranks, const std::string& arguments, const std::string& environment = "") {
+  const std::string dir = test::temporary_directory("mpi-run");
+  const std::string out = dir + "/stdout", err = dir + "/stderr";
+  const std::string command = std::string("cd '") + SMCTUNE_SOURCE_DIR + "' && env " + kMpiEnvironment + " " +
+                              environment + " timeout -k 5 120 '" + SMCTUNE_MPIRUN + "' " + kMpirunFlags + " -np " +
+                              std::to_string(ranks) + " '" + SMCTUNE_CLI_PATH + "' " + arguments + " > '" + out +
+                              "' 2> '" + err + "' < /dev/null";
+  const int status = std::system(command.c_str());
+  test::CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  fs::remove_all(dir);
+  return run;
+}
+
+// The pid of rank 0 among mpirun's children (OMPI_COMM_WORLD_RANK=0 in its
+// environment), or -1.
+pid_t rank_zero_of(pid_t mpirun) {
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(mpirun) + "/task")) {
+    std::istringstream children(slurp(task.path().string() + "/children"));
+    pid_t pid = 0;
+    while (children >> pid) {
+      const std::string environment = slurp("/proc/" + std::to_string(pid) + "/environ");
+      if (environment.find(std::string("OMPI_COMM_WORLD_RANK=0") + '\0') != std::string::npos) return pid;
+    }
+  }
+  return -1;
+}
+
+// tuned.json without its "provenance" (wall time, commit, threads, replayed count).
+std::string without_provenance(const std::string& path) {
+  nlohmann::json j = nlohmann::json::parse(slurp(path));
+  REQUIRE(j.contains("provenance"));
+  j.erase("provenance");
+  return j.dump(1);
+}
+
+// Every file of two output trees equal (tuned.json outside "provenance"); returns the
+// number of files compared.
+std::size_t expect_same_tree(const std::string& a, const std::string& b) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string relative = fs::relative(entry.path(), a).string();
+    INFO(relative);
+    REQUIRE(fs::exists(b + "/" + relative));
+    if (entry.path().filename() == "tuned.json")
+      CHECK(without_provenance(entry.path().string()) == without_provenance(b + "/" + relative));
+    else
+      CHECK(slurp(entry.path().string()) == slurp(b + "/" + relative));
+    ++files;
+  }
+  std::size_t in_b = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(b)) in_b += entry.is_regular_file() ? 1 : 0;
+  CHECK(in_b == files);
+  return files;
+}
+
+// 4 scenarios in the tuning set (3 ranks: blocks of 2, 1, 1), 2 in the held-out set
+// (3 ranks: one block empty), 3 s horizon.
+const std::string kStudy = R"([study]
+name = "tiny-ranks"
+seed = 4
+[plant]
+type = "cart_pendulum"
+[initial]
+x1_deg = -30.0
+[simulation]
+Ts = 1e-3
+horizon = 3.0
+[controller]
+laws = ["pdprl", "fprl"]
+[scenarios]
+default = "four"
+[scenarios.disturbances]
+none = []
+sine = [{ type = "sine", amplitude = 0.2, omega = 1.0 }]
+noisy = [{ type = "noise", rms = 0.1, omega_c = 20.0 }]
+[[scenarios.sets.four]]
+x1_deg = [-30.0, 20.0]
+[[scenarios.sets.four]]
+disturbance = ["sine", "noisy"]
+[[scenarios.sets.other]]
+samples = 2
+seed = 9
+x1_deg = { uniform = [-40.0, 40.0] }
+[objective.terms]
+settling_time_x1 = { weight = 1.0, aggregate = "mean", scale = "baseline" }
+chattering_tv = { weight = 0.5, aggregate = "max", scale = "baseline" }
+[tune]
+law = "pdprl"
+scenario_set = "four"
+heldout_set = "other"
+[tune.free]
+k2 = { lower = 1.0, upper = 20.0, log = true }
+beta2 = { lower = 0.2, upper = 0.9 }
+lambda1 = { lower = 1.0, upper = 10.0, log = true }
+)";
+
+const std::string kStages = R"([[tune.stage]]
+algorithm = "GN_CRS2_LM"
+max_evaluations = 20
+[[tune.stage]]
+algorithm = "LN_BOBYQA"
+max_evaluations = 10
+)";
+
+}  // namespace
+
+TEST_CASE("mpirun evaluate: 2 and 3 ranks give one process's bytes", "[mpi][evaluate]") {
+  const std::string dir = test::temporary_directory("mpi-evaluate");
+  test::write_text(dir + "/s.toml", kStudy + kStages);
+  for (const std::string set : {"four", "other"}) {
+    INFO("set " << set);
+    const std::string args = "evaluate '" + dir + "/s.toml' --scenarios " + set + " --json --out '" + dir;
+    const auto one = test::run_cli(args + "/one-" + set + "' --threads 2");
+    REQUIRE(one.exit_code == 0);
+    for (int ranks : {2, 3}) {
+      INFO(ranks << " ranks");
+      const std::string out = "/ranks" + std::to_string(ranks) + "-" + set;
+      const auto many = run_ranks(ranks, args + out + "' --threads " + (ranks == 3 ? "2" : "1"));
+      INFO(many.err);
+      REQUIRE(many.exit_code == 0);
+      CHECK(many.out == one.out);
+      CHECK(expect_same_tree(dir + "/one-" + set, dir + out) == 3);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mpirun tune: 2 ranks give one process's bytes", "[mpi][tune]") {
+  const std::string dir = test::temporary_directory("mpi-tune");
+  test::write_text(dir + "/s.toml", kStudy + kStages);
+  const auto one = test::run_cli("tune '" + dir + "/s.toml' --quiet --json --threads 2 --out '" + dir + "/one'");
+  INFO(one.err);
+  REQUIRE(one.exit_code == 0);
+  const auto two = run_ranks(2, "tune '" + dir + "/s.toml' --quiet --json --threads 1 --out '" + dir + "/two'");
+  INFO(two.err);
+  REQUIRE(two.exit_code == 0);
+  CHECK(expect_same_tree(dir + "/one", dir + "/two") == 4);  // tuned.json, history.csv, comparison.csv, log
+  nlohmann::json a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  a.erase("provenance");
+  b.erase("provenance");
+  CHECK(a == b);
+  CHECK(a["evaluations"].get<long>() == 30);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mpirun pareto: 2 ranks give one process's bytes", "[mpi][pareto]") {
+  const std::string dir = test::temporary_directory("mpi-pareto");
+  test::write_text(dir + "/s.toml", kStudy + R"([[tune.stage]]
+algorithm = "LN_BOBYQA"
+max_evaluations = 12
+[pareto]
+weights = [0.0, 0.5, 1.0]
+)");
+  const auto one = test::run_cli("pareto '" + dir + "/s.toml' --quiet --out '" + dir + "/one'");
+  INFO(one.err);
+  REQUIRE(one.exit_code == 0);
+  const auto two = run_ranks(2, "pareto '" + dir + "/s.toml' --quiet --out '" + dir + "/two'");
+  INFO(two.err);
+  REQUIRE(two.exit_code == 0);
+  // stdout names the output directory, which differs; the front's rows do not.
+  const auto rows = [](const std::string& text) { return text.substr(0, text.find("wrote ")); };
+  CHECK(rows(one.out) == rows(two.out));
+  CHECK(expect_same_tree(dir + "/one", dir + "/two") >= 3 + 3 * 4);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mpirun: a rank that throws ends the run with exit 1 and its message", "[mpi][failure]") {
+  const std::string dir = test::temporary_directory("mpi-failure");
+  test::write_text(dir + "/s.toml", kStudy + kStages);
+  for (int failing : {1, 2, 0}) {
+    INFO("failing rank " << failing);
+    const auto start = std::chrono::steady_clock::now();
+    const auto run = run_ranks(3, "tune '" + dir + "/s.toml' --quiet --out '" + dir + "/out'",
+                               "SMCTUNE_DEBUG_FAIL_RANK=" + std::to_string(failing));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    INFO(run.err);
+    CHECK(run.exit_code == 1);  // not timeout's 124: no hang
+    CHECK(seconds < 60.0);
+    CHECK_THAT(run.err, Contains("smctune: error: "));
+    CHECK_THAT(run.err, Contains("injected failure on rank " + std::to_string(failing)));
+    if (failing != 0) CHECK_THAT(run.err, Contains("rank " + std::to_string(failing) + " of 3: "));
+    CHECK_FALSE(fs::exists(dir + "/out/tuned.json"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mpirun tune: SIGINT to rank 0 leaves a partial result that --resume completes", "[mpi][tune][sigint]") {
+  const std::string dir = test::temporary_directory("mpi-sigint");
+  const std::string stages = "[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 200\n";
+  test::write_text(dir + "/s.toml", kStudy + stages);
+  const std::string out = dir + "/out";
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
+    const std::string study = dir + "/s.toml";
+    ::execl(SMCTUNE_MPIRUN, "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl", "self,vader", "-np", "2",
+            SMCTUNE_CLI_PATH, "tune", study.c_str(), "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::string log_path = out + "/evaluations.log";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::size_t records = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string text = slurp(log_path);
+    records = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    if (records >= 3 + 30) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const pid_t rank0 = rank_zero_of(child);
+  if (records < 3 + 30 || rank0 <= 0) ::kill(child, SIGKILL);
+  REQUIRE(records >= 3 + 30);
+  REQUIRE(rank0 > 0);
+  REQUIRE(::kill(rank0, SIGINT) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);  // mpirun reports rank 0's code
+  const nlohmann::json partial = nlohmann::json::parse(slurp(out + "/tuned.json"));
+  CHECK(partial["termination"] == "interrupted");
+  CHECK(partial["evaluations"].get<long>() < 200);
+
+  const auto resumed = run_ranks(2, "tune '" + dir + "/s.toml' --resume --quiet --out '" + out + "'");
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  const auto full = test::run_cli("tune '" + dir + "/s.toml' --quiet --out '" + dir + "/full'");
+  REQUIRE(full.exit_code == 0);
+  CHECK(expect_same_tree(dir + "/full", out) == 4);
+  fs::remove_all(dir);
+}
