@@ -8,21 +8,31 @@
 // and 2 threads: simulations per second, the 2-thread speed-up, and the cost of one
 // simulation inside the evaluator relative to simulate() of the same scenarios one by
 // one (same scenarios, same laws, one thread).
+// Ranks: built with MPI, a plain `smctune bench` also measures the evaluator over 2 MPI
+// ranks of 1 thread each by running itself as `mpirun -np 2 smctune bench
+// --evaluator-only --threads 1 --json` (mpirun from PATH or $SMCTUNE_MPIRUN; as root
+// with --allow-run-as-root) and reads that child's figure. Run under mpirun itself
+// (`mpirun -np N smctune bench`), it measures the evaluator over those N ranks with
+// --threads threads each (default 1) and skips the in-process thread comparison.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <numbers>
 
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <thread>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
 #include "evaluate/evaluator.hpp"
+#include "evaluate/rank_distribution.hpp"
 #include "sim/paper_scenario.hpp"
 #include "tight_loop.hpp"
 
@@ -33,6 +43,8 @@ struct BenchOptions {
   bool json = false;
   double min_time = 1.0;  // seconds spent per configuration and per contender
   std::string robust_study = "studies/robust-pendulum.toml";
+  bool evaluator_only = false;  // skip the single-simulation figures
+  int threads = 1;              // under mpirun: threads per rank
 };
 
 
@@ -62,8 +74,12 @@ double best_seconds(F&& f, double min_time) {
 
 // The evaluator over a study's default set, all its laws: 1 and 2 threads, and the same
 // scenarios through simulate() one at a time. Empty when the study file is missing.
+nlohmann::json bench_evaluator_over_ranks(const BenchOptions& o);
+nlohmann::json bench_two_ranks_in_child(const BenchOptions& o);
+
 nlohmann::json bench_evaluator(const BenchOptions& o) {
   if (!std::filesystem::exists(o.robust_study)) return nullptr;
+  if (rank_count() > 1) return bench_evaluator_over_ranks(o);
   const Study study = load_study(o.robust_study);
   const Evaluator evaluator(study);
   const ScenarioSet& set = evaluator.scenario_set();
@@ -103,11 +119,15 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
       two = std::min(two, best_seconds(evaluate_all, o.min_time / 4));
     }
   }
+  nlohmann::json ranks = bench_two_ranks_in_child(o);
+  if (ranks.contains("ranks_simulations_per_second"))
+    ranks["speedup_2_ranks"] = ranks["ranks_simulations_per_second"].get<double>() / (sims / one);
   return {{"study", study.name},
           {"scenario_set", set.name},
           {"scenarios", set.scenarios.size()},
           {"laws", study.laws.size()},
           {"simulations_per_evaluation", sims},
+          {"ranks_2_threads_1", ranks},
           {"threads_1_simulations_per_second", sims / one},
           {"threads_2_simulations_per_second", sims / two},
           {"speedup_2_threads", one / two},
@@ -116,10 +136,73 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
           {"hardware_threads", std::thread::hardware_concurrency()}};
 }
 
+// Under N ranks: the evaluator over every rank, o.threads threads each.
+nlohmann::json bench_evaluator_over_ranks(const BenchOptions& o) {
+  const Study study = load_study(o.robust_study);
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
+  const Evaluator evaluator(study);
+  const ScenarioSet& set = evaluator.scenario_set();
+  const double sims = static_cast<double>(set.scenarios.size() * study.laws.size());
+  volatile double sink = 0.0;
+  const auto evaluate_all = [&] {
+    for (LawKind law : study.laws) sink = sink + evaluator.evaluate(evaluator.baseline_controller(), law).cost;
+  };
+  double best = 1e300;
+  for (int round = 0; round < 4; ++round) best = std::min(best, best_seconds(evaluate_all, o.min_time / 4));
+  return {{"study", study.name},
+          {"scenario_set", set.name},
+          {"scenarios", set.scenarios.size()},
+          {"laws", study.laws.size()},
+          {"simulations_per_evaluation", sims},
+          {"ranks", rank_count()},
+          {"threads_per_rank", o.threads},
+          {"ranks_simulations_per_second", sims / best},
+          {"request_bytes", sizeof(std::int64_t) * 3 + sizeof(std::uint64_t) + sizeof(ControllerSpec) + sizeof(LawKind)},
+          {"reply_bytes_per_scenario", sizeof(ScenarioOutcome)},
+          {"hardware_threads", std::thread::hardware_concurrency()}};
+}
+
+std::string shell_word(const std::string& s) {
+  std::string quoted = "'";
+  for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// `mpirun -np 2 <this program> bench --evaluator-only --threads 1 --json`: its
+// evaluation figures, or {"unavailable": reason}.
+nlohmann::json bench_two_ranks_in_child(const BenchOptions& o) {
+  if (!built_with_mpi()) return {{"unavailable", "built without MPI"}};
+  const char* from_env = std::getenv("SMCTUNE_MPIRUN");
+  const std::string mpirun = from_env != nullptr && *from_env != '\0' ? from_env : "mpirun";
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return {{"unavailable", "cannot find this program: " + error.message()}};
+  char min_time[64];
+  std::snprintf(min_time, sizeof min_time, "%.17g", o.min_time);
+  const std::string command = shell_word(mpirun) + (::geteuid() == 0 ? " --allow-run-as-root" : "") +
+                              " --oversubscribe -np 2 " + shell_word(self.string()) +
+                              " bench --evaluator-only --threads 1 --json --min-time " + min_time + " --robust-study " +
+                              shell_word(o.robust_study) + " 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return {{"unavailable", "cannot run " + mpirun}};
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+  const int status = ::pclose(pipe);
+  const nlohmann::json child = nlohmann::json::parse(text, nullptr, false);
+  if (status != 0 || child.is_discarded() || !child.contains("evaluation") || !child["evaluation"].is_object())
+    return {{"unavailable", "`" + mpirun + " -np 2 smctune bench` failed (exit status " + std::to_string(status) + ")"}};
+  nlohmann::json figures = child["evaluation"];
+  figures["command"] = mpirun + (::geteuid() == 0 ? " --allow-run-as-root" : "") +
+                      " --oversubscribe -np 2 smctune bench --evaluator-only --threads 1";
+  return figures;
+}
+
 void run_bench(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   volatile double sink = 0.0;
   for (double Ts : {1e-3, 1e-4}) {
+    if (o.evaluator_only) break;
     const ClosedLoopSpec spec = paper_disturbed_scenario(Ts);
     const bench::TightLoopParams tp = tight_params(spec);
     long steps = 0;
@@ -143,15 +226,25 @@ void run_bench(const BenchOptions& o) {
     std::cout << nlohmann::json{{"simulation", rows}, {"evaluation", evaluation}}.dump(2) << '\n';
     return;
   }
-  std::printf("smctune bench: one simulation, one thread (best of repeated runs)\n");
-  std::printf("%-8s %8s %12s %12s %14s %14s %8s\n", "Ts", "steps", "ns/step", "sims/s", "tight ns/step", "tight sims/s",
-              "ratio");
-  for (const auto& r : rows)
-    std::printf("%-8g %8ld %12.1f %12.1f %14.1f %14.1f %8.3f\n", r["Ts"].get<double>(), r["steps"].get<long>(),
-                r["ns_per_step"].get<double>(), r["simulations_per_second"].get<double>(),
-                r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
-                r["ratio_to_tight_loop"].get<double>());
-  std::printf("ratio = smctune / tight loop (tests/bench/tight_loop.cpp), same model, measured in this run\n");
+  if (evaluation.is_object() && evaluation.contains("ranks")) {
+    std::printf("smctune bench: evaluator over %d MPI ranks x %d thread(s), %s set '%s' (%zu scenarios x %zu laws)\n",
+                evaluation["ranks"].get<int>(), evaluation["threads_per_rank"].get<int>(),
+                evaluation["study"].get<std::string>().c_str(), evaluation["scenario_set"].get<std::string>().c_str(),
+                evaluation["scenarios"].get<std::size_t>(), evaluation["laws"].get<std::size_t>());
+    std::printf("  %10.1f simulations/s (best of repeated runs)\n", evaluation["ranks_simulations_per_second"].get<double>());
+    return;
+  }
+  if (!o.evaluator_only) {
+    std::printf("smctune bench: one simulation, one thread (best of repeated runs)\n");
+    std::printf("%-8s %8s %12s %12s %14s %14s %8s\n", "Ts", "steps", "ns/step", "sims/s", "tight ns/step",
+                "tight sims/s", "ratio");
+    for (const auto& r : rows)
+      std::printf("%-8g %8ld %12.1f %12.1f %14.1f %14.1f %8.3f\n", r["Ts"].get<double>(), r["steps"].get<long>(),
+                  r["ns_per_step"].get<double>(), r["simulations_per_second"].get<double>(),
+                  r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
+                  r["ratio_to_tight_loop"].get<double>());
+    std::printf("ratio = smctune / tight loop (tests/bench/tight_loop.cpp), same model, measured in this run\n");
+  }
   if (evaluation.is_null()) {
     std::printf("\nevaluator: %s not found (run from the source tree or pass --robust-study)\n", o.robust_study.c_str());
     return;
@@ -163,6 +256,14 @@ void run_bench(const BenchOptions& o) {
   std::printf("  2 threads   %10.1f simulations/s   speed-up %.2fx (%u hardware threads)\n",
               evaluation["threads_2_simulations_per_second"].get<double>(),
               evaluation["speedup_2_threads"].get<double>(), evaluation["hardware_threads"].get<unsigned>());
+  const nlohmann::json& ranks = evaluation["ranks_2_threads_1"];
+  std::printf("  1 rank  x 1 thread  %10.1f simulations/s\n", evaluation["threads_1_simulations_per_second"].get<double>());
+  if (ranks.contains("ranks_simulations_per_second"))
+    std::printf("  2 ranks x 1 thread  %10.1f simulations/s   speed-up %.2fx (child run: %s)\n",
+                ranks["ranks_simulations_per_second"].get<double>(), ranks["speedup_2_ranks"].get<double>(),
+                ranks["command"].get<std::string>().c_str());
+  else
+    std::printf("  2 ranks x 1 thread  unavailable: %s\n", ranks.value("unavailable", std::string("?")).c_str());
   std::printf("  simulate()  %10.1f simulations/s   (the same scenarios one by one, 1 thread)\n",
               evaluation["simulate_one_by_one_simulations_per_second"].get<double>());
   std::printf("  cost of one simulation inside the evaluator / one simulate(): %.3f\n",
@@ -177,6 +278,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("--json", options->json, "print one JSON document on stdout");
   cmd->add_option("--min-time", options->min_time, "seconds of timing per configuration")->check(CLI::PositiveNumber);
   cmd->add_option("--robust-study", options->robust_study, "study whose default scenario set the evaluator bench runs");
+  cmd->add_flag("--evaluator-only", options->evaluator_only, "only the evaluator figures (no single-simulation timing)");
+  cmd->add_option("--threads", options->threads, "under mpirun: threads per rank (default 1)")->check(CLI::PositiveNumber);
   cmd->callback([options] { run_bench(*options); });
 }
 
