@@ -8,6 +8,7 @@
 #include <nlopt.hpp>
 #include <tbb/version.h>
 
+#include "evaluate/rank_distribution.hpp"
 #include "study/study_problems.hpp"
 
 namespace smctune::cli {
@@ -44,6 +45,7 @@ Provenance gather_provenance(int threads, bool resumed) {
                     "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   p.compiler = __VERSION__;
   p.threads = threads;
+  p.ranks = rank_count();
   p.resumed = resumed;
   return p;
 }

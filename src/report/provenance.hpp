@@ -17,6 +17,7 @@ struct Provenance {
   std::string nlohmann_json;
   std::string compiler;
   int threads = 0;                      // --threads (0: all cores)
+  int ranks = 1;                        // MPI ranks (mpirun -np; docs/cluster.md)
   bool resumed = false;                 // --resume
 };
 

@@ -103,6 +103,7 @@ nlohmann::json provenance_json(const TuneSummary& summary, const Provenance& p) 
           {"replayed_evaluations", summary.replayed},
           {"resumed", p.resumed},
           {"threads", p.threads},
+          {"mpi_ranks", p.ranks},
           {"git_commit", p.git_commit},
           {"git_dirty", p.git_dirty},
           {"smctune", p.smctune},
