@@ -50,6 +50,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED)   # header-only: Boost.Math quadrature
 find_package(Catch2 2 REQUIRED)
+# MPI ranks (docs/cluster.md): optional, on by default when an MPI is found.
+option(SMCTUNE_WITH_MPI "distribute evaluations over MPI ranks when MPI is found" ON)
+if(SMCTUNE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+set(SMCTUNE_MPI_ENABLED OFF)
+if(SMCTUNE_WITH_MPI AND MPI_CXX_FOUND)
+  set(SMCTUNE_MPI_ENABLED ON)
+endif()
+message(STATUS "smctune: MPI ranks ${SMCTUNE_MPI_ENABLED}")
 
 set(SMCTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -108,6 +118,15 @@ smctune_module(objectives DEPENDS util)
 smctune_module(sim DEPENDS control objectives PUBLIC Boost::boost)
 smctune_module(scenario DEPENDS sim)
 smctune_module(evaluate DEPENDS scenario PUBLIC TBB::tbb)
+# One of the two implementations of evaluate/rank_distribution.hpp (docs/cluster.md).
+get_target_property(SMCTUNE_EVALUATE_SOURCES smctune_evaluate SOURCES)
+if(SMCTUNE_MPI_ENABLED)
+  list(FILTER SMCTUNE_EVALUATE_SOURCES EXCLUDE REGEX "/rank_distribution_serial\\.cpp$")
+  target_link_libraries(smctune_evaluate PRIVATE MPI::MPI_CXX)
+else()
+  list(FILTER SMCTUNE_EVALUATE_SOURCES EXCLUDE REGEX "/rank_distribution_mpi\\.cpp$")
+endif()
+set_target_properties(smctune_evaluate PROPERTIES SOURCES "${SMCTUNE_EVALUATE_SOURCES}")
 smctune_module(fit DEPENDS scenario PUBLIC Ceres::ceres)
 smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt)
 smctune_module(study DEPENDS tune PRIVATE tomlplusplus::tomlplusplus)
@@ -139,6 +158,7 @@ target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI1
 enable_testing()
 include(Catch)
 file(GLOB_RECURSE SMCTUNE_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp tests/support/*.cpp)
+list(FILTER SMCTUNE_TEST_SOURCES EXCLUDE REGEX "/tests/mpi/")
 add_executable(smctune_tests tests/catch_main.cpp ${SMCTUNE_TEST_SOURCES})
 target_include_directories(smctune_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(smctune_tests PRIVATE smctune_lib smctune_tight_loop Catch2::Catch2)
@@ -147,3 +167,20 @@ target_compile_definitions(smctune_tests PRIVATE
   SMCTUNE_CLI_PATH="$<TARGET_FILE:smctune>")
 add_dependencies(smctune_tests smctune)
 catch_discover_tests(smctune_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Multi-rank end-to-end tests (tests/mpi/): `mpirun -np 2` against one process. Their own
+# executable so that each test carries a timeout (a hang is a failure, not a stuck CI).
+if(SMCTUNE_MPI_ENABLED)
+  find_program(SMCTUNE_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+  file(GLOB SMCTUNE_MPI_TEST_SOURCES CONFIGURE_DEPENDS tests/mpi/*_test.cpp)
+  add_executable(smctune_mpi_tests tests/catch_main.cpp ${SMCTUNE_MPI_TEST_SOURCES} tests/support/cli_runner.cpp)
+  target_include_directories(smctune_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(smctune_mpi_tests PRIVATE smctune_lib Catch2::Catch2)
+  target_compile_definitions(smctune_mpi_tests PRIVATE
+    SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SMCTUNE_CLI_PATH="$<TARGET_FILE:smctune>"
+    SMCTUNE_MPIRUN="${SMCTUNE_MPIEXEC}")
+  add_dependencies(smctune_mpi_tests smctune)
+  catch_discover_tests(smctune_mpi_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 300 LABELS mpi)
+endif()

@@ -8,6 +8,8 @@
 // SIGINT: the evaluation in progress finishes and is logged, the partial result (best
 // point so far) is written, exit code 130; `--resume` then continues to the answer an
 // uninterrupted run gives, bit for bit. A second SIGINT restores the default action.
+// Under mpirun with several ranks SIGTERM counts as SIGINT on rank 0: mpirun turns a
+// Ctrl-C into SIGTERM to every rank (the workers ignore it; docs/cluster.md).
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -22,6 +24,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/provenance.hpp"
+#include "evaluate/rank_distribution.hpp"
 #include "report/evaluation_log.hpp"
 #include "report/tune_report.hpp"
 #include "study/study_problems.hpp"
@@ -63,15 +66,22 @@ void run_tune(const TuneOptions& o) {
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
   struct sigaction previous {};
+  struct sigaction previous_term {};
+  const bool ranks = rank_count() > 1;
   sigaction(SIGINT, &action, &previous);
+  if (ranks) sigaction(SIGTERM, &action, &previous_term);
+  const auto restore = [&] {
+    sigaction(SIGINT, &previous, nullptr);
+    if (ranks) sigaction(SIGTERM, &previous_term, nullptr);
+  };
   std::optional<TuneStudyResult> tuned;
   try {
     tuned = tune_study(problem, options);
   } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
+    restore();
     throw;
   }
-  sigaction(SIGINT, &previous, nullptr);
+  restore();
   const TuneStudyResult& result = *tuned;
   const nlohmann::json d = write_tune_result(out_dir, result, gather_provenance(o.common.threads, o.resume));
 
