@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "objectives/objective_catalog.hpp"
 
@@ -34,10 +35,28 @@ ClosedLoopMetrics penalise_failure(const ClosedLoopMetrics& accumulated, const F
         break;
       case FailureRule::extrapolated: p = std::max(v, 2.0 * v * (T / elapsed)); break;
       case FailureRule::doubled: p = 2.0 * v; break;
+      case FailureRule::failure_indicator: p = 1.0; break;
     }
     out.*(info.member) = clean(p);
   }
   return out;
+}
+
+void apply_failure_floor(std::span<ObjectiveValues> values, std::span<const bool> failed) {
+  if (values.size() != failed.size()) throw std::invalid_argument("apply_failure_floor: sizes differ");
+  const auto catalog = objective_catalog();
+  const bool any_completed = std::find(failed.begin(), failed.end(), false) != failed.end();
+  for (std::size_t k = 0; k < objective_count; ++k) {
+    double floor = 0.0;
+    if (any_completed) {
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (!failed[i]) floor = std::max(floor, values[i][k]);
+    } else if (catalog[k].failure == FailureRule::extrapolated || catalog[k].failure == FailureRule::doubled) {
+      floor = failure_value_cap;
+    }
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (failed[i]) values[i][k] = clean(std::max(values[i][k], floor));
+  }
 }
 
 ClosedLoopMetrics clamp_to_finite(const ClosedLoopMetrics& metrics) {

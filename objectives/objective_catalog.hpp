@@ -22,20 +22,31 @@ enum class FailureRule {
   fall_limit_bound,   // max(v, c x_f^k T^m)          (x1 integrals: |x1| < x_f while running)
   extrapolated,       // max(v, 2 v T / t_end)        (sums and integrals of unbounded signals)
   doubled,            // 2 v                          (peaks and RMS values)
+  failure_indicator,  // 1                            (the `failed` objective)
 };
+
+/// Which way an objective improves. Every per-trajectory objective of the catalogue is
+/// lower-is-better (times, errors, efforts, peaks, chattering, the failure indicator);
+/// the field is there so that outputs state it and reducers of other quantities
+/// (success rate) can say higher-is-better.
+enum class Direction { lower_is_better, higher_is_better };
+
+std::string_view to_string(Direction direction);  // "lower" | "higher"
 
 struct ObjectiveInfo {
   std::string_view name;
   std::string_view unit;
   double ClosedLoopMetrics::*member;
   FailureRule failure;
+  Direction direction = Direction::lower_is_better;
+  bool depends_on_Ts = false;  // chattering figures: state the Ts they were measured at
   // fixed_floor: floor; fall_limit_bound: coefficient c, powers k of x_f and m of T.
   double floor_or_coefficient = 0.0;
   int fall_limit_power = 0;
   int horizon_power = 0;
 };
 
-inline constexpr std::size_t objective_count = 23;
+inline constexpr std::size_t objective_count = 30;
 using ObjectiveValues = std::array<double, objective_count>;
 
 /// All objectives, in catalogue order.

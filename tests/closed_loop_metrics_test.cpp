@@ -81,8 +81,12 @@ TEST_CASE("second-order response: overshoot exp(-zeta pi / sqrt(1 - zeta^2)), se
   sig.x3 = [&](double t) { return 0.2 * x(t); };  // the cart likewise, x3(0) = -0.2 m
   const auto m = metrics_of_trajectory(sampled(sig, Ts, T), Ts, T, T / 2);
   const double overshoot = std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta));
-  CHECK(m.overshoot_x1 == Approx(overshoot).margin(1e-5));
-  CHECK(m.overshoot_x3 == Approx(overshoot).margin(1e-5));  // fraction of |x3(0)|
+  // Absolute excursions past 0 (rad, m), not fractions of the initial offset.
+  CHECK(m.overshoot_x1 == Approx(overshoot * std::abs(x0)).margin(1e-5));
+  CHECK(m.overshoot_x3 == Approx(overshoot * 0.2).margin(1e-5));
+  CHECK(m.peak_abs_x3 == Approx(0.2).margin(1e-12));  // |x3(0)| is the largest excursion
+  CHECK(m.final_abs_x1 == Approx(std::abs(x(T))).margin(1e-12));
+  CHECK(m.final_abs_x3 == Approx(0.2 * std::abs(x(T))).margin(1e-12));
   const double settle = last_exit(x, 0.02 * std::abs(x0), T);
   CHECK(m.settling_time_x1 == Approx(settle).margin(Ts));
   // Lyapunov: int_0^inf x^2 dt = x0^2 (1 + 4 zeta^2) / (4 zeta omega) for x'(0) = 0.
@@ -95,7 +99,9 @@ TEST_CASE("overshoot of the cart from x3(0) = 0 is its largest excursion in metr
   sig.x3 = [](double t) { return 0.3 * std::sin(t) * std::exp(-t); };
   const auto m = metrics_of_trajectory(sampled(sig, Ts, T), Ts, T, T / 2);
   // Peak of sin t e^-t at t = pi/4.
-  CHECK(m.overshoot_x3 == Approx(0.3 * std::sin(std::numbers::pi / 4) * std::exp(-std::numbers::pi / 4)).margin(1e-6));
+  const double peak = 0.3 * std::sin(std::numbers::pi / 4) * std::exp(-std::numbers::pi / 4);
+  CHECK(m.overshoot_x3 == Approx(peak).margin(1e-6));
+  CHECK(m.peak_abs_x3 == m.overshoot_x3);
 }
 
 TEST_CASE("square wave: total variation, Delta-u energy and effort", "[objectives]") {
@@ -148,9 +154,11 @@ TEST_CASE("reaching times, observer RMS error and steady-state error", "[objecti
   sig.x1 = [](double) { return -0.004; };
   sig.x3 = [](double t) { return 0.05 * std::sin(2 * std::numbers::pi * t); };
   const auto m = metrics_of_trajectory(sampled(sig, Ts, T), Ts, T, 5.0);
-  CHECK(m.reaching_time_s1 == Approx(std::log(100.0)).margin(Ts));
-  CHECK(m.reaching_time_s2 == Approx(last_exit(s2, 1e-2, T)).margin(Ts));
-  CHECK(m.reaching_time_s2 > 6.0);  // not 0: s2 starts at 0 but is driven away
+  CHECK(m.sustained_reaching_time_s1 == Approx(std::log(100.0)).margin(Ts));
+  CHECK(m.first_reaching_time_s1 == m.sustained_reaching_time_s1);  // e^-t never comes back
+  CHECK(m.sustained_reaching_time_s2 == Approx(last_exit(s2, 1e-2, T)).margin(Ts));
+  CHECK(m.sustained_reaching_time_s2 > 6.0);  // not 0: s2 starts at 0 but is driven away
+  CHECK(m.first_reaching_time_s2 == 0.0);     // ... but it is on the surface at t = 0
   CHECK(m.observer_rms_error == Approx(0.1).epsilon(1e-12));
   CHECK(m.steady_state_error_x1 == Approx(0.004).epsilon(1e-12));
   CHECK(m.steady_state_error_x3 == Approx(0.05 / std::sqrt(2.0)).epsilon(1e-3));  // one period in [9, 10]
@@ -163,7 +171,8 @@ TEST_CASE("a never-settling run reports the horizon", "[objectives]") {
   sig.s1 = [](double) { return 1.0; };
   const auto m = metrics_of_trajectory(sampled(sig, Ts, T), Ts, T, T / 2);
   CHECK(m.settling_time_x1 == T);
-  CHECK(m.reaching_time_s1 == T);
+  CHECK(m.sustained_reaching_time_s1 == T);
+  CHECK(m.first_reaching_time_s1 == T);
 }
 
 TEST_CASE("the closed loop's streaming metrics equal the pure function of its recorded trajectory", "[objectives]") {

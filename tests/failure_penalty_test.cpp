@@ -27,12 +27,42 @@ TEST_CASE("a failed run gets the documented finite penalty for every objective",
     CHECK(v <= failure_value_cap);
   }
   CHECK(p.settling_time_x1 == 20.0);  // 2 T
-  CHECK(p.reaching_time_s2 == 20.0);
-  CHECK(p.overshoot_x1 == 2.0);
+  CHECK(p.sustained_reaching_time_s2 == 20.0);
+  CHECK(p.first_reaching_time_s1 == 20.0);
+  CHECK(p.overshoot_x1 == 1.5);  // x_f: |x1| < x_f while running
+  CHECK(p.failed == 1.0);
   CHECK(p.ise_x1 == Approx(2 * 1.5 * 1.5 * 10.0));
   CHECK(p.itae_x1 == Approx(1.5 * 100.0));
   CHECK(p.effort == Approx(2 * 5.0 * 10.0 / 2.5));  // rate extrapolated to T, doubled
   CHECK(p.max_abs_u == 14.0);
   CHECK(p.chattering_tv == failure_value_cap);
   CHECK(p.chattering_energy == failure_value_cap);
+}
+
+TEST_CASE("the failure floor raises a failed run to the set's worst completed value", "[objectives][failure]") {
+  // Scenario 0 failed at t = 0 (nothing accumulated), 1 and 2 completed.
+  ClosedLoopMetrics completed_a, completed_b, at_start;
+  completed_a.chattering_energy = 50.0;
+  completed_a.max_abs_u = 3.0;
+  completed_b.chattering_energy = 20.0;
+  completed_b.max_abs_u = 9.0;
+  const FailureContext c{10.0, 1.5, 0.0, 1e-3};
+  std::vector<ObjectiveValues> values = {objective_values(penalise_failure(at_start, c)), objective_values(completed_a),
+                                         objective_values(completed_b)};
+  const bool failed[] = {true, false, false};
+  apply_failure_floor(values, failed);
+  for (std::size_t k = 0; k < objective_count; ++k) {
+    CHECK(values[0][k] >= values[1][k]);
+    CHECK(values[0][k] >= values[2][k]);
+  }
+  CHECK(values[0][*find_objective("chattering_energy")] == 50.0);
+  CHECK(values[0][*find_objective("max_abs_u")] == 9.0);
+  CHECK(values[1][*find_objective("max_abs_u")] == 3.0);  // completed runs untouched
+
+  // No completed run: sums and peaks go to the cap.
+  std::vector<ObjectiveValues> all_failed = {objective_values(penalise_failure(at_start, c))};
+  const bool one[] = {true};
+  apply_failure_floor(all_failed, one);
+  CHECK(all_failed[0][*find_objective("chattering_tv")] == failure_value_cap);
+  CHECK(all_failed[0][*find_objective("settling_time_x1")] == 20.0);
 }

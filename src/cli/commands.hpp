@@ -2,7 +2,8 @@
 // The verbs of `smctune` (DESIGN.md "Command line"). Each verb lives in its own
 // <verb>_command.cpp: it declares its options on a CLI11 subcommand and calls the
 // library. Exit codes: 0 success, 1 runtime failure, 2 refused input (bad study file
-// or flag), 130 interrupted.
+// or flag), 3 `tune` found no point meeting every [requirements] limit on the tuning set
+// (results written, least-violating point; docs/requirements.md), 130 interrupted.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,6 +47,11 @@ void add_fit_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_pareto_command(CLI::App& app);
+
+/// Thrown by `tune` after writing a result that meets not every requirement: main exits 3.
+struct Infeasible : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Thrown by a verb stopped by SIGINT after writing its partial result: main exits 130.
 struct Interrupted : std::runtime_error {

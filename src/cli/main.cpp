@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
   } catch (const smctune::StudyError& e) {
     std::cerr << "smctune: refused: " << e.what() << '\n';
     return 2;
+  } catch (const smctune::cli::Infeasible& e) {
+    std::cerr << "smctune: infeasible: " << e.what() << '\n';
+    return 3;
   } catch (const smctune::cli::Interrupted& e) {
     std::cerr << "smctune: interrupted: " << e.what() << '\n';
     return 130;

@@ -5,6 +5,8 @@
 // tuned.json document alone), and writes <out>/tuned.json, history.csv, comparison.csv
 // and the checkpoint evaluations.log. Progress goes to stderr (bar on a terminal, a line
 // every few seconds otherwise, nothing with --quiet).
+// Exit code 3 when the study has [requirements] and no evaluated point met them all on
+// the tuning set (the least-violating gains are written and printed).
 // SIGINT: the evaluation in progress finishes and is logged, the partial result (best
 // point so far) is written, exit code 130; `--resume` then continues to the answer an
 // uninterrupted run gives, bit for bit. A second SIGINT restores the default action.
@@ -74,6 +76,11 @@ void run_tune(const TuneOptions& o) {
     std::printf("tune %s: law %s, %zu evaluations (%s), best cost %.6g, wall time %.1f s\n", study.name.c_str(),
                 d["law"].get<std::string>().c_str(), result.summary.history.size(), result.summary.termination.c_str(),
                 result.summary.best_cost, result.summary.wall_time);
+    if (result.status != TuneStatus::unconstrained)
+      std::printf("requirements on the tuning set: %s%s\n", std::string(to_string(result.status)).c_str(),
+                  result.status == TuneStatus::infeasible
+                      ? " (no evaluated point met them all: these are the least-violating gains)"
+                      : " (every requirement holds)");
     std::printf("tuned gains:");
     for (const auto& [name, value] : d["searched"].items()) std::printf(" %s=%.6g", name.c_str(), value.get<double>());
     std::printf("\ncontinuity residual k + k1 + k2 - eps1 - eps2 = %.3g\n\n%s\nwrote %s/tuned.json, history.csv, "
@@ -84,6 +91,9 @@ void run_tune(const TuneOptions& o) {
   std::fflush(stdout);
   if (result.summary.interrupted)
     throw Interrupted("partial result written to " + options.out_dir.string() + "; continue with --resume");
+  if (result.status == TuneStatus::infeasible)
+    throw Infeasible("no evaluated point meets every requirement on the tuning set; the least-violating gains and "
+                     "their margins are in " + options.out_dir.string() + "/tuned.json (exit code 3)");
 }
 
 }  // namespace

@@ -31,7 +31,11 @@ nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluato
   const auto catalog = objective_catalog();
   for (std::size_t k = 0; k < objective_count; ++k) {
     const ObjectiveAggregates& a = e.aggregated[k];
-    aggregated[std::string(catalog[k].name)] = {{"mean", a.mean}, {"max", a.max}, {"p90", a.p90}, {"cvar90", a.cvar90}};
+    nlohmann::json entry = {{"mean", a.mean}, {"max", a.max}, {"p90", a.p90}, {"cvar90", a.cvar90},
+                            {"unit", catalog[k].unit}, {"better", to_string(catalog[k].direction)}};
+    if (catalog[k].depends_on_Ts)  // chattering figures depend on the sample period
+      entry["Ts"] = e.Ts_min == e.Ts_max ? nlohmann::json(e.Ts_min) : nlohmann::json::array({e.Ts_min, e.Ts_max});
+    aggregated[std::string(catalog[k].name)] = entry;
   }
   nlohmann::json terms = nlohmann::json::array();
   const WeightedCost& cost = evaluator.cost();
@@ -50,6 +54,8 @@ nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluato
           {"success_rate", e.success_rate},
           {"scenarios", e.scenarios.size()},
           {"scenario_set", evaluator.scenario_set().name},
+          {"Ts_min", e.Ts_min},
+          {"Ts_max", e.Ts_max},
           {"failure_weight", cost.failure_weight},
           {"terms", terms},
           {"aggregated", aggregated}};
@@ -58,7 +64,7 @@ nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluato
 std::string evaluation_table(std::span<const Evaluation> evaluations, const Evaluator& evaluator) {
   std::string out;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-22s %-10s", "objective (mean / max)", "unit");
+  std::snprintf(buf, sizeof buf, "%-26s %-15s", "objective (mean / max)", "unit");
   out += buf;
   for (const Evaluation& e : evaluations) {
     std::snprintf(buf, sizeof buf, " %25s", std::string(to_string(e.law)).c_str());
@@ -67,8 +73,13 @@ std::string evaluation_table(std::span<const Evaluation> evaluations, const Eval
   out += "\n";
   const auto catalog = objective_catalog();
   for (std::size_t k = 0; k < objective_count; ++k) {
-    std::snprintf(buf, sizeof buf, "%-22s %-10.10s", std::string(catalog[k].name).c_str(),
-                  std::string(catalog[k].unit).c_str());
+    std::string unit(catalog[k].unit);
+    if (catalog[k].depends_on_Ts && !evaluations.empty()) {
+      char ts[48];
+      std::snprintf(ts, sizeof ts, " @Ts=%g", evaluations.front().Ts_min);
+      unit += ts;
+    }
+    std::snprintf(buf, sizeof buf, "%-26s %-15.15s", std::string(catalog[k].name).c_str(), unit.c_str());
     out += buf;
     for (const Evaluation& e : evaluations) {
       std::snprintf(buf, sizeof buf, " %12.5g / %-10.5g", e.aggregated[k].mean, e.aggregated[k].max);

@@ -92,6 +92,20 @@ struct Evaluator::Impl {
     scratch.reserve(n);
     e.failures = 0;
     for (const ScenarioOutcome& s : e.scenarios) e.failures += s.failed ? 1 : 0;
+    if (e.failures > 0) {  // failed runs score no better than the set's completed ones
+      std::vector<ObjectiveValues> values(n);
+      for (std::size_t i = 0; i < n; ++i) values[i] = e.scenarios[i].values;
+      const std::unique_ptr<bool[]> failed(new bool[n]);
+      for (std::size_t i = 0; i < n; ++i) failed[i] = e.scenarios[i].failed;
+      apply_failure_floor(values, std::span<const bool>(failed.get(), n));
+      for (std::size_t i = 0; i < n; ++i) e.scenarios[i].values = values[i];
+    }
+    e.Ts_min = INFINITY;
+    e.Ts_max = 0.0;
+    for (const SimulationOptions& o : options) {
+      e.Ts_min = std::min(e.Ts_min, o.Ts);
+      e.Ts_max = std::max(e.Ts_max, o.Ts);
+    }
     e.success_rate = success_rate(e.failures, n);
     for (std::size_t k = 0; k < objective_count; ++k) {
       for (std::size_t i = 0; i < n; ++i) column[i] = e.scenarios[i].values[k];

@@ -14,8 +14,9 @@
 // "baseline" scales ([objective] terms) are the study's own gains evaluated here, once,
 // at construction, for each of the study's laws (and [objective].baseline_law).
 //
-// Failures (non_finite, fell, singular_control) are penalised per objective
-// (objectives/failure_penalty.hpp), counted, and charged in the cost
+// Failures (non_finite, fell, singular_control) are penalised per objective and floored
+// at the set's worst completed value (objectives/failure_penalty.hpp), counted, and
+// charged in the cost
 // (objectives/weighted_cost.hpp). The cost is always finite.
 #include <cstddef>
 #include <memory>
@@ -54,6 +55,8 @@ struct Evaluation {
   double cost = 0.0;                                  // J, finite
   std::size_t failures = 0;
   double success_rate = 1.0;
+  double Ts_min = 0.0;  // s, least sample period over the set (chattering figures depend on Ts)
+  double Ts_max = 0.0;  // s, largest (= Ts_min when the set shares one Ts)
   std::array<ObjectiveAggregates, objective_count> aggregated{};  // every objective
   std::vector<double> term_values;                    // A_j of each cost term (objective units)
   std::vector<double> term_scales;                    // s_j used

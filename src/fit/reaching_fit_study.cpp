@@ -99,7 +99,7 @@ ClosedLoopReport closed_loop_report(const Study& study, const FitSettings& setti
                           ? reaching_time_quadrature(law, study.controller.gains, s1_abs) -
                                 reaching_time_quadrature(law, study.controller.gains, report.threshold)
                           : 0.0;
-      const double reached = result.metrics.reaching_time_s1;
+      const double reached = result.metrics.sustained_reaching_time_s1;
       const bool never = reached >= spec.options.horizon - 0.5 * spec.options.Ts;
       if (result.status == SimulationStatus::completed && !never && std::isfinite(reached)) {
         run.measured = reached;

@@ -122,7 +122,8 @@ nlohmann::json write_paper_reproduction(const ReproductionInputs& in, const std:
   md += "## Figs. 5-7: the closed loop without disturbance (Section 3.2.1)\n\n";
   md += "Settling: last exit from the 2 % band of |x1(0)| (pendulum) and from 1 cm (cart); the paper's "
         "\"convergence times\" are read off its curves. γ1, γ2, p, φs are not in the paper: see the study file.\n\n";
-  md += "| law | status | pendulum: paper (s) | pendulum: smctune (s) | cart: paper (s) | cart: smctune (s) | overshoot x1 | TV of u | max abs u |\n"
+  md += "| law | status | pendulum: paper (s) | pendulum: smctune (s) | cart: paper (s) | cart: smctune (s) | overshoot x1 (rad) | TV of u (Ts = " +
+        fmt(pendulum.simulation.Ts) + " s) | max abs u |\n"
         "|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json s321 = nlohmann::json::array();
   Study pendulum_run = pendulum;

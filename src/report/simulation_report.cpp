@@ -12,7 +12,11 @@ nlohmann::json simulation_to_json(const ClosedLoopSpec& spec, const SimulationRe
       {"settling_time_x1", m.settling_time_x1}, {"settling_time_x3", m.settling_time_x3},
       {"overshoot_x1", m.overshoot_x1},         {"chattering_tv", m.chattering_tv},
       {"chattering_energy", m.chattering_energy}, {"effort", m.effort},
-      {"max_abs_u", m.max_abs_u},               {"reaching_time_s1", m.reaching_time_s1},
+      {"max_abs_u", m.max_abs_u},
+      {"first_reaching_time_s1", m.first_reaching_time_s1},
+      {"sustained_reaching_time_s1", m.sustained_reaching_time_s1},
+      {"final_abs_x3", m.final_abs_x3},         {"peak_abs_x3", m.peak_abs_x3},
+      {"Ts", spec.options.Ts},  // the chattering figures depend on it
   };
   if (spec.controller.observer != ObserverKind::none) metrics["observer_rms_error"] = m.observer_rms_error;
   return {

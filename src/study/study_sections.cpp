@@ -6,17 +6,19 @@
 #include "evaluate/objective_section.hpp"
 #include "scenario/scenario_set.hpp"
 #include "sim/reach_section.hpp"
+#include "study/requirements_section.hpp"
 #include "tune/pareto_sweep.hpp"
 #include "tune/tune_settings.hpp"
 
 namespace smctune {
 
 // Section validators, one line per module (alphabetical).
-static constexpr std::array<StudySectionParser, 6> kSections = {{
+static constexpr std::array<StudySectionParser, 7> kSections = {{
     {"fit", &validate_fit_section},
     {"objective", &validate_objective_section},
     {"pareto", &validate_pareto_section},
     {"reach", &validate_reach_section},
+    {"requirements", &validate_requirements_section},
     {"scenarios", &validate_scenarios_section},
     {"tune", &validate_tune_section},
 }};

@@ -15,6 +15,10 @@
 //   AUGLAG        wrapper yes             yes (penalty around the local solver)
 //   AUGLAG_EQ     wrapper yes             yes (equalities by penalty, the rest by the local)
 //
+// Inequality constraints ([requirements], src/tune/tuner.hpp stage_takes_inequalities):
+// GN_ISRES, LN_COBYLA, AUGLAG, and AUGLAG_EQ with local LN_COBYLA take them; every other
+// stage ranks candidates feasibility-first (src/tune/feasibility_ranking.hpp).
+//
 // Only derivative-free algorithms: the cost is a simulation, it has no gradient.
 #include <optional>
 #include <span>

@@ -18,6 +18,10 @@
 #include "tune/reach_time_constraint.hpp"
 #include "tune/controller_parameters.hpp"
 #include "tune/evaluation_log.hpp"
+#include "tune/feasibility_ranking.hpp"
+#include "tune/requirement_constraints.hpp"
+#include "tune/tune_comparison.hpp"
+#include "study/requirements_section.hpp"
 
 namespace smctune {
 namespace {
@@ -133,31 +137,16 @@ nlohmann::json provenance_json(const TuneSummary& summary, const TuneStudyOption
           {"compiler", __VERSION__}};
 }
 
-struct ComparedMetric {
-  std::string name;
-  double baseline;
-  double tuned;
-};
-
-std::vector<ComparedMetric> compared_metrics(const Evaluation& baseline, const Evaluation& tuned) {
-  std::vector<ComparedMetric> rows = {{"cost", baseline.cost, tuned.cost}};
-  for (const char* name : {"settling_time_x1", "settling_time_x3", "chattering_tv", "chattering_energy",
-                           "overshoot_x1", "max_abs_u"}) {
-    if (auto k = find_objective(name))
-      rows.push_back({std::string("mean_") + name, baseline.aggregated[*k].mean, tuned.aggregated[*k].mean});
-  }
-  rows.push_back({"failures", static_cast<double>(baseline.failures), static_cast<double>(tuned.failures)});
-  return rows;
-}
-
-// (baseline - tuned) / |baseline|; against a zero baseline (e.g. no failures) any
-// positive tuned value reads as -1 (-100 %), never -inf, so no output holds a non-finite.
-double relative_improvement(double baseline, double tuned) {
-  if (baseline == 0.0) return tuned == 0.0 ? 0.0 : (tuned > 0.0 ? -1.0 : 1.0);
-  return (baseline - tuned) / std::abs(baseline);
-}
-
 }  // namespace
+
+std::string_view to_string(TuneStatus status) {
+  switch (status) {
+    case TuneStatus::unconstrained: return "unconstrained";
+    case TuneStatus::feasible: return "feasible";
+    case TuneStatus::infeasible: return "infeasible";
+  }
+  return "unconstrained";
+}
 
 TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) {
   // 1. Validate everything before anything is written.
@@ -170,21 +159,39 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
   std::unique_ptr<Evaluator> heldout;
   if (!settings.heldout_set.empty()) heldout = std::make_unique<Evaluator>(study, settings.heldout_set);
 
+  const RequirementsSpec requirements = requirements_section(study);
+  const LawKind law = settings.law;
+  // The baseline: the study's gains as the search space represents them, i.e. the
+  // search's start point (the unit-box map rounds them in the last bits, or clamps them
+  // into the box), so that the start meets every "baseline" limit exactly. Requirement
+  // limits resolve on each set against the baseline gains there.
+  const ControllerSpec baseline = space.controller(space.decision(space.baseline()));
+  const Evaluation baseline_tuning = tuning.evaluate(baseline, law);
+  std::optional<Evaluation> baseline_heldout;
+  if (heldout) baseline_heldout = heldout->evaluate(baseline, law);
+  const std::vector<ResolvedLimit> tuning_limits = resolve_requirements(requirements, &baseline_tuning);
+  const std::vector<ResolvedLimit> heldout_limits =
+      heldout ? resolve_requirements(requirements, &*baseline_heldout) : std::vector<ResolvedLimit>{};
+
   TuningCost cost;
   cost.objective_names = logged_objective_names();
-  const LawKind law = settings.law;
+  cost.constraint_names = constraint_names(tuning_limits);
   const std::optional<ReachTimeConstraint> reach_limit =
       ReachTimeConstraint::from_settings(settings, space.fixed_time(), study.seed);
-  cost.evaluate = [&tuning, &reach_limit, law](const ControllerSpec& c) {
-    CostSample sample = cost_sample(tuning.evaluate(c, law));
+  cost.evaluate = [&tuning, &reach_limit, &tuning_limits, law](const ControllerSpec& c) {
+    const Evaluation e = tuning.evaluate(c, law);
+    CostSample sample = cost_sample(e);
+    sample.constraints = constraint_values(tuning_limits, e);
     if (reach_limit) sample.cost += reach_limit->penalty(c.gains);
     return sample;
   };
+  std::vector<std::string> logged_names = cost.objective_names;
+  logged_names.insert(logged_names.end(), cost.constraint_names.begin(), cost.constraint_names.end());
 
   // 2. Tune (the log is the first thing written).
   const std::filesystem::path out = options.out_dir;
   const std::uint64_t fingerprint = fnv1a64(options.fingerprint_text);
-  EvaluationLog log(out / "evaluations.log", fingerprint, space.dimension(), cost.objective_names, options.resume);
+  EvaluationLog log(out / "evaluations.log", fingerprint, space.dimension(), logged_names, options.resume);
   ProgressReporter progress(options.progress);
   TuneRunOptions run;
   run.seed = study.seed;
@@ -198,35 +205,24 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
 
   // 3. The tuned and the baseline gains on both sets.
   const ControllerSpec tuned = space.controller(summary.best_decision);
-  const ControllerSpec& baseline = space.baseline();
   const Evaluation tuned_tuning = tuning.evaluate(tuned, law);
-  const Evaluation baseline_tuning = tuning.evaluate(baseline, law);
-  std::optional<Evaluation> tuned_heldout, baseline_heldout;
-  if (heldout) {
-    tuned_heldout = heldout->evaluate(tuned, law);
-    baseline_heldout = heldout->evaluate(baseline, law);
-  }
+  std::optional<Evaluation> tuned_heldout;
+  if (heldout) tuned_heldout = heldout->evaluate(tuned, law);
+  std::vector<SetComparison> sets;
+  sets.push_back({tuning.scenario_set().name, "tuning", &baseline_tuning, &tuned_tuning,
+                  check_requirements(tuning_limits, baseline_tuning), check_requirements(tuning_limits, tuned_tuning)});
+  if (heldout)
+    sets.push_back({heldout->scenario_set().name, "heldout", &*baseline_heldout, &*tuned_heldout,
+                    check_requirements(heldout_limits, *baseline_heldout),
+                    check_requirements(heldout_limits, *tuned_heldout)});
+  const TuneStatus status = requirements.empty()           ? TuneStatus::unconstrained
+                            : sets[0].tuned_check.feasible ? TuneStatus::feasible
+                                                           : TuneStatus::infeasible;
 
   // 4. Outputs.
-  nlohmann::json comparison = nlohmann::json::array();
-  std::string comparison_csv = "set,metric,baseline,tuned,relative_improvement\n";
-  std::string table;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-24s %14s %14s %12s\n", "set", "metric", "baseline", "tuned", "improvement");
-  table += line;
-  const auto compare = [&](const std::string& set, const Evaluation& b, const Evaluation& t) {
-    for (const ComparedMetric& m : compared_metrics(b, t)) {
-      const double r = relative_improvement(m.baseline, m.tuned);
-      comparison.push_back({{"set", set}, {"metric", m.name}, {"baseline", m.baseline}, {"tuned", m.tuned},
-                            {"relative_improvement", r}});
-      comparison_csv += set + "," + m.name + "," + number(m.baseline) + "," + number(m.tuned) + "," + number(r) + "\n";
-      std::snprintf(line, sizeof line, "%-10s %-24s %14.6g %14.6g %+11.1f%%\n", set.c_str(), m.name.c_str(), m.baseline,
-                    m.tuned, 100.0 * r);
-      table += line;
-    }
-  };
-  compare(tuning.scenario_set().name, baseline_tuning, tuned_tuning);
-  if (heldout) compare(heldout->scenario_set().name, *baseline_heldout, *tuned_heldout);
+  const ComparisonOutputs comparison = compare_with_baseline(sets);
+  const std::string& table = comparison.table;
+  const std::string& comparison_csv = comparison.csv;
 
   nlohmann::json stages = nlohmann::json::array();
   for (const StageSummary& s : summary.stages)
@@ -236,6 +232,7 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
                       {"evaluations", s.evaluations},
                       {"first_evaluation", s.first_evaluation},
                       {"best_cost", s.best_cost},
+                      {"constraint_handling", s.constraint_handling},
                       {"nlopt_result", s.nlopt_result},
                       {"termination", s.termination}});
   nlohmann::json searched = nlohmann::json::object();
@@ -245,6 +242,7 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
   nlohmann::json doc = {{"study", study.name},
                         {"seed", study.seed},
                         {"law", to_string(law)},
+                        {"status", to_string(status)},
                         {"termination", summary.termination},
                         {"interrupted", summary.interrupted},
                         {"evaluations", summary.history.size()},
@@ -258,7 +256,21 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
                         {"baseline_residuals", residuals_json(baseline, space)},
                         {"settings", settings_json(settings)},
                         {"stages", stages},
-                        {"comparison", comparison}};
+                        {"comparison", comparison.json}};
+  if (!requirements.empty()) {
+    nlohmann::json req = {{"status", to_string(status)},
+                          {"feasible_on_tuning_set", sets[0].tuned_check.feasible},
+                          {"tuning_set", requirement_check_json(sets[0].tuned_check)},
+                          {"baseline_tuning_set", requirement_check_json(sets[0].baseline_check)}};
+    if (heldout) {
+      req["heldout_set"] = requirement_check_json(sets[1].tuned_check);
+      req["baseline_heldout_set"] = requirement_check_json(sets[1].baseline_check);
+    }
+    if (status == TuneStatus::infeasible)
+      req["note"] = "no evaluated point met every requirement on the tuning set; the gains are the least-violating "
+                    "point found (least total scaled violation)";
+    doc["requirements"] = req;
+  }
   doc["tuning_set"] = evaluation_to_json(tuned_tuning, tuning);
   doc["tuning_set"]["per_scenario"] = per_scenario_json(tuned_tuning);
   doc["baseline_tuning_set"] = evaluation_to_json(baseline_tuning, tuning);
@@ -274,15 +286,19 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
   doc["provenance"] = provenance_json(summary, options);
 
   // history.csv
-  std::string history = "evaluation,stage,algorithm,cost,best_cost";
+  // history.csv: best_cost is the cost of the best point so far, ranked feasibility-first
+  // (src/tune/feasibility_ranking.hpp); violation = sum max(0, g_i) (0 without requirements).
+  std::string history = "evaluation,stage,algorithm,cost,violation,best_cost";
   for (const auto& c : space.coordinates()) history += "," + c.name;
-  for (const auto& n : cost.objective_names) history += "," + n;
+  for (const auto& n : logged_names) history += "," + n;
   history += "\n";
-  double best = INFINITY;
+  RankedCandidate best{INFINITY, INFINITY};
   for (const EvaluationRecord& r : summary.history) {
-    best = std::min(best, r.cost);
+    const RankedCandidate here{r.cost, record_violation(r, cost.constraint_names.size())};
+    if (r.index == 0 || ranks_before(here, best)) best = here;
     history += std::to_string(r.index) + "," + std::to_string(r.stage) + "," +
-               settings.stages[static_cast<std::size_t>(r.stage)].algorithm + "," + number(r.cost) + "," + number(best);
+               settings.stages[static_cast<std::size_t>(r.stage)].algorithm + "," + number(r.cost) + "," +
+               number(here.violation) + "," + number(best.cost);
     for (double v : space.values(r.decision)) history += "," + number(v);
     for (double v : r.objectives) history += "," + number(v);
     history += "\n";
@@ -291,7 +307,7 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
   write_file_atomic(out / "history.csv", history);
   write_file_atomic(out / "comparison.csv", comparison_csv);
   write_file_atomic(out / "tuned.json", doc.dump(2) + "\n");
-  return {std::move(summary), std::move(doc), std::move(table)};
+  return {std::move(summary), status, std::move(doc), table};
 }
 
 }  // namespace smctune

@@ -13,8 +13,11 @@
 //                     count, and after --resume
 //   history.csv       one row per evaluation: index, stage, algorithm, cost, best so
 //                     far, the searched values, the logged objectives
-//   comparison.csv    set, metric, baseline, tuned, relative improvement
-//                     (baseline - tuned) / baseline (> 0: the tuned gains are better)
+//   comparison.csv    one row per set and objective (every objective of the catalogue,
+//                     mean over the set, direction, unit, Ts for chattering figures),
+//                     cost, failures and requirement (limit, margins, holds): baseline
+//                     and tuned, relative improvement (> 0: the tuned gains are better)
+//                     (src/tune/tune_comparison.hpp, docs/requirements.md)
 //
 // Order of work: every input is validated (StudyError) before the log is opened, so a
 // refused run writes nothing. An interrupt still writes the three result files, from
@@ -40,8 +43,17 @@ struct TuneStudyOptions {
   int threads = 0;                              // provenance only (0: all cores)
 };
 
+/// The result's standing against the study's [requirements] on the tuning set:
+/// unconstrained (no requirements), feasible (every requirement holds at the tuned
+/// gains), infeasible (no evaluated point met them all: the gains are the least-violating
+/// point; `smctune tune` then exits with code 3, docs/requirements.md).
+enum class TuneStatus { unconstrained, feasible, infeasible };
+
+std::string_view to_string(TuneStatus status);
+
 struct TuneStudyResult {
   TuneSummary summary;
+  TuneStatus status = TuneStatus::unconstrained;
   nlohmann::json document;       // tuned.json
   std::string comparison_table;  // human-readable, for stdout
 };

@@ -10,6 +10,7 @@
 #include <nlopt.hpp>
 
 #include "tune/constraint_residuals.hpp"
+#include "tune/feasibility_ranking.hpp"
 #include "tune/nlopt_algorithm.hpp"
 
 namespace smctune {
@@ -77,14 +78,11 @@ struct RunState {
   Clock::time_point start;
   Clock::time_point stage_deadline = Clock::time_point::max();
   Clock::time_point run_deadline = Clock::time_point::max();
+  long stage_first_index = 0;   // index of the stage's first evaluation
+  bool nlopt_constraints = false;  // this stage hands the requirements to NLopt
   std::exception_ptr error;
   std::vector<double> error_point;
   std::string stop_reason;  // why we force-stopped NLopt ("" if we did not)
-
-  // A finite value to hand NLopt when it must not use this call (we are stopping).
-  double stopping_value() const {
-    return summary.best_index >= 0 ? summary.best_cost : settings.nonfinite_cost;
-  }
 
   void stop(const std::string& reason) {
     if (stop_reason.empty()) stop_reason = reason;
@@ -100,23 +98,38 @@ struct RunState {
     return os.str();
   }
 
-  double evaluate(const std::vector<double>& y) {
+  std::size_t constraint_count() const { return cost.constraint_names.size(); }
+
+  RankedCandidate candidate(const EvaluationRecord& r) const {
+    return {r.cost, record_violation(r, constraint_count())};
+  }
+
+  // The value this stage's algorithm minimises for a record: J itself when there are no
+  // requirements or NLopt handles them as constraints, else the feasibility-first scalar.
+  double objective_value(const EvaluationRecord& r) const {
+    if (constraint_count() == 0 || nlopt_constraints) return r.cost;
+    return feasibility_first_value(candidate(r));
+  }
+
+  double stopping_objective() const {
+    return summary.best_index >= 0 ? objective_value(summary.history[static_cast<std::size_t>(summary.best_index)])
+                                   : settings.nonfinite_cost;
+  }
+
+  // Evaluates (or replays) the point; null when the run is stopping instead.
+  const EvaluationRecord* evaluate_record(const std::vector<double>& y) {
     if (options.interrupt && options.interrupt->load()) {
       stop("interrupted");
-      return stopping_value();
+      return nullptr;
     }
     if (stage_evaluations >= stage_cap) {
       stop("evaluation budget");
-      return stopping_value();
+      return nullptr;
     }
     const auto now = Clock::now();
-    if (now >= run_deadline) {
+    if (now >= run_deadline || now >= stage_deadline) {
       stop("time budget");
-      return stopping_value();
-    }
-    if (now >= stage_deadline) {
-      stop("time budget");
-      return stopping_value();
+      return nullptr;
     }
     EvaluationRecord record;
     record.index = static_cast<long>(summary.history.size());
@@ -137,13 +150,18 @@ struct RunState {
       if (sample.objectives.size() != cost.objective_names.size())
         throw std::logic_error("cost returned " + std::to_string(sample.objectives.size()) + " objectives, expected " +
                                std::to_string(cost.objective_names.size()));
+      if (sample.constraints.size() != constraint_count())
+        throw std::logic_error("cost returned " + std::to_string(sample.constraints.size()) + " constraints, expected " +
+                               std::to_string(constraint_count()));
       record.cost = std::isfinite(sample.cost) ? sample.cost : settings.nonfinite_cost;
       record.objectives = sample.objectives;
+      for (double g : sample.constraints) record.objectives.push_back(std::isfinite(g) ? g : settings.nonfinite_cost);
       if (options.log) options.log->append(record);
     }
     summary.history.push_back(record);
     ++stage_evaluations;
-    if (summary.best_index < 0 || record.cost < summary.best_cost) {
+    if (summary.best_index < 0 ||
+        ranks_before(candidate(record), candidate(summary.history[static_cast<std::size_t>(summary.best_index)]))) {
       summary.best_index = record.index;
       summary.best_cost = record.cost;
       summary.best_decision = record.decision;
@@ -154,7 +172,29 @@ struct RunState {
                                settings.stages[static_cast<std::size_t>(stage)].algorithm, replayed);
     // A SIGINT that arrived during the evaluation stops the run now (the record is logged).
     if (options.interrupt && options.interrupt->load()) stop("interrupted");
-    return record.cost;
+    return &summary.history.back();
+  }
+
+  // With NLopt constraints, NLopt asks for the objective and each constraint at one
+  // point (in an order of its choosing): the stage's last evaluation is reused when it
+  // is the same point, bit for bit. Unconstrained stages evaluate every call.
+  const EvaluationRecord* cached_or_evaluate(const std::vector<double>& y) {
+    if (nlopt_constraints && !summary.history.empty() && summary.history.back().index >= stage_first_index &&
+        same_bits(summary.history.back().decision, y))
+      return &summary.history.back();
+    return evaluate_record(y);
+  }
+
+  double evaluate(const std::vector<double>& y) {
+    const EvaluationRecord* r = cached_or_evaluate(y);
+    return r ? objective_value(*r) : stopping_objective();
+  }
+
+  // g_i at y.
+  double constraint(const std::vector<double>& y, std::size_t i) {
+    const EvaluationRecord* r = cached_or_evaluate(y);
+    if (!r) return 0.0;  // stopping: NLopt discards the value
+    return r->objectives[cost.objective_names.size() + i];
   }
 };
 
@@ -170,7 +210,7 @@ double objective_callback(const std::vector<double>& y, std::vector<double>& gra
       state->stop_reason = "failed";
     }
     state->active->force_stop();
-    return state->stopping_value();
+    return state->stopping_objective();
   }
 }
 
@@ -190,6 +230,28 @@ double continuity_callback(const std::vector<double>& y, std::vector<double>& gr
   }
 }
 
+struct ConstraintSlot {
+  RunState* state;
+  std::size_t index;
+};
+
+double requirement_callback(const std::vector<double>& y, std::vector<double>& gradient, void* data) {
+  auto* slot = static_cast<ConstraintSlot*>(data);
+  RunState* state = slot->state;
+  (void)gradient;
+  try {
+    return state->constraint(y, slot->index);
+  } catch (...) {
+    if (!state->error) {
+      state->error = std::current_exception();
+      state->error_point = y;
+      state->stop_reason = "failed";
+    }
+    state->active->force_stop();
+    return 0.0;
+  }
+}
+
 void configure_stopping(nlopt::opt& opt, const TuneStage& stage, long cap, double max_time) {
   opt.set_maxeval(static_cast<int>(std::min<long>(cap, 2000000000L)));
   if (max_time > 0.0) opt.set_maxtime(max_time);
@@ -198,6 +260,19 @@ void configure_stopping(nlopt::opt& opt, const TuneStage& stage, long cap, doubl
 }
 
 }  // namespace
+
+bool stage_takes_inequalities(const TuneStage& stage) {
+  const std::string& a = stage.algorithm;
+  if (a == "GN_ISRES" || a == "LN_COBYLA" || a == "AUGLAG") return true;
+  return a == "AUGLAG_EQ" && stage.local == "LN_COBYLA";
+}
+
+double record_violation(const EvaluationRecord& record, std::size_t constraint_count) {
+  double v = 0.0;
+  const std::size_t n = record.objectives.size();
+  for (std::size_t i = n - std::min(n, constraint_count); i < n; ++i) v += std::max(0.0, record.objectives[i]);
+  return v;
+}
 
 std::uint64_t stage_seed(std::uint64_t seed, std::size_t stage) {
   return splitmix64(splitmix64(seed) + static_cast<std::uint64_t>(stage));
@@ -253,10 +328,22 @@ TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const
       opt.set_local_optimizer(local);
     }
     if (space.has_equality_constraint()) opt.add_equality_constraint(continuity_callback, &state, settings.equality_tolerance);
+    state.nlopt_constraints = !cost.constraint_names.empty() && stage_takes_inequalities(stage);
+    std::vector<ConstraintSlot> slots;
+    slots.reserve(cost.constraint_names.size());
+    if (state.nlopt_constraints)
+      for (std::size_t c = 0; c < cost.constraint_names.size(); ++c) {
+        slots.push_back({&state, c});
+        opt.add_inequality_constraint(requirement_callback, &slots.back(), 0.0);
+      }
+    ss.constraint_handling = cost.constraint_names.empty() ? "none"
+                             : state.nlopt_constraints     ? "nlopt inequality constraints"
+                                                           : "feasibility-first ranking";
 
     state.active = &opt;
     state.stage = static_cast<int>(i);
     state.stage_evaluations = 0;
+    state.stage_first_index = static_cast<long>(state.summary.history.size());
     state.stage_cap = stage.max_evaluations;
     state.stage_deadline = stage.max_time > 0.0
                                ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stage.max_time))
@@ -315,6 +402,11 @@ TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const
   if (s.best_index < 0) {  // nothing evaluated (interrupted before the first evaluation)
     s.best_decision = s.start_decision;
     s.best_cost = settings.nonfinite_cost;
+    s.best_feasible = cost.constraint_names.empty();
+    s.best_violation = 0.0;
+  } else {
+    s.best_violation = record_violation(s.history[static_cast<std::size_t>(s.best_index)], cost.constraint_names.size());
+    s.best_feasible = s.best_violation <= 0.0;
   }
   return std::move(state.summary);
 }

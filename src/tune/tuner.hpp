@@ -15,7 +15,17 @@
 //   resume, the log's records are replayed as a cache (same seed => same path, same bits).
 // - `interrupt` (set by a SIGINT handler) stops the run after the evaluation in
 //   progress; the summary then says "interrupted" and holds the best point so far.
-// The best point is the first evaluation attaining the least cost (ties: earliest).
+// - Requirements (TuningCost::constraint_names, g_i <= 0): a stage whose algorithm takes
+//   inequality constraints (stage_takes_inequalities: GN_ISRES, LN_COBYLA, AUGLAG, and
+//   AUGLAG_EQ with LN_COBYLA as its local) gets each g_i as an NLopt inequality
+//   constraint (tolerance 0) and the cost J as its objective; every other stage
+//   minimises the feasibility-first scalar of src/tune/feasibility_ranking.hpp. The
+//   constraint callbacks reuse the evaluation at the same point (bit for bit), so one
+//   point costs one simulation of the set whatever NLopt's call order.
+//   Logged records hold the objectives followed by the constraint values.
+// The best point is the first evaluation that ranks first feasibility-first (feasible
+// before infeasible, then least cost; infeasible by least total violation; ties:
+// earliest). Without requirements that is the least cost.
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -45,6 +55,7 @@ struct StageSummary {
   long evaluations = 0;
   long first_evaluation = 0;     // index of its first evaluation in the history
   double best_cost = 0.0;        // best over the run when the stage ended
+  std::string constraint_handling;  // "none" | "nlopt inequality constraints" | "feasibility-first ranking"
   std::string nlopt_result;      // NLopt's return code (or the exception it threw)
   std::string termination;       // evaluation budget | time budget | tolerance (...) |
                                  // converged | stop value | roundoff limited |
@@ -57,6 +68,8 @@ struct TuneSummary {
   std::vector<double> start_decision;
   std::vector<double> best_decision;
   double best_cost = 0.0;
+  bool best_feasible = true;      // every requirement holds at the best point (tuning set)
+  double best_violation = 0.0;    // its total scaled violation, sum max(0, g_i)
   std::vector<StageSummary> stages;
   std::string termination;  // the run's: interrupted, time budget, or the last stage's
   bool interrupted = false;
@@ -73,6 +86,13 @@ class TuneEvaluationError : public std::runtime_error {
 
 TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const TuneSettings& settings,
                       const TuneRunOptions& options);
+
+/// Whether the stage hands requirements to NLopt as inequality constraints.
+bool stage_takes_inequalities(const TuneStage& stage);
+
+/// sum_i max(0, g_i) of a record's constraint values (the trailing `constraint_count`
+/// entries of its objectives).
+double record_violation(const EvaluationRecord& record, std::size_t constraint_count);
 
 /// The NLopt seed of stage `stage` of a run seeded `seed`.
 std::uint64_t stage_seed(std::uint64_t seed, std::size_t stage);

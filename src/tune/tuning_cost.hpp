@@ -18,11 +18,14 @@ namespace smctune {
 
 struct CostSample {
   double cost = 0.0;
-  std::vector<double> objectives;  // one per TuningCost::objective_names, same order
+  std::vector<double> objectives;   // one per TuningCost::objective_names, same order
+  std::vector<double> constraints;  // one per TuningCost::constraint_names: g_i, holds iff
+                                    // g_i <= 0 (requirements scaled by their limits)
 };
 
 struct TuningCost {
   std::vector<std::string> objective_names;
+  std::vector<std::string> constraint_names;  // empty: unconstrained (src/tune/requirement_constraints.hpp)
   std::function<CostSample(const ControllerSpec&)> evaluate;
 };
 

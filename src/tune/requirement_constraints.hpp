@@ -1,0 +1,27 @@
+#pragma once
+// The requirements of a study as the tuner's constraints (src/tune/tuner.hpp): the
+// limits resolved on the tuning set (baseline limits against the baseline gains'
+// evaluation there) become g_i <= 0, one per limit, scaled by the limit
+// (src/evaluate/requirements.hpp). The same limits are re-resolved on the held-out set
+// to report margins there.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluate/requirements.hpp"
+
+namespace smctune {
+
+/// Log-safe names of the constraints, "g<i>_<objective>_<aggregate>_<max|min>".
+std::vector<std::string> constraint_names(const std::vector<ResolvedLimit>& limits);
+
+/// g_i of an evaluation, in limit order.
+std::vector<double> constraint_values(const std::vector<ResolvedLimit>& limits, const Evaluation& evaluation);
+
+/// One requirement check as JSON: feasible, total violation and, per limit, its label,
+/// objective, aggregate, sense, limit as written and resolved, value, g, margin (= -g,
+/// >= 0 holds, a fraction of the limit) and holds.
+nlohmann::json requirement_check_json(const RequirementCheck& check);
+
+}  // namespace smctune
