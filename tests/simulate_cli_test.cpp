@@ -28,7 +28,8 @@ TEST_CASE("simulate paper-pendulum: all three laws complete with finite metrics"
     for (const auto& v : r["final_state"]) CHECK(std::isfinite(v.get<double>()));
     for (const auto& [k, v] : r["metrics"].items()) CHECK(std::isfinite(v.get<double>()));
     for (const char* key : {"settling_time_x1", "settling_time_x3", "overshoot_x1", "chattering_tv", "chattering_energy",
-                            "effort", "max_abs_u", "reaching_time_s1", "observer_rms_error"})
+                            "effort", "max_abs_u", "first_reaching_time_s1", "sustained_reaching_time_s1",
+                            "observer_rms_error"})
       CHECK(r["metrics"].contains(key));
     // The chosen gamma1, gamma2, p, phi_s bring both subsystems to rest within 10 s.
     CHECK(r["metrics"]["settling_time_x1"].get<double>() < 10.0);

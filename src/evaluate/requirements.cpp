@@ -62,12 +62,23 @@ Validation RequirementsSpec::Validate() const {
   return std::nullopt;
 }
 
+namespace {
+
+std::string short_text(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
 std::string ResolvedLimit::label() const {
   std::string s = std::string(objective_catalog()[objective].name) + " " + to_string(aggregate) + " " +
                   (sense == LimitSense::at_most ? "<= " : ">= ");
-  if (!written.relative_to_baseline) return s + number_text(written.value);
+  if (!written.relative_to_baseline) return s + short_text(written.value);
   if (written.value == 1.0) return s + "baseline";
-  return s + number_text(written.value) + " x baseline";
+  return s + short_text(written.value) + " x baseline";
 }
 
 double requirement_aggregate(const Evaluation& e, std::size_t objective, const Aggregate& how) {

@@ -115,6 +115,8 @@ nlohmann::json pareto_sweep(const Study& study, const TuneStudyOptions& options)
     coords.emplace_back(speed, chattering);
     nlohmann::json p = {{"weight", w}, {"directory", dir}, {"speed", speed}, {"chattering", chattering},
                         {"gains", r.document["gains"]}, {"termination", r.document["termination"]}};
+    // Chattering figures depend on the sample period: state it beside them.
+    if (tuned[settings.chattering].contains("Ts")) p["chattering_Ts"] = tuned[settings.chattering]["Ts"];
     if (r.document.contains("heldout_set")) {
       p["heldout_speed"] = r.document["heldout_set"]["aggregated"][settings.speed]["mean"];
       p["heldout_chattering"] = r.document["heldout_set"]["aggregated"][settings.chattering]["mean"];
