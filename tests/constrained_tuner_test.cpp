@@ -66,8 +66,8 @@ TEST_CASE("a constrained NLopt stage and feasibility-first ranking reach the kno
       const Study study = parse_study(kStudy + "[[tune.stage]]\nalgorithm = \"" + c.algorithm +
                                           "\"\nmax_evaluations = " + std::to_string(c.evaluations) + "\n",
                                       "toy.toml");
-      const TuneSettings settings = parse_tune_settings(*study.document["tune"].as_table(), "toy.toml");
-      const ParameterSpace space = ParameterSpace::build(study, settings);
+      const TuneSettings settings = study.tune.value();
+      const ParameterSpace space = ParameterSpace::build(study.controller, study.fixed_time, settings);
       const TuneSummary s = run_tuner(space, constrained_toy(), settings, TuneRunOptions{});
       REQUIRE(s.stages.size() == 1);
       CHECK(s.stages[0].constraint_handling == c.handling);

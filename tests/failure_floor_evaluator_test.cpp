@@ -8,6 +8,7 @@
 
 #include "evaluate/evaluator.hpp"
 #include "study/study.hpp"
+#include "study/study_problems.hpp"
 
 using namespace smctune;
 
@@ -15,7 +16,7 @@ TEST_CASE("a run singular at t = 0 never scores better than a completed run on a
   Study study = load_study(std::string(SMCTUNE_SOURCE_DIR) + "/studies/robust-pendulum.toml");
   apply_override(study, "horizon=1");
   apply_override(study, "zdot=exact");
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   const Evaluation e = evaluator.evaluate(evaluator.baseline_controller(), LawKind::pdprl);
   std::size_t at_start = 0, completed = 0;
   for (const ScenarioOutcome& s : e.scenarios) {

@@ -9,8 +9,8 @@
 
 #include "evaluate/evaluator.hpp"
 #include "evaluate/requirements.hpp"
-#include "study/requirements_section.hpp"
 #include "study/study.hpp"
+#include "study/study_problems.hpp"
 #include "study/study_error.hpp"
 
 using namespace smctune;
@@ -18,9 +18,9 @@ using Catch::Matchers::Contains;
 
 namespace {
 
+// A study of two lines ([study] name) plus `body` (so body's first line is line 3).
 RequirementsSpec read_requirements(const std::string& body) {
-  const toml::table t = toml::parse(std::string_view(body), std::string_view("req.toml"));
-  return parse_requirements_section(*t["requirements"].as_table(), "req.toml");
+  return parse_study("[study]\nname = \"r\"\n" + body, "req.toml").requirements;
 }
 
 }  // namespace
@@ -57,17 +57,17 @@ TEST_CASE("bad requirements are refused with file:line:column, key, rule and val
     std::string where, key, rule, got;
   };
   const std::vector<Case> cases = {
-      {"settling_x9 = { max = 1.0 }", "req.toml:2:15", "requirements.settling_x9", "a known objective", "\"settling_x9\""},
-      {"max_abs_u = { aggregate = \"mean\" }", "req.toml:2:13", "requirements.max_abs_u", "at least one of max, min", "neither"},
-      {"max_abs_u = { max = { baseline = -1 } }", "req.toml:2:34", "requirements.max_abs_u.max.baseline", "factor > 0", "-1"},
-      {"max_abs_u = { max = \"paper\" }", "req.toml:2:21", "requirements.max_abs_u.max", "\"baseline\"", "\"paper\""},
-      {"max_abs_u = { aggregate = \"median\", max = 1 }", "req.toml:2:27", "requirements.max_abs_u.aggregate", "one of",
+      {"settling_x9 = { max = 1.0 }", "req.toml:4:15", "requirements.settling_x9", "a known objective", "\"settling_x9\""},
+      {"max_abs_u = { aggregate = \"mean\" }", "req.toml:4:13", "requirements.max_abs_u", "at least one of max, min", "neither"},
+      {"max_abs_u = { max = { baseline = -1 } }", "req.toml:4:34", "requirements.max_abs_u.max.baseline", "factor > 0", "-1"},
+      {"max_abs_u = { max = \"paper\" }", "req.toml:4:21", "requirements.max_abs_u.max", "\"baseline\"", "\"paper\""},
+      {"max_abs_u = { aggregate = \"median\", max = 1 }", "req.toml:4:27", "requirements.max_abs_u.aggregate", "one of",
        "\"median\""},
-      {"max_abs_u = { aggregate = \"percentile\", q = 150, max = 1 }", "req.toml:2:45", "requirements.max_abs_u.q",
+      {"max_abs_u = { aggregate = \"percentile\", q = 150, max = 1 }", "req.toml:4:45", "requirements.max_abs_u.q",
        "0 < q <= 100", "150"},
-      {"max_abs_u = { max = 1, min = 2 }", "req.toml:2:30", "requirements.max_abs_u.min", "min <= max", "2 > 1"},
-      {"max_abs_u = { max = 1, weight = 2 }", "req.toml:2:33", "requirements.max_abs_u.weight", "known keys", "2"},
-      {"max_abs_u = 3.0", "req.toml:2:13", "requirements.max_abs_u", "a table", "3"},
+      {"max_abs_u = { max = 1, min = 2 }", "req.toml:4:30", "requirements.max_abs_u.min", "min <= max", "2 > 1"},
+      {"max_abs_u = { max = 1, weight = 2 }", "req.toml:4:33", "requirements.max_abs_u.weight", "known keys", "2"},
+      {"max_abs_u = 3.0", "req.toml:4:13", "requirements.max_abs_u", "a table", "3"},
   };
   for (const Case& c : cases) {
     DYNAMIC_SECTION(c.body) {
@@ -98,7 +98,7 @@ laws = ["pdprl"]
 TEST_CASE("limits resolve against the baseline and margins match a hand computation", "[requirements]") {
   Study study = load_study(std::string(SMCTUNE_SOURCE_DIR) + "/studies/robust-pendulum.toml");
   apply_override(study, "horizon=1.5");
-  const Evaluator evaluator(study);
+  const Evaluator evaluator(evaluation_inputs(study));
   const Evaluation base = evaluator.evaluate_baseline(LawKind::pdprl);
   ControllerSpec other = evaluator.baseline_controller();
   other.gains.k *= 2.0;

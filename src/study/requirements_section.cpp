@@ -1,10 +1,11 @@
-#include "study/requirements_section.hpp"
-
+// [requirements] -> RequirementsSpec (evaluate/requirements.hpp; keys in docs/requirements.md):
+//   <objective> = { aggregate = "mean" | "max" | "percentile" | "cvar", q, alpha, max, min }
+// or an array of such tables; max / min: a number, "baseline" or { baseline = factor }.
 #include <cmath>
 
 #include "objectives/objective_catalog.hpp"
 #include "study/section_input.hpp"
-#include "study/study.hpp"
+#include "study/sections.hpp"
 
 namespace smctune {
 namespace {
@@ -99,16 +100,6 @@ RequirementsSpec parse_requirements_section(const toml::table& section, const st
   }
   if (auto broken = spec.Validate()) refuse(where(origin, section), "requirements." + broken->key, broken->rule, broken->value);
   return spec;
-}
-
-RequirementsSpec requirements_section(const Study& study) {
-  const std::string origin = study.source.empty() ? std::string("study") : study.source.string();
-  const toml::table* section = study.document["requirements"].as_table();
-  return section ? parse_requirements_section(*section, origin) : RequirementsSpec{};
-}
-
-void validate_requirements_section(const toml::table& section, const std::string& origin) {
-  (void)parse_requirements_section(section, origin);
 }
 
 }  // namespace smctune

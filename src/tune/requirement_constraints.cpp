@@ -14,6 +14,16 @@ std::vector<std::string> constraint_names(const std::vector<ResolvedLimit>& limi
   return names;
 }
 
+std::vector<std::string> constraint_names(const RequirementsSpec& spec) {
+  std::vector<std::string> names;
+  for (const Requirement& r : spec.requirements)
+    for (const auto* limit : {&r.max, &r.min})
+      if (*limit)
+        names.push_back("g" + std::to_string(names.size()) + "_" + r.objective + "_" + to_string(r.aggregate) + "_" +
+                        (limit == &r.max ? "max" : "min"));
+  return names;
+}
+
 std::vector<double> constraint_values(const std::vector<ResolvedLimit>& limits, const Evaluation& evaluation) {
   std::vector<double> g;
   for (const RequirementMargin& m : check_requirements(limits, evaluation).margins) g.push_back(m.g);

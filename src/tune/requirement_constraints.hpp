@@ -16,6 +16,9 @@ namespace smctune {
 /// Log-safe names of the constraints, "g<i>_<objective>_<aggregate>_<max|min>".
 std::vector<std::string> constraint_names(const std::vector<ResolvedLimit>& limits);
 
+/// The same names from the spec alone (before the limits are resolved).
+std::vector<std::string> constraint_names(const RequirementsSpec& spec);
+
 /// g_i of an evaluation, in limit order.
 std::vector<double> constraint_values(const std::vector<ResolvedLimit>& limits, const Evaluation& evaluation);
 

@@ -36,13 +36,23 @@ int compare(double tuned, double baseline, bool lower_is_better) {
 
 }  // namespace
 
-double relative_improvement(double baseline, double tuned, bool lower_is_better) {
+double directed_improvement(double baseline, double tuned, bool lower_is_better) {
   const double sign = lower_is_better ? 1.0 : -1.0;
   if (baseline == 0.0) return tuned == 0.0 ? 0.0 : (sign * tuned > 0.0 ? -1.0 : 1.0);
   return sign * (baseline - tuned) / std::abs(baseline);
 }
 
-ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) {
+ComparisonOutputs compare_with_baseline(const TuneStudyResult& result) {
+  struct Set {
+    std::string set, role;
+    const Evaluation* baseline;
+    const Evaluation* tuned;
+    const RequirementCheck& baseline_check;
+    const RequirementCheck& tuned_check;
+  };
+  std::vector<Set> sets;
+  for (const SetComparison* c : {&result.tuning, result.heldout ? &*result.heldout : nullptr})
+    if (c) sets.push_back({c->evaluator->scenario_set().name, c->role, &c->baseline, &c->tuned, c->baseline_check, c->tuned_check});
   ComparisonOutputs out;
   out.json = nlohmann::json::array();
   out.csv = "set,role,kind,metric,aggregate,direction,unit,Ts,baseline,tuned,limit,relative_improvement,"
@@ -55,7 +65,7 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
                "for lower-is-better objectives (> 0: tuned better)\n";
   std::snprintf(line, sizeof line, "%-27s %-6s %-9s", "objective (mean over set)", "better", "unit");
   out.table += line;
-  for (const SetComparison& s : sets) {
+  for (const Set& s : sets) {
     std::snprintf(line, sizeof line, " | %-9.9s %11s %11s %8s", s.set.c_str(), "baseline", "tuned", "change");
     out.table += line;
   }
@@ -68,9 +78,9 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
     std::snprintf(line, sizeof line, "%-27s %-6s %-9s", std::string(o.name).c_str(),
                   std::string(to_string(o.direction)).c_str(), unit.c_str());
     out.table += line;
-    for (const SetComparison& s : sets) {
+    for (const Set& s : sets) {
       const double b = s.baseline->aggregated[k].mean, t = s.tuned->aggregated[k].mean;
-      const double r = relative_improvement(b, t, lower);
+      const double r = directed_improvement(b, t, lower);
       std::snprintf(line, sizeof line, " | %-9s %11.5g %11.5g %+7.1f%%", "", b, t, 100.0 * r);
       out.table += line;
     }
@@ -79,16 +89,16 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
   for (const char* row : {"cost", "failures"}) {
     std::snprintf(line, sizeof line, "%-27s %-6s %-9s", row, "lower", row[0] == 'c' ? "1" : "runs");
     out.table += line;
-    for (const SetComparison& s : sets) {
+    for (const Set& s : sets) {
       const double b = row[0] == 'c' ? s.baseline->cost : static_cast<double>(s.baseline->failures);
       const double t = row[0] == 'c' ? s.tuned->cost : static_cast<double>(s.tuned->failures);
-      std::snprintf(line, sizeof line, " | %-9s %11.5g %11.5g %+7.1f%%", "", b, t, 100.0 * relative_improvement(b, t));
+      std::snprintf(line, sizeof line, " | %-9s %11.5g %11.5g %+7.1f%%", "", b, t, 100.0 * directed_improvement(b, t, true));
       out.table += line;
     }
     out.table += "\n";
   }
 
-  for (const SetComparison& s : sets) {
+  for (const Set& s : sets) {
     nlohmann::json objectives = nlohmann::json::array();
     std::vector<std::string> worse;
     int better = 0;
@@ -97,7 +107,7 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
       const ObjectiveInfo& o = catalog[k];
       const bool lower = o.direction == Direction::lower_is_better;
       const double b = s.baseline->aggregated[k].mean, t = s.tuned->aggregated[k].mean;
-      const double r = relative_improvement(b, t, lower);
+      const double r = directed_improvement(b, t, lower);
       const int c = compare(t, b, lower);
       if (c < 0) worse.push_back(std::string(o.name));
       if (c > 0) ++better;
@@ -111,10 +121,10 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
                  ",," + number(r) + ",,,\n";
     }
     out.csv += s.set + "," + s.role + ",cost,cost,,lower,1,," + number(s.baseline->cost) + "," + number(s.tuned->cost) +
-               ",," + number(relative_improvement(s.baseline->cost, s.tuned->cost)) + ",,,\n";
+               ",," + number(directed_improvement(s.baseline->cost, s.tuned->cost, true)) + ",,,\n";
     out.csv += s.set + "," + s.role + ",failures,failures,count,lower,runs,," + number(static_cast<double>(s.baseline->failures)) +
                "," + number(static_cast<double>(s.tuned->failures)) + ",," +
-               number(relative_improvement(static_cast<double>(s.baseline->failures), static_cast<double>(s.tuned->failures))) +
+               number(directed_improvement(static_cast<double>(s.baseline->failures), static_cast<double>(s.tuned->failures), true)) +
                ",,,\n";
     nlohmann::json requirements = nlohmann::json::array();
     for (std::size_t i = 0; i < s.tuned_check.margins.size(); ++i) {
@@ -141,7 +151,7 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
       out.csv += s.set + "," + s.role + ",requirement," + std::string(o.name) + "," + to_string(t.limit.aggregate) + "," +
                  (lower ? "lower" : "higher") + "," + std::string(o.unit) + "," + (o.depends_on_Ts ? Ts : "") + "," +
                  number(b.value) + "," + number(t.value) + "," + number(t.limit.limit) + "," +
-                 number(relative_improvement(b.value, t.value, lower)) + "," + number(-b.g) + "," + number(-t.g) + "," +
+                 number(directed_improvement(b.value, t.value, lower)) + "," + number(-b.g) + "," + number(-t.g) + "," +
                  (t.holds ? "true" : "false") + "\n";
     }
     const bool dominates = worse.empty() && better > 0;
@@ -159,7 +169,7 @@ ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets) 
                         {"worse_than_baseline_on", worse}});
   }
 
-  for (const SetComparison& s : sets) {
+  for (const Set& s : sets) {
     if (s.tuned_check.margins.empty()) break;
     std::snprintf(line, sizeof line, "\nrequirements on %s set %s (margin = -g, a fraction of the limit; >= 0 holds)\n",
                   s.role.c_str(), s.set.c_str());

@@ -20,18 +20,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evaluate/requirements.hpp"
+#include "tune/tune_study.hpp"
 
 namespace smctune {
-
-struct SetComparison {
-  std::string set;              // scenario set name
-  std::string role;             // "tuning" | "heldout"
-  const Evaluation* baseline = nullptr;
-  const Evaluation* tuned = nullptr;
-  RequirementCheck baseline_check;  // limits resolved on this set
-  RequirementCheck tuned_check;
-};
 
 struct ComparisonOutputs {
   nlohmann::json json;  // array, one object per set
@@ -41,8 +32,9 @@ struct ComparisonOutputs {
 
 /// (baseline - tuned) / |baseline| for lower-is-better (the negative for higher); against
 /// a zero baseline any worse tuned value reads -1, a better one +1, equal 0 (finite).
-double relative_improvement(double baseline, double tuned, bool lower_is_better = true);
+double directed_improvement(double baseline, double tuned, bool lower_is_better);
 
-ComparisonOutputs compare_with_baseline(const std::vector<SetComparison>& sets);
+/// The comparison on the result's sets (tuning, then held-out when there is one).
+ComparisonOutputs compare_with_baseline(const TuneStudyResult& result);
 
 }  // namespace smctune

@@ -1,4 +1,3 @@
-// src/util/rule_violation.hpp
 #pragma once
 // A broken input rule as a settings struct's Validate() reports it: the key (dotted path
 // inside its section, e.g. "free.k.lower"), the rule in words ("lower < upper") and the

@@ -1,0 +1,225 @@
+#include "report/tune_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "objectives/objective_catalog.hpp"
+#include "report/atomic_file.hpp"
+#include "report/evaluation_report.hpp"
+#include "sim/controller_parameters.hpp"
+#include "tune/constraint_residuals.hpp"
+#include "tune/feasibility_ranking.hpp"
+#include "tune/requirement_constraints.hpp"
+#include "tune/tune_comparison.hpp"
+
+namespace smctune {
+namespace {
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+nlohmann::json residuals_json(const ControllerSpec& c, const ParameterSpace& space) {
+  return {{"continuity_k_k1_k2_minus_eps1_eps2", continuity_residual(c.gains)},
+          {"eps2", c.gains.eps2},
+          {"fixed_time_alpha1_alpha2_minus_2", fixed_time_alpha_residual(c.gains)},
+          {"fixed_time_beta1_beta2_minus_2", fixed_time_beta_residual(c.gains)},
+          {"continuity_binds", space.law() == LawKind::pdprl},
+          {"fixed_time_imposed", space.fixed_time()}};
+}
+
+nlohmann::json per_scenario_json(const Evaluation& e) {
+  nlohmann::json rows = nlohmann::json::array();
+  const auto catalog = objective_catalog();
+  for (std::size_t i = 0; i < e.scenarios.size(); ++i) {
+    const ScenarioOutcome& s = e.scenarios[i];
+    nlohmann::json values = nlohmann::json::object();
+    for (std::size_t k = 0; k < objective_count; ++k) values[std::string(catalog[k].name)] = s.values[k];
+    rows.push_back({{"scenario", i}, {"status", to_string(s.status)}, {"failed", s.failed}, {"objectives", values}});
+  }
+  return rows;
+}
+
+nlohmann::json settings_json(const TuneSettings& s) {
+  nlohmann::json free = nlohmann::json::array();
+  for (const auto& p : s.free) free.push_back({{"name", p.name}, {"lower", p.lower}, {"upper", p.upper}, {"log", p.log_scale}});
+  nlohmann::json fixed = nlohmann::json::object();
+  for (const auto& p : s.fixed) fixed[p.name] = p.value;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& st : s.stages)
+    stages.push_back({{"algorithm", st.algorithm},
+                      {"local", st.local},
+                      {"max_evaluations", st.max_evaluations},
+                      {"max_time", st.max_time},
+                      {"ftol_rel", st.ftol_rel},
+                      {"xtol_rel", st.xtol_rel},
+                      {"population", st.population},
+                      {"initial_step", st.initial_step},
+                      {"local_max_evaluations", st.local_max_evaluations}});
+  return {{"law", to_string(s.law)},
+          {"constraint", to_string(s.constraint)},
+          {"equality_tolerance", s.equality_tolerance},
+          {"max_time", s.max_time},
+          {"nonfinite_cost", s.nonfinite_cost},
+          {"scenario_set", s.scenario_set},
+          {"heldout_set", s.heldout_set},
+          {"free", free},
+          {"fixed", fixed},
+          {"stages", stages}};
+}
+
+nlohmann::json stages_json(const TuneSummary& summary) {
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageSummary& s : summary.stages)
+    stages.push_back({{"algorithm", s.algorithm},
+                      {"local", s.local},
+                      {"nlopt_seed", s.nlopt_seed},
+                      {"evaluations", s.evaluations},
+                      {"first_evaluation", s.first_evaluation},
+                      {"best_cost", s.best_cost},
+                      {"constraint_handling", s.constraint_handling},
+                      {"nlopt_result", s.nlopt_result},
+                      {"termination", s.termination.text()}});
+  return stages;
+}
+
+nlohmann::json reach_time_json(const ReachTimeCheck& c) {
+  const auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"model", c.surrogate ? "surrogate" : "exact"},
+                      {"reach_time_max", c.reach_time_max},
+                      {"reach_time", finite_or_null(c.reach_time)},
+                      {"residual", finite_or_null(c.reach_time - c.reach_time_max)},
+                      {"penalty", c.penalty},
+                      {"exact_reach_time", finite_or_null(c.exact_reach_time)}};
+  if (c.model) {
+    j["surrogate"] = {{"structure", to_string(c.model->structure)},
+                      {"c", c.model->c},
+                      {"r2_holdout", c.model->r2_holdout},
+                      {"max_rel_error_holdout", c.model->max_rel_error_holdout}};
+  }
+  return j;
+}
+
+nlohmann::json provenance_json(const TuneSummary& summary, const Provenance& p) {
+  return {{"wall_time_s", summary.wall_time},
+          {"replayed_evaluations", summary.replayed},
+          {"resumed", p.resumed},
+          {"threads", p.threads},
+          {"git_commit", p.git_commit},
+          {"git_dirty", p.git_dirty},
+          {"smctune", p.smctune},
+          {"nlopt", p.nlopt},
+          {"tbb", p.tbb},
+          {"eigen", p.eigen},
+          {"tomlplusplus", p.tomlplusplus},
+          {"nlohmann_json", p.nlohmann_json},
+          {"compiler", p.compiler}};
+}
+
+// The study's [requirements] on each set (docs/requirements.md).
+nlohmann::json requirements_json(const TuneStudyResult& r) {
+  nlohmann::json req = {{"status", to_string(r.status)},
+                        {"feasible_on_tuning_set", r.tuning.tuned_check.feasible},
+                        {"tuning_set", requirement_check_json(r.tuning.tuned_check)},
+                        {"baseline_tuning_set", requirement_check_json(r.tuning.baseline_check)}};
+  if (r.heldout) {
+    req["heldout_set"] = requirement_check_json(r.heldout->tuned_check);
+    req["baseline_heldout_set"] = requirement_check_json(r.heldout->baseline_check);
+  }
+  if (r.status == TuneStatus::infeasible)
+    req["note"] = "no evaluated point met every requirement on the tuning set; the gains are the least-violating "
+                  "point found (least total scaled violation)";
+  return req;
+}
+
+nlohmann::json set_json(const SetComparison& c, bool tuned) {
+  return evaluation_to_json(tuned ? c.tuned : c.baseline, *c.evaluator);
+}
+
+}  // namespace
+
+nlohmann::json controller_gains_json(const ControllerSpec& c) {
+  nlohmann::json g = nlohmann::json::object();
+  for (auto name : tunable_controller_parameters()) g[std::string(name)] = controller_parameter(c, name);
+  return g;
+}
+
+nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& provenance) {
+  const TuneSummary& summary = r.summary;
+  nlohmann::json searched = nlohmann::json::object();
+  const auto values = r.space.values(summary.best_decision);
+  for (std::size_t i = 0; i < values.size(); ++i) searched[r.space.coordinates()[i].name] = values[i];
+  const ControllerSpec baseline = r.space.controller(r.space.decision(r.space.baseline()));  // the search's start
+  nlohmann::json doc = {{"study", r.study},
+                        {"seed", r.seed},
+                        {"law", to_string(r.settings.law)},
+                        {"status", to_string(r.status)},
+                        {"termination", summary.termination.text()},
+                        {"interrupted", summary.interrupted},
+                        {"evaluations", summary.history.size()},
+                        {"evaluation_budget", r.settings.total_evaluation_budget()},
+                        {"best_evaluation", summary.best_index},
+                        {"cost", summary.best_cost},
+                        {"gains", controller_gains_json(r.tuned)},
+                        {"searched", searched},
+                        {"residuals", residuals_json(r.tuned, r.space)},
+                        {"baseline_gains", controller_gains_json(baseline)},
+                        {"baseline_residuals", residuals_json(baseline, r.space)},
+                        {"settings", settings_json(r.settings)},
+                        {"stages", stages_json(summary)},
+                        {"comparison", compare_with_baseline(r).json}};
+  if (r.status != TuneStatus::unconstrained) doc["requirements"] = requirements_json(r);
+  doc["tuning_set"] = set_json(r.tuning, true);
+  doc["tuning_set"]["per_scenario"] = per_scenario_json(r.tuning.tuned);
+  doc["baseline_tuning_set"] = set_json(r.tuning, false);
+  if (r.heldout) {
+    doc["heldout_set"] = set_json(*r.heldout, true);
+    doc["heldout_set"]["per_scenario"] = per_scenario_json(r.heldout->tuned);
+    doc["baseline_heldout_set"] = set_json(*r.heldout, false);
+  }
+  if (r.reach_time) {
+    doc["reach_time_constraint"] = reach_time_json(*r.reach_time);
+    doc["baseline_reach_time_constraint"] = reach_time_json(*r.baseline_reach_time);
+  }
+  doc["provenance"] = provenance_json(summary, provenance);
+  return doc;
+}
+
+// best_cost is the cost of the best point so far, ranked feasibility-first
+// (tune/feasibility_ranking.hpp); violation = sum max(0, g_i) (0 without requirements).
+std::string tune_history_csv(const TuneStudyResult& r) {
+  std::string history = "evaluation,stage,algorithm,cost,violation,best_cost";
+  for (const auto& c : r.space.coordinates()) history += "," + c.name;
+  for (const auto& n : r.objective_names) history += "," + n;
+  for (const auto& n : r.constraint_names) history += "," + n;
+  history += "\n";
+  RankedCandidate best{INFINITY, INFINITY};
+  for (const EvaluationRecord& e : r.summary.history) {
+    const RankedCandidate here{e.cost, record_violation(e, r.constraint_names.size())};
+    if (e.index == 0 || ranks_before(here, best)) best = here;
+    history += std::to_string(e.index) + "," + std::to_string(e.stage) + "," +
+               r.settings.stages[static_cast<std::size_t>(e.stage)].algorithm + "," + number(e.cost) + "," +
+               number(here.violation) + "," + number(best.cost);
+    for (double v : r.space.values(e.decision)) history += "," + number(v);
+    for (double v : e.objectives) history += "," + number(v);
+    history += "\n";
+  }
+  return history;
+}
+
+std::string tune_comparison_csv(const TuneStudyResult& r) { return compare_with_baseline(r).csv; }
+
+std::string tune_comparison_table(const TuneStudyResult& r) { return compare_with_baseline(r).table; }
+
+nlohmann::json write_tune_result(const std::filesystem::path& directory, const TuneStudyResult& result,
+                                 const Provenance& provenance) {
+  const nlohmann::json doc = tune_result_json(result, provenance);
+  write_file_atomic(directory / "history.csv", tune_history_csv(result));
+  write_file_atomic(directory / "comparison.csv", tune_comparison_csv(result));
+  write_file_atomic(directory / "tuned.json", doc.dump(2) + "\n");
+  return doc;
+}
+
+}  // namespace smctune
