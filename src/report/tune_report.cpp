@@ -8,6 +8,9 @@
 #include "report/evaluation_report.hpp"
 #include "sim/controller_parameters.hpp"
 #include "tune/constraint_residuals.hpp"
+#include "tune/feasibility_ranking.hpp"
+#include "tune/requirement_constraints.hpp"
+#include "tune/tune_comparison.hpp"
 
 namespace smctune {
 namespace {
@@ -76,6 +79,7 @@ nlohmann::json stages_json(const TuneSummary& summary) {
                       {"evaluations", s.evaluations},
                       {"first_evaluation", s.first_evaluation},
                       {"best_cost", s.best_cost},
+                      {"constraint_handling", s.constraint_handling},
                       {"nlopt_result", s.nlopt_result},
                       {"termination", s.termination.text()}});
   return stages;
@@ -115,24 +119,20 @@ nlohmann::json provenance_json(const TuneSummary& summary, const Provenance& p) 
           {"compiler", p.compiler}};
 }
 
-// Calls row(set name, metric, relative improvement) for the tuning set, then the held-out set.
-template <class Row>
-void for_each_comparison(const TuneStudyResult& r, Row row) {
-  const auto compare = [&](const SetComparison& c) {
-    for (const ComparedMetric& m : compared_metrics(c.baseline, c.tuned))
-      row(c.evaluator->scenario_set().name, m, relative_improvement(m.baseline, m.tuned));
-  };
-  compare(r.tuning);
-  if (r.heldout) compare(*r.heldout);
-}
-
-nlohmann::json comparison_json(const TuneStudyResult& r) {
-  nlohmann::json comparison = nlohmann::json::array();
-  for_each_comparison(r, [&](const std::string& set, const ComparedMetric& m, double improvement) {
-    comparison.push_back({{"set", set}, {"metric", m.name}, {"baseline", m.baseline}, {"tuned", m.tuned},
-                          {"relative_improvement", improvement}});
-  });
-  return comparison;
+// The study's [requirements] on each set (docs/requirements.md).
+nlohmann::json requirements_json(const TuneStudyResult& r) {
+  nlohmann::json req = {{"status", to_string(r.status)},
+                        {"feasible_on_tuning_set", r.tuning.tuned_check.feasible},
+                        {"tuning_set", requirement_check_json(r.tuning.tuned_check)},
+                        {"baseline_tuning_set", requirement_check_json(r.tuning.baseline_check)}};
+  if (r.heldout) {
+    req["heldout_set"] = requirement_check_json(r.heldout->tuned_check);
+    req["baseline_heldout_set"] = requirement_check_json(r.heldout->baseline_check);
+  }
+  if (r.status == TuneStatus::infeasible)
+    req["note"] = "no evaluated point met every requirement on the tuning set; the gains are the least-violating "
+                  "point found (least total scaled violation)";
+  return req;
 }
 
 nlohmann::json set_json(const SetComparison& c, bool tuned) {
@@ -152,10 +152,11 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& prov
   nlohmann::json searched = nlohmann::json::object();
   const auto values = r.space.values(summary.best_decision);
   for (std::size_t i = 0; i < values.size(); ++i) searched[r.space.coordinates()[i].name] = values[i];
-  const ControllerSpec& baseline = r.space.baseline();
+  const ControllerSpec baseline = r.space.controller(r.space.decision(r.space.baseline()));  // the search's start
   nlohmann::json doc = {{"study", r.study},
                         {"seed", r.seed},
                         {"law", to_string(r.settings.law)},
+                        {"status", to_string(r.status)},
                         {"termination", summary.termination.text()},
                         {"interrupted", summary.interrupted},
                         {"evaluations", summary.history.size()},
@@ -169,7 +170,8 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& prov
                         {"baseline_residuals", residuals_json(baseline, r.space)},
                         {"settings", settings_json(r.settings)},
                         {"stages", stages_json(summary)},
-                        {"comparison", comparison_json(r)}};
+                        {"comparison", compare_with_baseline(r).json}};
+  if (r.status != TuneStatus::unconstrained) doc["requirements"] = requirements_json(r);
   doc["tuning_set"] = set_json(r.tuning, true);
   doc["tuning_set"]["per_scenario"] = per_scenario_json(r.tuning.tuned);
   doc["baseline_tuning_set"] = set_json(r.tuning, false);
@@ -186,16 +188,21 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& prov
   return doc;
 }
 
+// best_cost is the cost of the best point so far, ranked feasibility-first
+// (tune/feasibility_ranking.hpp); violation = sum max(0, g_i) (0 without requirements).
 std::string tune_history_csv(const TuneStudyResult& r) {
-  std::string history = "evaluation,stage,algorithm,cost,best_cost";
+  std::string history = "evaluation,stage,algorithm,cost,violation,best_cost";
   for (const auto& c : r.space.coordinates()) history += "," + c.name;
   for (const auto& n : r.objective_names) history += "," + n;
+  for (const auto& n : r.constraint_names) history += "," + n;
   history += "\n";
-  double best = INFINITY;
+  RankedCandidate best{INFINITY, INFINITY};
   for (const EvaluationRecord& e : r.summary.history) {
-    best = std::min(best, e.cost);
+    const RankedCandidate here{e.cost, record_violation(e, r.constraint_names.size())};
+    if (e.index == 0 || ranks_before(here, best)) best = here;
     history += std::to_string(e.index) + "," + std::to_string(e.stage) + "," +
-               r.settings.stages[static_cast<std::size_t>(e.stage)].algorithm + "," + number(e.cost) + "," + number(best);
+               r.settings.stages[static_cast<std::size_t>(e.stage)].algorithm + "," + number(e.cost) + "," +
+               number(here.violation) + "," + number(best.cost);
     for (double v : r.space.values(e.decision)) history += "," + number(v);
     for (double v : e.objectives) history += "," + number(v);
     history += "\n";
@@ -203,26 +210,9 @@ std::string tune_history_csv(const TuneStudyResult& r) {
   return history;
 }
 
-std::string tune_comparison_csv(const TuneStudyResult& r) {
-  std::string csv = "set,metric,baseline,tuned,relative_improvement\n";
-  for_each_comparison(r, [&](const std::string& set, const ComparedMetric& m, double improvement) {
-    csv += set + "," + m.name + "," + number(m.baseline) + "," + number(m.tuned) + "," + number(improvement) + "\n";
-  });
-  return csv;
-}
+std::string tune_comparison_csv(const TuneStudyResult& r) { return compare_with_baseline(r).csv; }
 
-std::string tune_comparison_table(const TuneStudyResult& r) {
-  std::string table;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-24s %14s %14s %12s\n", "set", "metric", "baseline", "tuned", "improvement");
-  table += line;
-  for_each_comparison(r, [&](const std::string& set, const ComparedMetric& m, double improvement) {
-    std::snprintf(line, sizeof line, "%-10s %-24s %14.6g %14.6g %+11.1f%%\n", set.c_str(), m.name.c_str(), m.baseline,
-                  m.tuned, 100.0 * improvement);
-    table += line;
-  });
-  return table;
-}
+std::string tune_comparison_table(const TuneStudyResult& r) { return compare_with_baseline(r).table; }
 
 nlohmann::json write_tune_result(const std::filesystem::path& directory, const TuneStudyResult& result,
                                  const Provenance& provenance) {

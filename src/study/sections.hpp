@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "evaluate/objective_spec.hpp"
+#include "evaluate/requirements.hpp"
 #include "fit/fit_settings.hpp"
 #include "scenario/scenario_set_spec.hpp"
 #include "sim/disturbance.hpp"
@@ -28,6 +29,7 @@ std::vector<DisturbanceTerm> parse_disturbance_list(const toml::node& node, cons
 FitSettings parse_fit_section(const toml::table& section, const std::string& origin);
 ObjectiveSpec parse_objective_section(const toml::table& section, const std::string& origin);
 ParetoSettings parse_pareto_section(const toml::table& section, const std::string& origin);
+RequirementsSpec parse_requirements_section(const toml::table& section, const std::string& origin);
 ReachSettings parse_reach_section(const toml::table& section, const std::string& origin);
 ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::string& origin);
 TuneSettings parse_tune_section(const toml::table& section, const std::string& origin);

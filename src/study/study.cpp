@@ -295,6 +295,7 @@ constexpr ModuleSection module_sections[] = {
     {"objective", [](Study& s, const toml::table& t, const std::string& o) { s.objective = parse_objective_section(t, o); }},
     {"pareto", [](Study& s, const toml::table& t, const std::string& o) { s.pareto = parse_pareto_section(t, o); }},
     {"reach", [](Study& s, const toml::table& t, const std::string& o) { s.reach = parse_reach_section(t, o); }},
+    {"requirements", [](Study& s, const toml::table& t, const std::string& o) { s.requirements = parse_requirements_section(t, o); }},
     {"scenarios", [](Study& s, const toml::table& t, const std::string& o) { s.scenarios = parse_scenarios_section(t, o); }},
     {"tune", [](Study& s, const toml::table& t, const std::string& o) { s.tune = parse_tune_section(t, o); }},
 };

@@ -17,6 +17,7 @@
 //
 //   [scenarios]  ScenarioSetSpec   (scenario/scenario_set_spec.hpp)
 //   [objective]  ObjectiveSpec     (evaluate/objective_spec.hpp)
+//   [requirements] RequirementsSpec (evaluate/requirements.hpp)
 //   [reach]      ReachSettings     (sim/reach_settings.hpp)
 //   [fit]        FitSettings       (fit/fit_settings.hpp)
 //   [tune]       TuneSettings      (tune/tune_settings.hpp)
@@ -34,6 +35,7 @@
 
 #include "control/reaching_law.hpp"
 #include "evaluate/evaluation_inputs.hpp"
+#include "evaluate/requirements.hpp"
 #include "fit/fit_settings.hpp"
 #include "model/plant_model.hpp"
 #include "scenario/scenario_set.hpp"
@@ -61,6 +63,7 @@ struct Study {
 
   ScenarioSetSpec scenarios;                // [scenarios]; no sets: the base scenario alone
   ObjectiveSpec objective;                  // [objective]; its defaults when absent
+  RequirementsSpec requirements;            // [requirements]; none when absent (docs/requirements.md)
   ReachSettings reach;                      // [reach]
   FitSettings fit;                          // [fit]
   std::optional<TuneSettings> tune;         // [tune], when the file has one

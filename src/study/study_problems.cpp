@@ -13,7 +13,7 @@ TuneProblem tune_problem(const Study& study) {
   std::optional<EvaluationInputs> heldout;
   if (!settings.heldout_set.empty()) heldout = evaluation_inputs(study, settings.heldout_set);
   return TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time,
-                            evaluation_inputs(study, settings.scenario_set), heldout);
+                            evaluation_inputs(study, settings.scenario_set), heldout, study.requirements);
 }
 
 ParetoProblem pareto_problem(const Study& study) {

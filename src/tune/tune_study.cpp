@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "objectives/objective_catalog.hpp"
+#include "tune/requirement_constraints.hpp"
 
 namespace smctune {
 namespace {
@@ -16,12 +17,16 @@ CostSample cost_sample(const Evaluation& e) {
 }
 
 // The cost the tuner minimises: the weighted cost over the tuning set, plus the
-// reach-time penalty when [tune] sets reach_time_max.
-TuningCost tuning_cost(const TuneProblem& problem) {
+// reach-time penalty when [tune] sets reach_time_max; the requirements' g_i (limits
+// resolved on the tuning set) as its constraints.
+TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLimit>& limits) {
   TuningCost cost;
   cost.objective_names = logged_objective_names();
-  cost.evaluate = [&problem](const ControllerSpec& c) {
-    CostSample sample = cost_sample(problem.tuning->evaluate(c, problem.settings.law));
+  cost.constraint_names = constraint_names(limits);
+  cost.evaluate = [&problem, &limits](const ControllerSpec& c) {
+    const Evaluation e = problem.tuning->evaluate(c, problem.settings.law);
+    CostSample sample = cost_sample(e);
+    sample.constraints = constraint_values(limits, e);
     if (problem.reach_limit) sample.cost += problem.reach_limit->penalty(c.gains);
     return sample;
   };
@@ -42,12 +47,15 @@ TuneSummary run_search(const TuneProblem& problem, const TuningCost& cost, const
   return summary;
 }
 
-SetComparison compare_on(const std::shared_ptr<const Evaluator>& evaluator, const ControllerSpec& tuned,
-                         const ControllerSpec& baseline, LawKind law) {
+SetComparison compare_on(const std::shared_ptr<const Evaluator>& evaluator, std::string role, const ControllerSpec& tuned,
+                         Evaluation baseline, const std::vector<ResolvedLimit>& limits, LawKind law) {
   SetComparison c;
   c.evaluator = evaluator;
+  c.role = std::move(role);
   c.tuned = evaluator->evaluate(tuned, law);
-  c.baseline = evaluator->evaluate(baseline, law);
+  c.baseline = std::move(baseline);
+  c.tuned_check = check_requirements(limits, c.tuned);
+  c.baseline_check = check_requirements(limits, c.baseline);
   return c;
 }
 
@@ -55,8 +63,9 @@ SetComparison compare_on(const std::shared_ptr<const Evaluator>& evaluator, cons
 
 TuneProblem TuneProblem::build(std::string study, std::uint64_t seed, const TuneSettings& settings,
                                const ControllerSpec& baseline, bool study_fixed_time, const EvaluationInputs& tuning,
-                               const std::optional<EvaluationInputs>& heldout) {
+                               const std::optional<EvaluationInputs>& heldout, const RequirementsSpec& requirements) {
   TuneProblem p;
+  p.requirements = requirements;
   p.study = std::move(study);
   p.seed = seed;
   p.settings = settings;
@@ -70,6 +79,12 @@ TuneProblem TuneProblem::build(std::string study, std::uint64_t seed, const Tune
 std::vector<std::string> logged_objective_names() {
   std::vector<std::string> names = {"failures"};
   for (const auto& o : objective_catalog()) names.push_back("mean_" + std::string(o.name));
+  return names;
+}
+
+std::vector<std::string> logged_names(const TuneProblem& problem) {
+  std::vector<std::string> names = logged_objective_names();
+  for (std::string& n : constraint_names(problem.requirements)) names.push_back(std::move(n));
   return names;
 }
 
@@ -89,23 +104,45 @@ double relative_improvement(double baseline, double tuned) {
   return (baseline - tuned) / std::abs(baseline);
 }
 
+std::string_view to_string(TuneStatus status) {
+  switch (status) {
+    case TuneStatus::unconstrained: return "unconstrained";
+    case TuneStatus::feasible: return "feasible";
+    case TuneStatus::infeasible: return "infeasible";
+  }
+  return "unconstrained";
+}
+
 TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& options) {
+  // 0. The baseline (the search's start point) on both sets; requirement limits there.
+  const LawKind law = problem.settings.law;
+  const ControllerSpec baseline = problem.space.controller(problem.space.decision(problem.space.baseline()));
+  Evaluation baseline_tuning = problem.tuning->evaluate(baseline, law);
+  std::optional<Evaluation> baseline_heldout;
+  if (problem.heldout) baseline_heldout = problem.heldout->evaluate(baseline, law);
+  const std::vector<ResolvedLimit> tuning_limits = resolve_requirements(problem.requirements, &baseline_tuning);
+  const std::vector<ResolvedLimit> heldout_limits =
+      baseline_heldout ? resolve_requirements(problem.requirements, &*baseline_heldout) : std::vector<ResolvedLimit>{};
+
   // 1. Tune.
-  const TuningCost cost = tuning_cost(problem);
+  const TuningCost cost = tuning_cost(problem, tuning_limits);
   TuneStudyResult r;
   r.study = problem.study;
   r.seed = problem.seed;
   r.settings = problem.settings;
   r.space = problem.space;
   r.objective_names = cost.objective_names;
+  r.constraint_names = cost.constraint_names;
   r.summary = run_search(problem, cost, options);
 
   // 2. The tuned and the baseline gains on both sets.
-  const LawKind law = problem.settings.law;
   r.tuned = problem.space.controller(r.summary.best_decision);
-  const ControllerSpec& baseline = problem.space.baseline();
-  r.tuning = compare_on(problem.tuning, r.tuned, baseline, law);
-  if (problem.heldout) r.heldout = compare_on(problem.heldout, r.tuned, baseline, law);
+  r.tuning = compare_on(problem.tuning, "tuning", r.tuned, std::move(baseline_tuning), tuning_limits, law);
+  if (problem.heldout)
+    r.heldout = compare_on(problem.heldout, "heldout", r.tuned, std::move(*baseline_heldout), heldout_limits, law);
+  r.status = problem.requirements.empty()  ? TuneStatus::unconstrained
+             : r.tuning.tuned_check.feasible ? TuneStatus::feasible
+                                             : TuneStatus::infeasible;
   if (problem.reach_limit) {
     r.reach_time = problem.reach_limit->check(r.tuned.gains);
     r.baseline_reach_time = problem.reach_limit->check(baseline.gains);

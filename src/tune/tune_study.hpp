@@ -7,6 +7,11 @@
 // comparison.csv: report/tune_report.hpp), cli/ opens the checkpoint and adds the
 // provenance.
 //
+// Requirements ([requirements], docs/requirements.md): limits resolved on each set against
+// the baseline there; on the tuning set they are the tuner's constraints. The baseline is
+// the study's gains as the search space represents them (its start point, so it meets
+// every "baseline" limit exactly).
+//
 // Order of work: every input is validated (StudyError) when the problem is built, before
 // the checkpoint is opened, so a refused run writes nothing. An interrupt still returns
 // a result, from the best point so far, with termination "interrupted".
@@ -18,6 +23,7 @@
 #include <vector>
 
 #include "evaluate/evaluator.hpp"
+#include "evaluate/requirements.hpp"
 #include "tune/evaluation_checkpoint.hpp"
 #include "tune/parameter_space.hpp"
 #include "tune/progress_reporter.hpp"
@@ -37,11 +43,13 @@ struct TuneProblem {
   std::shared_ptr<const Evaluator> tuning;      // the [tune].scenario_set
   std::shared_ptr<const Evaluator> heldout;     // the [tune].heldout_set; null: none
   std::optional<ReachTimeConstraint> reach_limit;
+  RequirementsSpec requirements;                // [requirements]: constraints on the tuning set
 
   /// Builds space, evaluators and the reach-time constraint. Throws StudyError.
   static TuneProblem build(std::string study, std::uint64_t seed, const TuneSettings& settings,
                            const ControllerSpec& baseline, bool study_fixed_time, const EvaluationInputs& tuning,
-                           const std::optional<EvaluationInputs>& heldout);
+                           const std::optional<EvaluationInputs>& heldout,
+                           const RequirementsSpec& requirements = {});
 };
 
 struct TuneStudyOptions {
@@ -53,9 +61,20 @@ struct TuneStudyOptions {
 /// The tuned or the baseline gains on one scenario set.
 struct SetComparison {
   std::shared_ptr<const Evaluator> evaluator;   // the set (name, cost terms)
+  std::string role;                             // "tuning" | "heldout"
   Evaluation tuned;
   Evaluation baseline;
+  RequirementCheck tuned_check;                 // [requirements], limits resolved on this set
+  RequirementCheck baseline_check;
 };
+
+/// The result's standing against the study's [requirements] on the tuning set:
+/// unconstrained (no requirements), feasible (every requirement holds at the tuned
+/// gains), infeasible (no evaluated point met them all: the gains are the least-violating
+/// point; `smctune tune` then exits with code 3, docs/requirements.md).
+enum class TuneStatus { unconstrained, feasible, infeasible };
+
+std::string_view to_string(TuneStatus status);
 
 struct TuneStudyResult {
   std::string study;
@@ -64,6 +83,8 @@ struct TuneStudyResult {
   ParameterSpace space;
   std::vector<std::string> objective_names;     // logged with every evaluation
   TuneSummary summary;
+  TuneStatus status = TuneStatus::unconstrained;    // against [requirements] on the tuning set
+  std::vector<std::string> constraint_names;    // logged after the objectives, one per limit
   ControllerSpec tuned;                         // space.controller(summary.best_decision)
   SetComparison tuning;
   std::optional<SetComparison> heldout;
@@ -73,6 +94,10 @@ struct TuneStudyResult {
 
 /// The objectives logged with every evaluation: failures, then each objective's mean.
 std::vector<std::string> logged_objective_names();
+
+/// What the checkpoint logs per evaluation: logged_objective_names(), then one value per
+/// requirement constraint of the problem (g_i).
+std::vector<std::string> logged_names(const TuneProblem& problem);
 
 /// One metric of the comparison of the baseline and the tuned gains on a set.
 struct ComparedMetric {
