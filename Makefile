@@ -8,7 +8,8 @@ DEFAULT_STUDY ?= studies/paper-pendulum.toml
 # `make run`: tune the PDPRL gains (issue 4) -> results/tune-pendulum/
 TUNE_STUDY ?= studies/tune-pendulum.toml
 
-.PHONY: setup configure build run test bench clean
+.PHONY: setup configure build run test bench clean sanitize fuzz fuzz-build fuzz-smoke
+CCACHE_FLAG := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 setup:
 	@bash .ci/install-deps
@@ -28,6 +29,38 @@ test: build
 
 bench: build
 	$(SMCTUNE) bench
+
+# `make sanitize`: the whole test suite built with AddressSanitizer (+ LeakSanitizer) and
+# UndefinedBehaviorSanitizer (gcc, RelWithDebInfo, frame pointers kept), every report
+# fatal, run by ctest. Build dir build-sanitize/. See docs/fuzzing.md.
+SANITIZE_DIR   ?= build-sanitize
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+export ASAN_OPTIONS  ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1
+
+sanitize: setup
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CCACHE_FLAG) \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
+	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# `make fuzz`: the libFuzzer targets of fuzz/ (clang, separate build dir build-fuzz/),
+# each run FUZZ_SECONDS; `make fuzz-smoke`: FUZZ_SMOKE_SECONDS each (what CI runs).
+FUZZ_DIR           ?= build-fuzz
+FUZZ_SECONDS       ?= 60
+FUZZ_SMOKE_SECONDS ?= 15
+FUZZ_CXX           ?= $(shell command -v clang++-14 || command -v clang++)
+FUZZ_CC            ?= $(shell command -v clang-14 || command -v clang)
+
+fuzz-build: setup
+	@CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S fuzz -B $(FUZZ_DIR) $(CCACHE_FLAG) >/dev/null
+	@cmake --build $(FUZZ_DIR) -j $(JOBS)
+
+fuzz: fuzz-build
+	fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
+fuzz-smoke: fuzz-build
+	fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SMOKE_SECONDS)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -109,9 +109,10 @@ void parse_metrics(MetricSettings& m, const toml::table& t, const std::string& o
   for (const auto& [k, v] : t) {
     const std::string key(k.str());
     const std::string full = "objective.metrics." + key;
-    const auto positive = [&] {
-      const double x = require_number(v, origin, full);
-      if (!(x > 0.0) || !std::isfinite(x)) refuse(where(origin, v), full, key + " > 0", node_text(v));
+    // (node: an init-capture, as clang 14 cannot capture a structured binding)
+    const auto positive = [&, &node = v] {
+      const double x = require_number(node, origin, full);
+      if (!(x > 0.0) || !std::isfinite(x)) refuse(where(origin, node), full, key + " > 0", node_text(node));
       return x;
     };
     if (key == "band_x1") parse_band(m.bands[0], v, origin, full);

@@ -170,9 +170,10 @@ DisturbanceTerm parse_term(const toml::node& node, const std::string& origin, co
     const std::string key(k.str());
     const std::string full = path + "." + key;
     if (key == "type") continue;
-    const auto finite = [&] {
-      const double x = require_number(v, origin, full);
-      if (!std::isfinite(x)) refuse(where(origin, v), full, key + " finite", node_text(v));
+    // (node: an init-capture, as clang 14 cannot capture a structured binding)
+    const auto finite = [&, &node = v] {
+      const double x = require_number(node, origin, full);
+      if (!std::isfinite(x)) refuse(where(origin, node), full, key + " finite", node_text(node));
       return x;
     };
     if (key == "value" && (term.kind == K::constant || term.kind == K::step)) term.value = finite();

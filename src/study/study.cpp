@@ -294,8 +294,9 @@ void parse_disturbance(Study& study, const toml::node& node, const std::string& 
       const std::string key(k.str());
       const std::string kat = where(origin, v.source());
       const std::string full = "disturbance." + key;
-      const auto number = [&](Rule rule) {
-        const double x = as_real(to_value(v, ValueType::real, kat, full));
+      // (node: an init-capture, as clang 14 cannot capture a structured binding)
+      const auto number = [&, &node = v](Rule rule) {
+        const double x = as_real(to_value(node, ValueType::real, kat, full));
         if (auto broken = rule(x)) refuse(kat, full, *broken, describe(x));
         return x;
       };

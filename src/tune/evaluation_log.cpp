@@ -1,6 +1,10 @@
 #include "tune/evaluation_log.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -49,68 +54,89 @@ struct ParsedLog {
   throw StudyError(path.string() + ":" + std::to_string(line) + ": evaluation log: " + what);
 }
 
+// A decimal integer in [0, max] written whole (no sign, no trailing text).
+std::optional<std::uint64_t> whole_decimal(const std::string& t, std::uint64_t max) {
+  if (t.empty() || t.size() > 19 || !std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return std::nullopt;
+  const std::uint64_t v = std::strtoull(t.c_str(), nullptr, 10);
+  if (v > max) return std::nullopt;
+  return v;
+}
+
+// Largest dimension and objective count a log may declare (far above any [tune.free]).
+constexpr std::uint64_t kMaxFields = 100000;
+
+ParsedLog parse_log_text(std::string_view text, const std::filesystem::path& path) {
+  ParsedLog log;
+  std::size_t pos = 0, line_no = 0, objective_count = 0;
+  bool have_header = false;
+  while (pos < text.size()) {
+    const std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) break;  // partial last line (interrupted write): dropped
+    const std::string line(text.substr(pos, end - pos));
+    ++line_no;
+    pos = end + 1;
+    std::istringstream is(line);
+    std::vector<std::string> tokens;
+    for (std::string t; is >> t;) tokens.push_back(t);
+    if (line_no == 1) {
+      if (line != kMagic) corrupt(path, line_no, "not a smctune evaluation log (first line '" + line + "')");
+    } else if (line_no == 2) {
+      // # fingerprint <16 hex digits>
+      const bool ok = tokens.size() == 3 && tokens[0] == "#" && tokens[1] == "fingerprint" && tokens[2].size() == 16 &&
+                      std::all_of(tokens[2].begin(), tokens[2].end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+      if (!ok) corrupt(path, line_no, "expected '# fingerprint <16 hexadecimal digits>', got '" + line + "'");
+      log.fingerprint = std::strtoull(tokens[2].c_str(), nullptr, 16);
+    } else if (line_no == 3) {
+      // # dimension <n> objectives <name,name,...> (or -)
+      const auto n = tokens.size() == 5 ? whole_decimal(tokens[2], kMaxFields) : std::nullopt;
+      const bool ok = n && tokens[0] == "#" && tokens[1] == "dimension" && tokens[3] == "objectives";
+      if (!ok) corrupt(path, line_no, "expected '# dimension <n> objectives <names>', got '" + line + "'");
+      log.dimension = static_cast<std::size_t>(*n);
+      log.objectives = tokens[4];
+      objective_count = log.objectives == "-" ? 0 : static_cast<std::size_t>(
+          std::count(log.objectives.begin(), log.objectives.end(), ',') + 1);
+      if (objective_count > kMaxFields) corrupt(path, line_no, "too many objectives");
+      have_header = true;
+    } else {
+      // <index> <stage> <y_1> ... <y_n> <cost> <objective_1> ... <objective_m>
+      if (tokens.size() != 3 + log.dimension + objective_count)
+        corrupt(path, line_no, "expected " + std::to_string(3 + log.dimension + objective_count) + " fields, got " +
+                                   std::to_string(tokens.size()));
+      const auto real = [&](const std::string& t) {
+        char* stop = nullptr;
+        const double v = std::strtod(t.c_str(), &stop);
+        if (stop == t.c_str() || *stop != '\0') corrupt(path, line_no, "not a number: '" + t + "'");
+        return v;
+      };
+      EvaluationRecord r;
+      const auto index = whole_decimal(tokens[0], static_cast<std::uint64_t>(std::numeric_limits<long>::max()));
+      if (!index || *index != log.records.size())
+        corrupt(path, line_no, "record index '" + tokens[0] + "' out of order (expected " +
+                                   std::to_string(log.records.size()) + ")");
+      const auto stage = whole_decimal(tokens[1], static_cast<std::uint64_t>(std::numeric_limits<int>::max()));
+      if (!stage) corrupt(path, line_no, "stage: expected a non-negative integer, got '" + tokens[1] + "'");
+      r.index = static_cast<long>(*index);
+      r.stage = static_cast<int>(*stage);
+      for (std::size_t i = 0; i < log.dimension; ++i) r.decision.push_back(real(tokens[2 + i]));
+      r.cost = real(tokens[2 + log.dimension]);
+      // The cost is what the optimiser was handed: never NaN or infinite.
+      if (!std::isfinite(r.cost)) corrupt(path, line_no, "cost: expected a finite number, got '" + tokens[2 + log.dimension] + "'");
+      for (std::size_t i = 0; i < objective_count; ++i) r.objectives.push_back(real(tokens[3 + log.dimension + i]));
+      log.records.push_back(std::move(r));
+    }
+    log.complete_bytes = pos;
+  }
+  if (!have_header) corrupt(path, line_no + 1, "missing header (a log starts with three header lines)");
+  return log;
+}
+
 ParsedLog parse_log(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open evaluation log");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  ParsedLog log;
-  std::size_t pos = 0, line_no = 0;
-  bool have_header = false;
-  while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) break;  // partial last line (interrupted write): dropped
-    const std::string line = text.substr(pos, end - pos);
-    ++line_no;
-    pos = end + 1;
-    if (line_no == 1) {
-      if (line != kMagic) corrupt(path, line_no, "not a smctune evaluation log (first line '" + line + "')");
-      log.complete_bytes = pos;
-      continue;
-    }
-    std::istringstream is(line);
-    if (line.rfind("# fingerprint ", 0) == 0) {
-      std::string tag, word, value;
-      is >> tag >> word >> value;
-      log.fingerprint = std::strtoull(value.c_str(), nullptr, 16);
-      log.complete_bytes = pos;
-      continue;
-    }
-    if (line.rfind("# dimension ", 0) == 0) {
-      std::string tag, word, objectives_word;
-      is >> tag >> word >> log.dimension >> objectives_word >> log.objectives;
-      have_header = true;
-      log.complete_bytes = pos;
-      continue;
-    }
-    if (!have_header) corrupt(path, line_no, "record before the header");
-    const std::size_t m = log.objectives == "-" ? 0 : static_cast<std::size_t>(
-        std::count(log.objectives.begin(), log.objectives.end(), ',') + 1);
-    std::vector<std::string> tokens;
-    for (std::string t; is >> t;) tokens.push_back(t);
-    if (tokens.size() != 3 + log.dimension + m)
-      corrupt(path, line_no, "expected " + std::to_string(3 + log.dimension + m) + " fields, got " +
-                                 std::to_string(tokens.size()));
-    const auto real = [&](const std::string& t) {
-      char* stop = nullptr;
-      const double v = std::strtod(t.c_str(), &stop);
-      if (stop == t.c_str() || *stop != '\0') corrupt(path, line_no, "not a number: '" + t + "'");
-      return v;
-    };
-    EvaluationRecord r;
-    r.index = std::strtol(tokens[0].c_str(), nullptr, 10);
-    r.stage = static_cast<int>(std::strtol(tokens[1].c_str(), nullptr, 10));
-    if (r.index != static_cast<long>(log.records.size()))
-      corrupt(path, line_no, "record index " + tokens[0] + " out of order");
-    for (std::size_t i = 0; i < log.dimension; ++i) r.decision.push_back(real(tokens[2 + i]));
-    r.cost = real(tokens[2 + log.dimension]);
-    for (std::size_t i = 0; i < m; ++i) r.objectives.push_back(real(tokens[3 + log.dimension + i]));
-    log.records.push_back(std::move(r));
-    log.complete_bytes = pos;
-  }
-  if (!have_header) corrupt(path, line_no, "missing header");
-  return log;
+  return parse_log_text(buffer.str(), path);
 }
 
 void write_all(int fd, const std::string& text, const std::filesystem::path& path) {
@@ -144,6 +170,13 @@ std::string format_evaluation_record(const EvaluationRecord& r) {
   return line + "\n";
 }
 
+std::vector<EvaluationRecord> parse_evaluation_log(std::string_view text, const std::filesystem::path& path,
+                                                   std::uint64_t* fingerprint) {
+  ParsedLog log = parse_log_text(text, path);
+  if (fingerprint) *fingerprint = log.fingerprint;
+  return std::move(log.records);
+}
+
 std::vector<EvaluationRecord> read_evaluation_log(const std::filesystem::path& path, std::uint64_t* fingerprint) {
   ParsedLog log = parse_log(path);
   if (fingerprint) *fingerprint = log.fingerprint;
@@ -153,7 +186,12 @@ std::vector<EvaluationRecord> read_evaluation_log(const std::filesystem::path& p
 EvaluationLog::EvaluationLog(const std::filesystem::path& path, std::uint64_t fingerprint, std::size_t dimension,
                              const std::vector<std::string>& objective_names, bool resume)
     : path_(path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (ec)
+      throw std::runtime_error(path.parent_path().string() + ": cannot create the output directory: " + ec.message());
+  }
   const bool existing = resume && std::filesystem::exists(path);
   if (existing) {
     ParsedLog log = parse_log(path);

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace smctune {
@@ -62,7 +63,17 @@ class EvaluationLog {
 };
 
 /// Reads a log's records (used by tests and by resume); a partial last line is ignored.
+/// A corrupt log is refused with StudyError "<path>:<line>: evaluation log: <what>".
+/// What is accepted is exactly what the writer writes: line 1 the magic line, line 2
+/// "# fingerprint" and 16 hex digits, line 3 "# dimension <n> objectives <names|->"
+/// (n <= 100000), then records with a decimal index equal to their position, a
+/// non-negative decimal stage, exactly n + 1 + m numbers, and a finite cost (it is handed
+/// to the optimiser on resume); objectives may be non-finite.
 std::vector<EvaluationRecord> read_evaluation_log(const std::filesystem::path& path, std::uint64_t* fingerprint = nullptr);
+
+/// The same on a log's text; `path` names it in refusals.
+std::vector<EvaluationRecord> parse_evaluation_log(std::string_view text, const std::filesystem::path& path,
+                                                   std::uint64_t* fingerprint = nullptr);
 
 /// One record as its log line, with the trailing newline.
 std::string format_evaluation_record(const EvaluationRecord& record);

@@ -1,0 +1,39 @@
+# libFuzzer targets of smctune (docs/fuzzing.md). A separate CMake project, configured
+# with clang (libFuzzer is clang's):
+#
+#   CC=clang-14 CXX=clang++-14 cmake -S fuzz -B build-fuzz && cmake --build build-fuzz
+#
+# (what `make fuzz-build` does). It adds the main project as a subdirectory with
+# EXCLUDE_FROM_ALL, so only the library the targets link is built; every translation
+# unit is compiled with coverage instrumentation (-fsanitize=fuzzer-no-link) and with
+# AddressSanitizer + UndefinedBehaviorSanitizer, every report fatal.
+cmake_minimum_required(VERSION 3.20)
+project(smctune_fuzz LANGUAGES CXX)
+
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with CXX=clang++-14")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+# Optimised, with debug info and with assertions (no -DNDEBUG).
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+set(SMCTUNE_FUZZ_SANITIZERS "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer")
+set(CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS} -fsanitize=fuzzer-no-link ${SMCTUNE_FUZZ_SANITIZERS}")
+set(CMAKE_EXE_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS} ${SMCTUNE_FUZZ_SANITIZERS}")
+
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. smctune EXCLUDE_FROM_ALL)
+
+# The library target that holds the study parser and the evaluation log.
+if(TARGET smctune_lib)
+  set(SMCTUNE_FUZZ_LINK smctune_lib)
+else()
+  set(SMCTUNE_FUZZ_LINK smctune::smctune)
+endif()
+
+foreach(target study_parser set_override evaluation_log)
+  add_executable(fuzz_${target} ${target}_fuzzer.cpp fuzz_support.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE ${SMCTUNE_FUZZ_LINK})
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${target} PRIVATE SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
+endforeach()
