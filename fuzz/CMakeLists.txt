@@ -9,6 +9,9 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer, every report fatal.
 cmake_minimum_required(VERSION 3.20)
 project(smctune_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
 
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with CXX=clang++-14")

@@ -1,5 +1,5 @@
 // libFuzzer target: the reader of a tuning run's checkpoint, evaluations.log
-// (src/tune/evaluation_log.hpp), as `smctune tune --resume` reads it.
+// (src/report/evaluation_log.hpp), as `smctune tune --resume` reads it.
 //
 // The input is the content of the log file, read with parse_evaluation_log() (what
 // read_evaluation_log() does after reading the file; no file is written, so the
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "study/study_error.hpp"
-#include "tune/evaluation_log.hpp"
+#include "report/evaluation_log.hpp"
 
 namespace {
 

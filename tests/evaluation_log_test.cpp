@@ -13,7 +13,7 @@
 
 #include "study/study_error.hpp"
 #include "support/cli_runner.hpp"
-#include "tune/evaluation_log.hpp"
+#include "report/evaluation_log.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
