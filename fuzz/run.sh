@@ -35,14 +35,21 @@ for t in "${targets[@]}"; do
   findings=$build/findings/$t
   log=$build/fuzz-$t.log
   mkdir -p "$work" "$findings"
+  seeds=()
+  for d in "$src/fuzz/corpus/$t" "$src/fuzz/regressions/$t" "$src/studies"; do
+    [ -d "$d" ] && seeds+=("$d")
+  done
   "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
     -dict="$dict" -print_final_stats=1 -artifact_prefix="$findings/" \
-    "$work" "$src/fuzz/corpus/$t" "$src/fuzz/regressions/$t" "$src/studies" >"$log" 2>&1
+    "$work" "${seeds[@]}" >"$log" 2>&1
   rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   execs=${execs:-0}
   total=$((total + execs))
-  if [ $rc -ne 0 ]; then
+  if [ $rc -eq 72 ]; then  # libFuzzer's exit code after SIGINT
+    failed=1
+    echo "fuzz: $t: interrupted after $execs executions, no finding" >&2
+  elif [ $rc -ne 0 ]; then
     failed=1
     echo "fuzz: $t: FINDING after $execs executions (exit $rc); input in $findings/, log $log" >&2
     grep -m 5 -E "ERROR|runtime error|SUMMARY|terminate called|what\(\)" "$log" >&2

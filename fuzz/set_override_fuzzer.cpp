@@ -1,8 +1,8 @@
 // libFuzzer target: `--set name=value` assignments applied to a valid study, as
 // `smctune <verb> STUDY --set ... --set ...` applies them.
 //
-// The input is a list of assignments, one per line (a line is one --set argument,
-// without its trailing newline). They are applied in order to a copy of
+// The input is a list of assignments separated by NUL bytes, as argv carries them (an
+// argument cannot hold a NUL but can hold a newline). They are applied in order to a copy of
 // studies/tune-pendulum.toml (which has [scenarios], [objective] and [tune] sections,
 // so overrides meet every cross-key rule), then the study's scenario sets are resolved.
 // Expected: the overridden study or a StudyError naming the --set. Anything else is a
@@ -40,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view input(reinterpret_cast<const char*>(data), size);
   std::vector<std::string> assignments;
   for (std::size_t pos = 0; pos <= input.size();) {
-    const std::size_t end = std::min(input.find('\n', pos), input.size());
+    const std::size_t end = std::min(input.find('\0', pos), input.size());
     assignments.emplace_back(input.substr(pos, end - pos));
     pos = end + 1;
   }

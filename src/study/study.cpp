@@ -483,6 +483,10 @@ void apply_override(Study& study, std::string_view assignment) {
       throw StudyError(at + ": key '" + name + "': rule expected " + type_name(spec->type) + ", got " + text);
     }
   }
+  // One value only: text that smuggles in more TOML after it (a newline, then another
+  // key) is refused, not silently cut to its first line.
+  if (parsed.size() != 1)
+    throw StudyError(at + ": key '" + name + "': rule a single value (" + type_name(spec->type) + "), got " + text);
   const toml::node& node = *parsed.get("v");
   if (spec->type == ValueType::real && node.is_string()) {
     const std::string s = *node.value<std::string>();
