@@ -1,6 +1,7 @@
 #pragma once
 // A tuning study small enough for end-to-end tests of `smctune tune` (2 scenarios, a
-// 2 s horizon, a 4-dimensional search), with its [[tune.stage]] budget as a parameter.
+// 2 s horizon, a 4-dimensional search): a global stage of `global_evaluations`, then a
+// local one of `local_evaluations` (none when 0).
 #include <string>
 
 namespace smctune::test {
@@ -54,10 +55,10 @@ beta2 = { lower = 0.2, upper = 0.9 }
 lambda1 = { lower = 1.0, upper = 10.0, log = true }
 [[tune.stage]]
 algorithm = "GN_CRS2_LM"
-max_evaluations = )" + std::to_string(global_evaluations) + R"(
-[[tune.stage]]
-algorithm = "LN_BOBYQA"
-max_evaluations = )" + std::to_string(local_evaluations) + "\n";
+max_evaluations = )" + std::to_string(global_evaluations) + "\n" +
+         (local_evaluations > 0
+              ? "[[tune.stage]]\nalgorithm = \"LN_BOBYQA\"\nmax_evaluations = " + std::to_string(local_evaluations) + "\n"
+              : std::string());
 }
 
 }  // namespace smctune::test
