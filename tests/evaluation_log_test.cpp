@@ -1,4 +1,4 @@
-// The evaluation log (tune/evaluation_log.hpp): records round-trip bit for bit, a
+// The evaluation log (report/evaluation_log.hpp): records round-trip bit for bit, a
 // partial last line (a write cut by a kill) is dropped, and every kind of corruption is
 // refused with a StudyError naming file:line and what is wrong there. The inputs the
 // fuzzer found (fuzz/regressions/evaluation_log/) are refused the same way.
@@ -50,7 +50,6 @@ TEST_CASE("evaluation log: records round-trip bit for bit, a partial last line i
     EvaluationLog log(path, 0xff, 2, {"a", "b"}, false);
     for (const auto& r : written) log.append(r);
   }
-  test::write_text(path + ".cut", "");
   std::uint64_t fingerprint = 0;
   const auto read = read_evaluation_log(path, &fingerprint);
   CHECK(fingerprint == 0xff);
