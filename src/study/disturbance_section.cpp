@@ -27,7 +27,8 @@ DisturbanceTerm parse_disturbance_term(const toml::node& node, const std::string
   else if (kind == "noise") term.kind = DisturbanceTerm::Kind::noise;
   else refuse(where(origin, *type), path + ".type", "one of {constant, step, sine, noise}", node_text(*type));
   using K = DisturbanceTerm::Kind;
-  for (const auto& [k, v] : *t) {
+  for (const auto& [k, value] : *t) {
+    const toml::node& v = value;  // a plain reference: clang 14 cannot capture a structured binding
     const std::string key(k.str());
     const std::string full = path + "." + key;
     if (key == "type") continue;

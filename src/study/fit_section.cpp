@@ -10,7 +10,8 @@ using namespace section_input;
 
 FitSettings parse_fit_section(const toml::table& section, const std::string& origin) {
   FitSettings f;
-  for (const auto& [k, node] : section) {
+  for (const auto& [k, value] : section) {
+    const toml::node& node = value;  // a plain reference: clang 14 cannot capture a structured binding
     const std::string key(k.str());
     const std::string full = "fit." + key;
     const auto real = [&] { return require_number(node, origin, full); };
