@@ -32,14 +32,16 @@ bench: build
 
 # `make sanitize`: the whole test suite built with AddressSanitizer (+ LeakSanitizer) and
 # UndefinedBehaviorSanitizer (gcc, RelWithDebInfo, frame pointers kept), every report
-# fatal, run by ctest. Build dir build-sanitize/. See docs/fuzzing.md.
+# fatal, run by ctest. Build dir build-sanitize/. See docs/fuzzing.md. Built without MPI:
+# OpenMPI's own start-up allocations are reported by LeakSanitizer as leaks, and the rank
+# layer is exercised by the MPI tests of `make test`.
 SANITIZE_DIR   ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 export ASAN_OPTIONS  ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1
 
 sanitize: setup
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CCACHE_FLAG) \
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMCTUNE_WITH_MPI=OFF $(CCACHE_FLAG) \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)
