@@ -49,6 +49,10 @@ TEST_CASE("evaluate robust-pendulum: JSON, files, thread-count independence", "[
   const std::string bad = dir + "/bad.toml";
   std::string text = slurp(std::string(SMCTUNE_SOURCE_DIR) + "/studies/robust-pendulum.toml");
   text.replace(text.find("chattering_tv = { weight"), 13, "chattering_xx");
+  // The copy lives elsewhere: its base is the shipped paper study, by absolute path.
+  const std::string extends = "extends = \"paper-pendulum.toml\"";
+  text.replace(text.find(extends), extends.size(),
+               "extends = \"" + std::string(SMCTUNE_SOURCE_DIR) + "/studies/paper-pendulum.toml\"");
   smctune::test::write_text(bad, text);
   const auto refused = run_cli("evaluate '" + bad + "' --out '" + dir + "/c'");
   CHECK(refused.exit_code == 2);

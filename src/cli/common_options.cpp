@@ -26,12 +26,16 @@ Study load_study_with_overrides(const CommonOptions& o) {
   return study;
 }
 
-// What makes two runs "the same run" for --resume: the study text, the overrides, the
+// What makes two runs "the same run" for --resume: the study text (and its bases'), the overrides, the
 // seed and the program version (not --threads, which never changes a result).
 std::string run_fingerprint(const CommonOptions& o, const Study& study) {
-  std::ifstream in(o.study_path, std::ios::binary);
   std::ostringstream text;
-  text << in.rdbuf() << "\n--\n";
+  // The study's bytes as read at load, then every base it extends.
+  for (std::size_t i = 0; i < study.files.size(); ++i) {
+    if (i > 0) text << "\n--extends " << study.files[i].path.string() << "\n";
+    text << study.files[i].bytes;
+  }
+  text << "\n--\n";
   for (const auto& s : o.overrides) text << "--set " << s << "\n";
   text << "seed " << study.seed << "\nsmctune " << SMCTUNE_VERSION << "\n";
   return text.str();

@@ -12,9 +12,13 @@
 
 namespace smctune::section_input {
 
+/// file:line:column of a node. The file is the one the node was parsed from (a study
+/// that extends a base holds nodes of several files, study/study_inheritance.hpp);
+/// `origin` only when the node carries no path (built in code).
 inline std::string where(const std::string& origin, const toml::source_region& region) {
   std::ostringstream os;
-  os << origin << ':' << region.begin.line << ':' << region.begin.column;
+  os << (region.path && !region.path->empty() ? *region.path : origin) << ':' << region.begin.line << ':'
+     << region.begin.column;
   return os.str();
 }
 
@@ -57,7 +61,6 @@ inline double require_number(const toml::node& node, const std::string& origin, 
   if (auto v = number_of(node)) return *v;
   refuse(where(origin, node), key, "expected a number", node_text(node));
 }
-
 inline std::int64_t require_integer(const toml::node& node, const std::string& origin, const std::string& key) {
   if (auto v = node.value_exact<std::int64_t>()) return *v;
   refuse(where(origin, node), key, "expected an integer", node_text(node));

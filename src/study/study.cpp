@@ -341,17 +341,11 @@ ClosedLoopSpec Study::closed_loop(LawKind law) const {
 }
 
 Study parse_study(std::string_view text, const std::string& origin) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << origin << ':' << e.source().begin.line << ':' << e.source().begin.column << ": TOML syntax: "
-       << e.description();
-    throw StudyError(os.str());
-  }
+  ResolvedStudyDocument resolved = resolve_study_document(text, origin);
+  toml::table& doc = resolved.document;
   Study study;
   study.source = origin;
+  study.files = std::move(resolved.files);
   // The seed first: noise terms derive their streams from it.
   if (const auto* s = doc["study"]["seed"].node()) {
     apply(study, *find_spec("study", "seed"), to_value(*s, ValueType::integer, where(origin, s->source()), "study.seed"),

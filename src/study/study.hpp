@@ -2,7 +2,7 @@
 // A study: one declarative TOML file (studies/*.toml) that fully defines a reproducible
 // run (DESIGN.md "Data flow"). Sections handled here:
 //
-//   [study]        name, description, seed
+//   [study]        name, description, seed, extends (a base study: study/study_inheritance.hpp)
 //   [plant]        type = "cart_pendulum" | "overhead_crane", g, L, m1, m2
 //   [initial]      x1_deg (or x1 in rad), x2, x3, x4
 //   [simulation]   Ts, substeps, horizon, u_max, fall_limit, trajectory_every,
@@ -30,6 +30,7 @@
 #include "model/plant_model.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/simulation.hpp"
+#include "study/study_inheritance.hpp"
 
 namespace smctune {
 
@@ -37,6 +38,7 @@ struct Study {
   std::string name = "study";
   std::string description;
   std::filesystem::path source;  // the file it was read from (empty: built in code)
+  std::vector<StudySourceFile> files;  // that file, then every study it extends (in order)
   std::uint64_t seed = 1;
 
   PlantParams plant;
@@ -47,7 +49,8 @@ struct Study {
   std::vector<DisturbanceTerm> disturbance;
   bool fixed_time = false;                  // require alpha1 + alpha2 = 2, beta1 + beta2 = 2
 
-  toml::table document;                     // the parsed file, for the modules' sections
+  toml::table document;                     // the parsed file merged over its bases, for the
+                                            // modules' sections
 
   /// The closed-loop spec of one law of this study.
   ClosedLoopSpec closed_loop(LawKind law) const;
