@@ -21,7 +21,7 @@ void add_common_options(CLI::App& command, CommonOptions& o, bool study_required
 
 Study load_study_with_overrides(const CommonOptions& o) {
   Study study = load_study(o.study_path);
-  for (const auto& assignment : o.overrides) apply_override(study, assignment);
+  apply_overrides(study, o.overrides);  // all of them, then one validation
   if (o.seed_given) set_study_seed(study, o.seed);
   return study;
 }

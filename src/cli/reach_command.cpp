@@ -48,7 +48,7 @@ void run_reach(const ReachOptions& o) {
     study.laws.clear();
     for (const auto& l : o.laws) study.laws.push_back(law_named(l));
   }
-  for (const auto& assignment : o.common.overrides) apply_override(study, assignment);
+  apply_overrides(study, o.common.overrides);  // all of them, then one validation
   validate_study(study);
   const toml::table* section = study.document["reach"].as_table();
   const ReachSection reach = parse_reach_section(section, study.source.string());

@@ -404,8 +404,18 @@ Study load_study(const std::filesystem::path& path) {
 
 void validate_study(const Study& study) {
   const std::string origin = study.source.empty() ? std::string("study") : study.source.string();
-  const auto at_key = [&](std::string_view section, std::string_view key) {
-    if (const auto* n = study.document[section][key].node()) return where(origin, n->source());
+  // Where a rule over `keys` ("section.key") is refused: the --set flags that set any of
+  // them (they caused the refusal), else the file position of the first key a file gives.
+  const auto at_keys = [&](std::initializer_list<std::string_view> keys) {
+    std::string flags;
+    for (const auto key : keys)
+      if (auto it = study.overridden.find(std::string(key)); it != study.overridden.end())
+        flags += (flags.empty() ? "" : ", ") + it->second;
+    if (!flags.empty()) return flags;
+    for (const auto key : keys) {
+      const auto dot = key.find('.');
+      if (const auto* n = study.document[key.substr(0, dot)][key.substr(dot + 1)].node()) return where(origin, n->source());
+    }
     return origin;
   };
   const ReachingGains& g = study.controller.gains;
@@ -417,29 +427,37 @@ void validate_study(const Study& study) {
       std::ostringstream got;
       got.precision(17);
       got << "k + k1 + k2 = " << lhs << ", eps1 + eps2 = " << g.eps1 + g.eps2 << " (residual " << residual << ")";
-      refuse(at_key("controller", "eps2"), "controller.eps2",
-             "continuity k + k1 + k2 = eps1 + eps2 within 1e-9 relative", got.str());
+      refuse(at_keys({"controller.eps2", "controller.eps1", "controller.k", "controller.k1", "controller.k2"}),
+             "controller.eps2", "continuity k + k1 + k2 = eps1 + eps2 within 1e-9 relative", got.str());
     }
   }
   if (study.fixed_time) {
     if (std::abs(g.alpha1 + g.alpha2 - 2.0) > 1e-9)
-      refuse(at_key("controller", "alpha2"), "controller.alpha2", "fixed time: alpha1 + alpha2 = 2",
-             std::to_string(g.alpha1 + g.alpha2));
+      refuse(at_keys({"controller.alpha2", "controller.alpha1", "controller.fixed_time"}), "controller.alpha2",
+             "fixed time: alpha1 + alpha2 = 2", std::to_string(g.alpha1 + g.alpha2));
     if (std::abs(g.beta1 + g.beta2 - 2.0) > 1e-9)
-      refuse(at_key("controller", "beta1"), "controller.beta1", "fixed time: beta1 + beta2 = 2",
-             std::to_string(g.beta1 + g.beta2));
+      refuse(at_keys({"controller.beta1", "controller.beta2", "controller.fixed_time"}), "controller.beta1",
+             "fixed time: beta1 + beta2 = 2", std::to_string(g.beta1 + g.beta2));
   }
   if (study.simulation.Ts > study.simulation.horizon)
-    refuse(at_key("simulation", "Ts"), "simulation.Ts", "Ts <= horizon", std::to_string(study.simulation.Ts));
-  if (study.laws.empty()) refuse(at_key("controller", "laws"), "controller.laws", "at least one law", "[]");
+    refuse(at_keys({"simulation.Ts", "simulation.horizon"}), "simulation.Ts", "Ts <= horizon",
+           std::to_string(study.simulation.Ts));
+  if (study.laws.empty())
+    refuse(at_keys({"controller.laws", "controller.law"}), "controller.laws", "at least one law", "[]");
   if (!(std::abs(study.x0[0]) < study.simulation.fall_limit)) {
-    const bool deg = static_cast<bool>(study.document["initial"]["x1_deg"]);
-    refuse(at_key("initial", deg ? "x1_deg" : "x1"), deg ? "initial.x1_deg" : "initial.x1",
+    const bool deg = study.overridden.count("initial.x1_deg") ||
+                     (!study.overridden.count("initial.x1") && static_cast<bool>(study.document["initial"]["x1_deg"]));
+    const std::string key = deg ? "initial.x1_deg" : "initial.x1";
+    refuse(at_keys({key, "simulation.fall_limit"}), key,
            "|x1(0)| < fall_limit (" + std::to_string(study.simulation.fall_limit) + " rad)", std::to_string(study.x0[0]) + " rad");
   }
 }
 
-void apply_override(Study& study, std::string_view assignment) {
+namespace {
+
+// One `name=value` override, checked by its own key's rule only (apply_overrides
+// validates the cross-key rules once, after every override).
+void apply_assignment(Study& study, std::string_view assignment) {
   const std::string at = "--set " + std::string(assignment);
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
@@ -469,13 +487,22 @@ void apply_override(Study& study, std::string_view assignment) {
     const std::string s = *node.value<std::string>();
     if (s == "inf" || s == "+inf") {
       apply(study, *spec, Value(std::numeric_limits<double>::infinity()), at);
-      validate_study(study);
+      study.overridden[spec->section + "." + name] = at;
       return;
     }
   }
   apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
+  study.overridden[spec->section + "." + name] = at;
+}
+
+}  // namespace
+
+void apply_overrides(Study& study, const std::vector<std::string>& assignments) {
+  for (const auto& assignment : assignments) apply_assignment(study, assignment);
   validate_study(study);
 }
+
+void apply_override(Study& study, std::string_view assignment) { apply_overrides(study, {std::string(assignment)}); }
 
 std::optional<std::string> real_parameter_rule_violation(std::string_view name, double value) {
   const ParameterSpec* spec = find_spec("", name);

@@ -14,9 +14,9 @@
 //
 // Other sections ([reach], [fit], [scenarios], [objective], [tune], ...) belong to the
 // modules that use them; their parsers are called from load_study() so that a typo in
-// any section refuses the whole file before anything runs. Every scalar parameter of
-// the DESIGN.md list can be overridden with `--set name=value` (apply_override), which
-// is validated by the same rules.
+// any section refuses the whole file before anything runs. Every scalar parameter can be
+// overridden with `--set name=value` (apply_overrides: all applied, then validated
+// once, by the same rules as the file).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -49,6 +49,9 @@ struct Study {
   std::vector<DisturbanceTerm> disturbance;
   bool fixed_time = false;                  // require alpha1 + alpha2 = 2, beta1 + beta2 = 2
 
+  std::map<std::string, std::string> overridden;  // "section.key" -> the "--set name=value"
+                                                  // that set it last (refusals name it)
+
   toml::table document;                     // the parsed file merged over its bases, for the
                                             // modules' sections
 
@@ -62,7 +65,13 @@ Study load_study(const std::filesystem::path& path);
 /// Parses a study from text; `origin` names it in error messages.
 Study parse_study(std::string_view text, const std::string& origin);
 
-/// Applies one `name=value` override (DESIGN.md names) and re-validates the study.
+/// Applies every `name=value` override (parameter names of docs/study-inheritance.md), in
+/// order, each checked by its own key's rule, then validates the study once: coupled
+/// gains (k + k1 + k2 = eps1 + eps2) change together. A refusal caused by an override
+/// names its `--set name=value` instead of a file line. Throws StudyError.
+void apply_overrides(Study& study, const std::vector<std::string>& assignments);
+
+/// apply_overrides with one assignment.
 void apply_override(Study& study, std::string_view assignment);
 
 /// Sets the study seed and re-derives every noise stream that comes from it (the
