@@ -108,7 +108,7 @@ TEST_CASE("refusals name file:line, key and rule", "[study][refusal]") {
   }
   SECTION("Ts and substeps") {
     expect_refused(kValid + "[simulation]\nTs = 0.0\n", "simulation.Ts", "Ts > 0", "Ts =");
-    expect_refused(kValid + "[simulation]\nsubsteps = 0\n", "simulation.substeps", "substeps >= 1", "substeps =");
+    expect_refused(kValid + "[simulation]\nsubsteps = 0\n", "simulation.substeps", "1 <= substeps <= 1000000000", "substeps =");
     expect_refused(kValid + "[simulation]\nsubsteps = 1.5\n", "simulation.substeps", "expected an integer", "substeps =");
   }
   SECTION("disturbance terms") {

@@ -2,6 +2,8 @@
 // Options, status and result of one closed-loop simulation (DESIGN.md "One simulation").
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -12,6 +14,11 @@
 
 namespace smctune {
 
+/// The longest run a study may ask for, in RK4 steps: horizon / Ts * substeps <= 1e9
+/// (docs/study-inheritance.md "Bounded runs"). Longer runs are refused when the study is
+/// read, before anything runs.
+inline constexpr double max_rk4_steps = 1e9;
+
 struct SimulationOptions {
   double Ts = 1e-3;       // controller sample period (s); u is zero-order held over it
   int substeps = 1;       // RK4 steps per sample period (h = Ts / substeps)
@@ -21,7 +28,19 @@ struct SimulationOptions {
   double observer_window_start = -1.0;  // observer RMS from this t (s); < 0: horizon / 2
   MetricSettings metrics;  // bands, windows, cut-off of the objectives (study [objective.metrics])
 
-  long sample_count() const { return std::lround(horizon / Ts); }
+  /// Samples of one run, round(horizon / Ts). Throws std::invalid_argument when
+  /// horizon / Ts is not a count in [0, max_rk4_steps] (non-finite, negative, huge:
+  /// settings study validation refuses) instead of converting an unrepresentable double
+  /// to an integer.
+  long sample_count() const {
+    const double samples = horizon / Ts;
+    if (!(samples >= 0.0 && samples <= max_rk4_steps))
+      throw std::invalid_argument("SimulationOptions: horizon / Ts = " + std::to_string(samples) +
+                                  " is not a sample count in [0, 1e9]");
+    return std::lround(samples);
+  }
+  /// RK4 steps of one run, horizon / Ts * substeps (a double: it cannot overflow).
+  double rk4_steps() const { return horizon / Ts * static_cast<double>(substeps); }
   double observer_window() const { return observer_window_start >= 0.0 ? observer_window_start : 0.5 * horizon; }
 };
 

@@ -2,6 +2,7 @@
 // Reading study sections (the core ones and the modules' [reach], [fit], [scenarios],
 // [objective], [tune]) with one refusal format (study/study_error.hpp):
 //   file:line:col: key 'section.key': rule <rule>, got <value>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -56,9 +57,13 @@ inline std::optional<double> number_of(const toml::node& node) {
   return std::nullopt;
 }
 
-/// The number at `node` or a refusal naming `key`.
+/// The finite number at `node` or a refusal naming `key` (TOML's inf and nan are refused
+/// wherever a real is read: no setting of a run is unbounded).
 inline double require_number(const toml::node& node, const std::string& origin, const std::string& key) {
-  if (auto v = number_of(node)) return *v;
+  if (auto v = number_of(node)) {
+    if (std::isfinite(*v)) return *v;
+    refuse(where(origin, node), key, "a finite number", node_text(node));
+  }
   refuse(where(origin, node), key, "expected a number", node_text(node));
 }
 inline std::int64_t require_integer(const toml::node& node, const std::string& origin, const std::string& key) {

@@ -12,6 +12,7 @@
 
 #include "study/section_input.hpp"
 #include "study/study_error.hpp"
+#include "scenario/scenario_set.hpp"
 #include "study/study_sections.hpp"
 
 namespace smctune {
@@ -87,6 +88,13 @@ Rule integer_at_least(std::string name, std::int64_t lo) {
     return name + " >= " + std::to_string(lo);
   };
 }
+Rule integer_between(std::string name, std::int64_t lo, std::int64_t hi) {
+  return [=](const Value& v) -> std::optional<std::string> {
+    const std::int64_t x = std::get<std::int64_t>(v);
+    if (x >= lo && x <= hi) return std::nullopt;
+    return std::to_string(lo) + " <= " + name + " <= " + std::to_string(hi);
+  };
+}
 Rule one_of(std::vector<std::string> choices) {
   return [choices](const Value& v) -> std::optional<std::string> {
     const auto check = [&](const std::string& s) {
@@ -157,13 +165,15 @@ const std::vector<ParameterSpec>& parameter_specs() {
     real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
     // [simulation]
     real("simulation", "Ts", positive("Ts"), REAL_FIELD(simulation.Ts));
-    p.push_back({"simulation", "substeps", ValueType::integer, integer_at_least("substeps", 1),
+    p.push_back({"simulation", "substeps", ValueType::integer,
+                 integer_between("substeps", 1, static_cast<std::int64_t>(max_rk4_steps)),
                  [](Study& s, const Value& v) { s.simulation.substeps = static_cast<int>(std::get<std::int64_t>(v)); }});
     real("simulation", "horizon", positive("horizon"), REAL_FIELD(simulation.horizon));
     real("simulation", "u_max", positive("u_max"), REAL_FIELD(controller.u_max));
     real("simulation", "fall_limit", open_interval("fall_limit", 0.0, std::numbers::pi / 2),
          REAL_FIELD(simulation.fall_limit));
-    p.push_back({"simulation", "trajectory_every", ValueType::integer, integer_at_least("trajectory_every", 1),
+    p.push_back({"simulation", "trajectory_every", ValueType::integer,
+                 integer_between("trajectory_every", 1, std::numeric_limits<int>::max()),
                  [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
     real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
          REAL_FIELD(simulation.observer_window_start));
@@ -238,7 +248,10 @@ std::string type_name(ValueType t) {
 Value to_value(const toml::node& n, ValueType t, const std::string& at, const std::string& key) {
   switch (t) {
     case ValueType::real:
-      if (auto d = n.value_exact<double>()) return *d;
+      if (auto d = n.value_exact<double>()) {
+        if (!std::isfinite(*d)) refuse(at, key, "a finite number", node_text(n));  // inf, nan: nothing is unbounded
+        return *d;
+      }
       if (auto i = n.value_exact<std::int64_t>()) return static_cast<double>(*i);
       break;
     case ValueType::integer:
@@ -402,6 +415,56 @@ Study load_study(const std::filesystem::path& path) {
   return study;
 }
 
+namespace {
+
+// Bounded runs: horizon / Ts * substeps <= max_rk4_steps for the study's own
+// [simulation] and for every scenario of every scenario set (a set may vary Ts).
+template <class AtKeys>
+void check_run_length(const Study& study, const AtKeys& at_keys) {
+  const SimulationOptions& sim = study.simulation;
+  const std::string rule = "RK4 steps per run horizon / Ts * substeps <= 1e9";
+  const auto steps_text = [&](double Ts) {
+    std::ostringstream os;
+    os << sim.horizon << " / " << Ts << " * " << sim.substeps << " = " << sim.horizon / Ts * sim.substeps;
+    return os.str();
+  };
+  if (!(sim.rk4_steps() <= max_rk4_steps)) {
+    // The key named: of Ts, horizon, substeps the one furthest beyond its default in
+    // steps (1e-3 s / Ts, horizon / 10 s, substeps / 1), among those a --set gave if any.
+    const SimulationOptions defaults;
+    const std::pair<std::string, double> factors[] = {{"simulation.Ts", defaults.Ts / sim.Ts},
+                                                      {"simulation.horizon", sim.horizon / defaults.horizon},
+                                                      {"simulation.substeps", static_cast<double>(sim.substeps)}};
+    bool any_override = false;
+    for (const auto& f : factors) any_override = any_override || study.overridden.count(f.first);
+    std::string key;
+    double largest = -1.0;
+    for (const auto& [k, factor] : factors)
+      if ((!any_override || study.overridden.count(k)) && factor > largest) key = k, largest = factor;
+    refuse(any_override ? at_keys({"simulation.Ts", "simulation.horizon", "simulation.substeps"})
+                        : at_keys({std::string_view(key)}),
+           key, rule, steps_text(sim.Ts));
+  }
+  if (!study.document["scenarios"]) return;
+  for (const std::string& name : scenario_set_names(study)) {
+    const ScenarioSet set = resolve_scenario_set(study, name);
+    for (const Scenario& scenario : set.scenarios) {
+      if (sim.horizon / scenario.Ts * sim.substeps <= max_rk4_steps) continue;
+      // Caused by --set horizon / substeps, or by the set's Ts values.
+      std::string at = at_keys({"simulation.horizon", "simulation.substeps"});
+      if (!study.overridden.count("simulation.horizon") && !study.overridden.count("simulation.substeps")) {
+        if (const auto* axes = study.document["scenarios"]["sets"][name].as_array())
+          for (const auto& axis : *axes)
+            if (const auto* t = axis.as_table(); t && t->get("Ts")) at = where(study.source.string(), *t->get("Ts"));
+      }
+      refuse(at, "scenarios.sets." + name + ".Ts",
+             rule + " (scenario " + std::to_string(scenario.id) + " of set '" + name + "')", steps_text(scenario.Ts));
+    }
+  }
+}
+
+}  // namespace
+
 void validate_study(const Study& study) {
   const std::string origin = study.source.empty() ? std::string("study") : study.source.string();
   // Where a rule over `keys` ("section.key") is refused: the --set flags that set any of
@@ -444,6 +507,7 @@ void validate_study(const Study& study) {
            std::to_string(study.simulation.Ts));
   if (study.laws.empty())
     refuse(at_keys({"controller.laws", "controller.law"}), "controller.laws", "at least one law", "[]");
+  check_run_length(study, at_keys);
   if (!(std::abs(study.x0[0]) < study.simulation.fall_limit)) {
     const bool deg = study.overridden.count("initial.x1_deg") ||
                      (!study.overridden.count("initial.x1") && static_cast<bool>(study.document["initial"]["x1_deg"]));
@@ -483,14 +547,6 @@ void apply_assignment(Study& study, std::string_view assignment) {
     }
   }
   const toml::node& node = *parsed.get("v");
-  if (spec->type == ValueType::real && node.is_string()) {
-    const std::string s = *node.value<std::string>();
-    if (s == "inf" || s == "+inf") {
-      apply(study, *spec, Value(std::numeric_limits<double>::infinity()), at);
-      study.overridden[spec->section + "." + name] = at;
-      return;
-    }
-  }
   apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
   study.overridden[spec->section + "." + name] = at;
 }
