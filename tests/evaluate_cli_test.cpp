@@ -1,5 +1,6 @@
 // `smctune evaluate` end to end: one JSON document with every objective for each law,
-// scenarios.csv and metrics.csv written and identical at 1 and 2 threads; a refused
+// scenarios.csv, metrics.csv and evaluate.json (outside "provenance") written and
+// identical at 1 and 2 threads; a refused
 // study writes nothing and exits 2.
 #include <catch2/catch.hpp>
 
@@ -38,12 +39,20 @@ TEST_CASE("evaluate robust-pendulum: JSON, files, thread-count independence", "[
   }
   const auto two = run_cli(common + " --threads 2 --out '" + dir + "/b'");
   REQUIRE(two.exit_code == 0);
-  for (const char* f : {"scenarios.csv", "metrics.csv", "evaluate.json"}) {
+  for (const char* f : {"scenarios.csv", "metrics.csv"}) {
     CAPTURE(f);
     const std::string a = slurp(dir + "/a/" + f);
     CHECK_FALSE(a.empty());
     CHECK(a == slurp(dir + "/b/" + f));
   }
+  // evaluate.json: identical but for its "provenance" object (which records --threads).
+  auto ja = nlohmann::json::parse(slurp(dir + "/a/evaluate.json"));
+  auto jb = nlohmann::json::parse(slurp(dir + "/b/evaluate.json"));
+  CHECK(ja["provenance"]["threads"] == 1);
+  CHECK(jb["provenance"]["threads"] == 2);
+  ja.erase("provenance");
+  jb.erase("provenance");
+  CHECK(ja.dump(2) == jb.dump(2));
   CHECK_THAT(slurp(dir + "/a/metrics.csv"), Contains("law,scenario,status,failed,settling_time_x1"));
 
   const std::string bad = dir + "/bad.toml";

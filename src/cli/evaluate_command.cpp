@@ -4,7 +4,9 @@
 // scenario set (default: [scenarios].default) and prints every objective aggregated
 // over the set (mean / max), the cost terms, failures and the weighted cost J. Writes
 // <out>/scenarios.csv, <out>/metrics.csv (per-scenario objectives) and
-// <out>/evaluate.json; all three are byte-identical at any --threads.
+// <out>/evaluate.json; all three are byte-identical at any --threads, but for
+// evaluate.json's "provenance" object (study files and hashes, overrides, seed, --threads,
+// versions, git commit).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "cli/run_provenance.hpp"
 #include "evaluate/evaluation_report.hpp"
 #include "evaluate/evaluator.hpp"
 #include "report/atomic_file.hpp"
@@ -45,11 +48,12 @@ void run_evaluate(const EvaluateOptions& o) {
 
   nlohmann::json runs = nlohmann::json::array();
   for (const Evaluation& e : evaluations) runs.push_back(evaluation_to_json(e, evaluator));
-  const nlohmann::json document = {{"study", study.name},
-                                   {"seed", study.seed},
-                                   {"scenario_set", evaluator.scenario_set().name},
-                                   {"scenarios", evaluator.scenario_set().scenarios.size()},
-                                   {"evaluations", runs}};
+  nlohmann::json document = {{"study", study.name},
+                             {"seed", study.seed},
+                             {"scenario_set", evaluator.scenario_set().name},
+                             {"scenarios", evaluator.scenario_set().scenarios.size()},
+                             {"evaluations", runs}};
+  document["provenance"] = run_provenance(o.common, study);
   const std::string out = output_directory(o.common, study);
   write_evaluation_files(out, evaluator, evaluations);
   write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");

@@ -1,13 +1,15 @@
 // smctune simulate STUDY [--law L]... [--set name=value]... [--json] [--out DIR]
 //                        [--trajectory] [--plot]
 // Simulates the study's closed loop once per law; prints status, final state and the
-// metrics of objectives/closed_loop_metrics.hpp, writes <out>/simulate.json, and with
+// metrics of objectives/closed_loop_metrics.hpp, writes <out>/simulate.json (the runs and
+// a "provenance" object: study files and their hashes, overrides, seed, versions), and with
 // --trajectory the decimated trajectories (trajectory_<law>.csv), with --plot a figure.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/run_provenance.hpp"
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/simulation_report.hpp"
@@ -50,6 +52,7 @@ void run_simulate(const SimulateOptions& o) {
   }
   const std::string out = output_directory(o.common, study);
   nlohmann::json document = {{"study", study.name}, {"seed", study.seed}, {"runs", all}};
+  document["provenance"] = run_provenance(o.common, study);
   write_file_atomic(out + "/simulate.json", document.dump(2) + "\n");
   for (const auto& [file, content] : files) write_file_atomic(out + "/" + file, content);
   bool plotted = false;

@@ -110,15 +110,22 @@ std::string command_output(const char* command) {
 }
 
 nlohmann::json provenance_json(const TuneSummary& summary, const TuneStudyOptions& options) {
+  nlohmann::json p = software_provenance();
+  p["wall_time_s"] = summary.wall_time;
+  p["replayed_evaluations"] = summary.replayed;
+  p["resumed"] = options.resume;
+  p["threads"] = options.threads;
+  return p;
+}
+
+}  // namespace
+
+nlohmann::json software_provenance() {
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
   const std::string commit = command_output("git rev-parse HEAD 2>/dev/null");
   const std::string dirty = command_output("git status --porcelain --untracked-files=no 2>/dev/null | head -1");
-  return {{"wall_time_s", summary.wall_time},
-          {"replayed_evaluations", summary.replayed},
-          {"resumed", options.resume},
-          {"threads", options.threads},
-          {"git_commit", commit.empty() ? "unknown" : commit},
+  return {{"git_commit", commit.empty() ? "unknown" : commit},
           {"git_dirty", !dirty.empty()},
           {"smctune", SMCTUNE_VERSION},
           {"nlopt", std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix)},
@@ -132,6 +139,8 @@ nlohmann::json provenance_json(const TuneSummary& summary, const TuneStudyOption
                                 std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
           {"compiler", __VERSION__}};
 }
+
+namespace {
 
 struct ComparedMetric {
   std::string name;

@@ -48,4 +48,10 @@ struct TuneStudyResult {
 
 TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options);
 
+/// The part of every "provenance" object that says with what a result was computed: the
+/// git commit of the working directory and whether tracked files are modified ("unknown"
+/// and false outside a checkout; runs `git`), the versions of smctune and of its
+/// libraries, the compiler.
+nlohmann::json software_provenance();
+
 }  // namespace smctune
