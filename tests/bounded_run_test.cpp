@@ -14,7 +14,7 @@
 #include "study/study.hpp"
 #include "study/study_error.hpp"
 #include "support/cli_runner.hpp"
-#include "support/text_position.hpp"
+#include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;

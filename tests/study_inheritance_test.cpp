@@ -11,7 +11,7 @@
 #include "study/study.hpp"
 #include "study/study_error.hpp"
 #include "support/cli_runner.hpp"
-#include "support/text_position.hpp"
+#include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
@@ -124,9 +124,19 @@ gamma1 = 1.3
   REQUIRE(d.disturbance.size() == 2);
   CHECK(d.disturbance[1].value == 0.1);
   // Every section of the base is there, merged as the flat file says.
-  CHECK(d.document["objective"]["terms"]["settling_time_x1"].value<double>() == 1.0);
-  CHECK(d.document["objective"]["metrics"]["steady_window"].value<double>() == 1.0);
-  CHECK(d.document == f.document);
+  REQUIRE(d.objective.cost.terms.size() == 1);
+  CHECK(d.objective.cost.terms[0].weight == f.objective.cost.terms[0].weight);
+  CHECK(d.objective.metrics.steady_window == 1.0);
+  CHECK(d.objective.metrics.bands[0].relative == f.objective.metrics.bands[0].relative);
+  CHECK(d.objective.metrics.bands[0].width == f.objective.metrics.bands[0].width);
+  CHECK(d.objective.metrics.bands[0].if_zero == f.objective.metrics.bands[0].if_zero);
+  // The same keys as the flat file, each at the line of the file it was written in.
+  std::vector<std::string> dk, fk;
+  for (const auto& [key, at] : d.key_locations) dk.push_back(key);
+  for (const auto& [key, at] : f.key_locations) fk.push_back(key);
+  CHECK(dk == fk);
+  CHECK_THAT(d.key_locations.at("plant.L"), Contains("derived.toml:"));
+  CHECK_THAT(d.key_locations.at("plant.g"), Contains("base.toml:"));
   // The files it was read from, the study first.
   REQUIRE(d.files.size() == 2);
   CHECK(d.files[0].path == derived);
@@ -157,11 +167,9 @@ extends = "base.toml"
 [objective.metrics]
 band_x1 = { absolute = 0.01 }
 )"));
-    const auto* band = s.document["objective"]["metrics"]["band_x1"].as_table();
-    REQUIRE(band);
-    CHECK(band->size() == 1);
-    CHECK(s.document["objective"]["metrics"]["band_x1"]["absolute"].value<double>() == 0.01);
-    CHECK(s.document["objective"]["metrics"]["steady_window"].value<double>() == 1.0);  // sibling kept
+    CHECK_FALSE(s.objective.metrics.bands[0].relative);
+    CHECK(s.objective.metrics.bands[0].width == 0.01);
+    CHECK(s.objective.metrics.steady_window == 1.0);  // sibling kept
   }
   SECTION("x1 replaces the base's x1_deg, law replaces laws") {
     const Study s = load_study(files.write("d.toml", R"([study]

@@ -1,8 +1,9 @@
 #pragma once
 // A study: one declarative TOML file (studies/*.toml) that fully defines a reproducible
-// run (DESIGN.md "Data flow"). Sections handled here:
+// run, read once into typed settings (TOML never leaves src/study/). Core sections:
 //
-//   [study]        name, description, seed, extends (a base study: study/study_inheritance.hpp)
+//   [study]        name, description, seed, extends (a base study: study/study_inheritance.hpp,
+//                  docs/study-inheritance.md)
 //   [plant]        type = "cart_pendulum" | "overhead_crane", g, L, m1, m2
 //   [initial]      x1_deg (or x1 in rad), x2, x3, x4
 //   [simulation]   Ts, substeps, horizon, u_max, fall_limit, trajectory_every,
@@ -12,11 +13,19 @@
 //                  gamma1, gamma2, p, phi_s, obs_a, obs_b
 //   [[disturbance]] type = "constant" | "step" | "sine" | "noise" and its parameters
 //
-// Other sections ([reach], [fit], [scenarios], [objective], [tune], ...) belong to the
-// modules that use them; their parsers are called from load_study() so that a typo in
-// any section refuses the whole file before anything runs. Every scalar parameter can be
-// overridden with `--set name=value` (apply_overrides: all applied, then validated
-// once, by the same rules as the file).
+// The other sections are settings structs owned by the modules that use them, each read
+// by its own file src/study/<section>_section.cpp, once, in parse_study():
+//
+//   [scenarios]  ScenarioSetSpec   (scenario/scenario_set_spec.hpp)
+//   [objective]  ObjectiveSpec     (evaluate/objective_spec.hpp)
+//   [reach]      ReachSettings     (sim/reach_settings.hpp)
+//   [fit]        FitSettings       (fit/fit_settings.hpp)
+//   [tune]       TuneSettings      (tune/tune_settings.hpp)
+//   [pareto]     ParetoSettings    (tune/pareto_settings.hpp)
+//
+// so a typo in any section refuses the whole file before anything runs. Every scalar
+// parameter (docs/parameters.md) can be overridden with `--set name=value`
+// (apply_overrides: all applied, then validated once, by the same rules as the file).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -24,13 +33,17 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "control/reaching_law.hpp"
+#include "evaluate/evaluation_inputs.hpp"
+#include "fit/fit_settings.hpp"
 #include "model/plant_model.hpp"
+#include "scenario/scenario_set.hpp"
 #include "sim/disturbance.hpp"
+#include "sim/reach_settings.hpp"
 #include "sim/simulation.hpp"
-#include "study/study_inheritance.hpp"
+#include "study/study_source_file.hpp"
+#include "tune/pareto_settings.hpp"
+#include "tune/tune_settings.hpp"
 
 namespace smctune {
 
@@ -49,15 +62,35 @@ struct Study {
   std::vector<DisturbanceTerm> disturbance;
   bool fixed_time = false;                  // require alpha1 + alpha2 = 2, beta1 + beta2 = 2
 
-  std::map<std::string, std::string> overridden;  // "section.key" -> the "--set name=value"
-                                                  // that set it last (refusals name it)
+  ScenarioSetSpec scenarios;                // [scenarios]; no sets: the base scenario alone
+  ObjectiveSpec objective;                  // [objective]; its defaults when absent
+  ReachSettings reach;                      // [reach]
+  FitSettings fit;                          // [fit]
+  std::optional<TuneSettings> tune;         // [tune], when the file has one
+  std::optional<ParetoSettings> pareto;     // [pareto], when the file has one
 
-  toml::table document;                     // the parsed file merged over its bases, for the
-                                            // modules' sections
+  // Where each key of the core sections was written ("section.key" -> "file:line:col"),
+  // for the cross-key refusals of validate_study after --set.
+  std::map<std::string, std::string> key_locations;
+  // "section.key" -> the "--set name=value" that set it last (refusals after --set name it).
+  std::map<std::string, std::string> overridden;
 
   /// The closed-loop spec of one law of this study.
   ClosedLoopSpec closed_loop(LawKind law) const;
+  /// The study's own scenario (what every scenario set varies).
+  ScenarioBase scenario_base() const;
+  /// origin for messages: the file, or "study" when built in code.
+  std::string origin() const;
 };
+
+/// What an Evaluator of the study's set `scenario_set` (empty: the default) needs.
+EvaluationInputs evaluation_inputs(const Study& study, std::string_view scenario_set = {});
+
+/// resolve_scenario_set(study.scenarios, study.scenario_base(), study.seed, name).
+ScenarioSet resolve_scenario_set(const Study& study, std::string_view name = {});
+
+/// Names of the sets of the study's [scenarios] (alphabetical).
+std::vector<std::string> scenario_set_names(const Study& study);
 
 /// Reads and validates a study file. Throws StudyError (file:line:col, key, rule, value).
 Study load_study(const std::filesystem::path& path);
@@ -65,10 +98,11 @@ Study load_study(const std::filesystem::path& path);
 /// Parses a study from text; `origin` names it in error messages.
 Study parse_study(std::string_view text, const std::string& origin);
 
-/// Applies every `name=value` override (parameter names of docs/study-inheritance.md), in
-/// order, each checked by its own key's rule, then validates the study once: coupled
-/// gains (k + k1 + k2 = eps1 + eps2) change together. A refusal caused by an override
-/// names its `--set name=value` instead of a file line. Throws StudyError.
+/// Applies every `name=value` override (docs/parameters.md names), in order, each checked
+/// by its own key's rule, then validates the study once: coupled gains
+/// (k + k1 + k2 = eps1 + eps2) change together. A refusal caused by an override names
+/// its `--set name=value` instead of a file line (docs/study-inheritance.md). Throws
+/// StudyError.
 void apply_overrides(Study& study, const std::vector<std::string>& assignments);
 
 /// apply_overrides with one assignment.

@@ -28,14 +28,9 @@
 
 #include <toml++/toml.h>
 
-namespace smctune {
+#include "study/study_source_file.hpp"
 
-/// One file a study was read from, as read (its bytes are hashed into provenance and
-/// into the --resume fingerprint).
-struct StudySourceFile {
-  std::filesystem::path path;  // as given (the study) or resolved (a base: parent / extends)
-  std::string bytes;
-};
+namespace smctune {
 
 struct ResolvedStudyDocument {
   toml::table document;                // merged; `[study] extends` removed

@@ -1,0 +1,47 @@
+# ctest `installed_package_example` (CMakeLists.txt): installs smctune into a fresh
+# prefix, configures and builds examples/ against it with find_package(smctune) alone,
+# and runs the program on a shipped study. Arguments (-D): BUILD_DIR, SOURCE_DIR,
+# WORK_DIR, and optionally LAUNCHER (a compiler launcher such as ccache).
+foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "install_example.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+run_step("cmake --install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(installed lib/cmake/smctune/smctuneConfig.cmake lib/cmake/smctune/smctuneConfigVersion.cmake
+                  include/smctune/study/study.hpp include/smctune/evaluate/evaluator.hpp)
+  if(NOT EXISTS "${prefix}/${installed}")
+    message(FATAL_ERROR "not installed: ${installed}")
+  endif()
+endforeach()
+
+set(configure_args -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release
+                   "-DCMAKE_PREFIX_PATH=${prefix}")
+if(LAUNCHER)
+  list(APPEND configure_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
+endif()
+run_step("configure examples/" "${CMAKE_COMMAND}" ${configure_args})
+run_step("build examples/" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
+
+# The program on a shipped study (short horizon: the test stays fast).
+run_step("run the example" "${WORK_DIR}/build/simulate_and_evaluate" "${SOURCE_DIR}/studies/robust-pendulum.toml"
+         horizon=0.5)
+message(STATUS "${step_output}")
+foreach(expected "simulate pdprl" "evaluate pdprl" "over 64 scenarios of set 'robust'")
+  string(FIND "${step_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the example's output lacks '${expected}':\n${step_output}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
