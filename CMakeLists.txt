@@ -60,6 +60,8 @@ if(SMCTUNE_WITH_MPI AND MPI_CXX_FOUND)
   set(SMCTUNE_MPI_ENABLED ON)
 endif()
 message(STATUS "smctune: MPI ranks ${SMCTUNE_MPI_ENABLED}")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 set(SMCTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -99,15 +101,21 @@ function(smctune_module name)
   endforeach()
   if(sources)
     add_library(smctune_${name} STATIC ${sources})
-    target_include_directories(smctune_${name} PUBLIC ${root})
+    target_include_directories(smctune_${name} PUBLIC $<BUILD_INTERFACE:${root}>
+                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/smctune>)
     target_compile_options(smctune_${name} PRIVATE ${SMCTUNE_WARNINGS})
     target_link_libraries(smctune_${name} PUBLIC ${deps} ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   else()
     add_library(smctune_${name} INTERFACE)
-    target_include_directories(smctune_${name} INTERFACE ${root})
+    target_include_directories(smctune_${name} INTERFACE $<BUILD_INTERFACE:${root}>
+                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/smctune>)
     target_link_libraries(smctune_${name} INTERFACE ${deps} ${M_PUBLIC})
   endif()
   add_library(smctune::${name} ALIAS smctune_${name})
+  # Installed as smctune::<name> (lib/libsmctune_<name>.a, include/smctune/<name>/*.hpp).
+  set_target_properties(smctune_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS smctune_${name} EXPORT smctuneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/smctune/${name} FILES_MATCHING PATTERN "*.hpp")
 endfunction()
 
 smctune_module(util)
@@ -137,6 +145,18 @@ add_library(smctune_lib INTERFACE)
 target_link_libraries(smctune_lib INTERFACE smctune_report smctune_study smctune_tune smctune_fit smctune_evaluate
   smctune_scenario smctune_sim smctune_objectives smctune_control smctune_model smctune_util)
 add_library(smctune::smctune ALIAS smctune_lib)
+set_target_properties(smctune_lib PROPERTIES EXPORT_NAME smctune)
+install(TARGETS smctune_lib EXPORT smctuneTargets)
+
+# The installed package: find_package(smctune) -> smctune::smctune (and smctune::<module>),
+# its dependencies found by lib/cmake/smctune/smctuneConfig.cmake (cmake/smctuneConfig.cmake.in).
+install(EXPORT smctuneTargets NAMESPACE smctune:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
+configure_package_config_file(cmake/smctuneConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/smctuneConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
 
 # Hand-written reference loop of the paper scenario (tests/bench/): the yardstick that
 # `smctune bench` measures the library against.
@@ -153,6 +173,7 @@ add_executable(smctune ${SMCTUNE_CLI_SOURCES})
 target_include_directories(smctune PRIVATE ${SMCTUNE_CLI_ROOT})
 target_compile_options(smctune PRIVATE ${SMCTUNE_WARNINGS})
 target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
+install(TARGETS smctune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Tests: one Catch2 executable, one file per unit, registered test case by test case.
 enable_testing()
@@ -184,3 +205,10 @@ if(SMCTUNE_MPI_ENABLED)
   catch_discover_tests(smctune_mpi_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        PROPERTIES TIMEOUT 300 LABELS mpi)
 endif()
+# The installed package from outside: install into a fresh prefix, build examples/
+# against it with find_package(smctune) alone, run it on a shipped study.
+add_test(NAME installed_package_example
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/installed-package-example -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_example.cmake)
+set_tests_properties(installed_package_example PROPERTIES TIMEOUT 900)

@@ -42,7 +42,7 @@ void run_reach(const ReachOptions& o) {
     study.laws.clear();
     for (const auto& l : o.laws) study.laws.push_back(*parse_law_kind(l));
   }
-  for (const auto& assignment : o.common.overrides) apply_override(study, assignment);
+  apply_overrides(study, o.common.overrides);  // all of them, then one validation
   validate_study(study);
   const ReachSettings& reach = study.reach;
   std::vector<double> cases = o.s0.empty() ? reach.s0 : o.s0;

@@ -6,6 +6,7 @@
 #include "objectives/objective_catalog.hpp"
 #include "report/atomic_file.hpp"
 #include "report/evaluation_report.hpp"
+#include "report/provenance_json.hpp"
 #include "sim/controller_parameters.hpp"
 #include "tune/constraint_residuals.hpp"
 #include "tune/feasibility_ranking.hpp"
@@ -103,20 +104,10 @@ nlohmann::json reach_time_json(const ReachTimeCheck& c) {
 }
 
 nlohmann::json provenance_json(const TuneSummary& summary, const Provenance& p) {
-  return {{"wall_time_s", summary.wall_time},
-          {"replayed_evaluations", summary.replayed},
-          {"resumed", p.resumed},
-          {"threads", p.threads},
-          {"mpi_ranks", p.ranks},
-          {"git_commit", p.git_commit},
-          {"git_dirty", p.git_dirty},
-          {"smctune", p.smctune},
-          {"nlopt", p.nlopt},
-          {"tbb", p.tbb},
-          {"eigen", p.eigen},
-          {"tomlplusplus", p.tomlplusplus},
-          {"nlohmann_json", p.nlohmann_json},
-          {"compiler", p.compiler}};
+  nlohmann::json j = smctune::provenance_json(p);
+  j["wall_time_s"] = summary.wall_time;
+  j["replayed_evaluations"] = summary.replayed;
+  return j;
 }
 
 // The study's [requirements] on each set (docs/requirements.md).

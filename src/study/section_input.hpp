@@ -2,6 +2,7 @@
 // Reading study sections (the core ones and the modules' [reach], [fit], [scenarios],
 // [objective], [tune]) with one refusal format (study/study_error.hpp):
 //   file:line:col: key 'section.key': rule <rule>, got <value>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -13,9 +14,13 @@
 
 namespace smctune::section_input {
 
+/// file:line:column of a node. The file is the one the node was parsed from (a study
+/// that extends a base holds nodes of several files, study/study_inheritance.hpp);
+/// `origin` only when the node carries no path (built in code).
 inline std::string where(const std::string& origin, const toml::source_region& region) {
   std::ostringstream os;
-  os << origin << ':' << region.begin.line << ':' << region.begin.column;
+  os << (region.path && !region.path->empty() ? *region.path : origin) << ':' << region.begin.line << ':'
+     << region.begin.column;
   return os.str();
 }
 
@@ -53,12 +58,15 @@ inline std::optional<double> number_of(const toml::node& node) {
   return std::nullopt;
 }
 
-/// The number at `node` or a refusal naming `key`.
+/// The finite number at `node` or a refusal naming `key` (TOML's inf and nan are refused
+/// wherever a real is read: no setting of a run is unbounded).
 inline double require_number(const toml::node& node, const std::string& origin, const std::string& key) {
-  if (auto v = number_of(node)) return *v;
+  if (auto v = number_of(node)) {
+    if (std::isfinite(*v)) return *v;
+    refuse(where(origin, node), key, "a finite number", node_text(node));
+  }
   refuse(where(origin, node), key, "expected a number", node_text(node));
 }
-
 inline std::int64_t require_integer(const toml::node& node, const std::string& origin, const std::string& key) {
   if (auto v = node.value_exact<std::int64_t>()) return *v;
   refuse(where(origin, node), key, "expected an integer", node_text(node));

@@ -14,6 +14,7 @@
 #include "study/section_input.hpp"
 #include "study/sections.hpp"
 #include "study/study_error.hpp"
+#include "study/study_inheritance.hpp"
 
 namespace smctune {
 namespace {
@@ -88,6 +89,13 @@ Rule integer_at_least(std::string name, std::int64_t lo) {
     return name + " >= " + std::to_string(lo);
   };
 }
+Rule integer_between(std::string name, std::int64_t lo, std::int64_t hi) {
+  return [=](const Value& v) -> std::optional<std::string> {
+    const std::int64_t x = std::get<std::int64_t>(v);
+    if (x >= lo && x <= hi) return std::nullopt;
+    return std::to_string(lo) + " <= " + name + " <= " + std::to_string(hi);
+  };
+}
 Rule one_of(std::vector<std::string> choices) {
   return [choices](const Value& v) -> std::optional<std::string> {
     const auto check = [&](const std::string& s) {
@@ -155,13 +163,15 @@ const std::vector<ParameterSpec>& parameter_specs() {
     real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
     // [simulation]
     real("simulation", "Ts", positive("Ts"), REAL_FIELD(simulation.Ts));
-    p.push_back({"simulation", "substeps", ValueType::integer, integer_at_least("substeps", 1),
+    p.push_back({"simulation", "substeps", ValueType::integer,
+                 integer_between("substeps", 1, static_cast<std::int64_t>(max_rk4_steps)),
                  [](Study& s, const Value& v) { s.simulation.substeps = static_cast<int>(std::get<std::int64_t>(v)); }});
     real("simulation", "horizon", positive("horizon"), REAL_FIELD(simulation.horizon));
     real("simulation", "u_max", positive("u_max"), REAL_FIELD(controller.u_max));
     real("simulation", "fall_limit", open_interval("fall_limit", 0.0, std::numbers::pi / 2),
          REAL_FIELD(simulation.fall_limit));
-    p.push_back({"simulation", "trajectory_every", ValueType::integer, integer_at_least("trajectory_every", 1),
+    p.push_back({"simulation", "trajectory_every", ValueType::integer,
+                 integer_between("trajectory_every", 1, std::numeric_limits<int>::max()),
                  [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
     real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
          REAL_FIELD(simulation.observer_window_start));
@@ -242,7 +252,10 @@ std::string type_name(ValueType t) {
 Value to_value(const toml::node& n, ValueType t, const std::string& at, const std::string& key) {
   switch (t) {
     case ValueType::real:
-      if (auto d = n.value_exact<double>()) return *d;
+      if (auto d = n.value_exact<double>()) {
+        if (!std::isfinite(*d)) refuse(at, key, "a finite number", node_text(n));  // inf, nan: nothing is unbounded
+        return *d;
+      }
       if (auto i = n.value_exact<std::int64_t>()) return static_cast<double>(*i);
       break;
     case ValueType::integer:
@@ -353,17 +366,11 @@ ScenarioSet resolve_scenario_set(const Study& study, std::string_view name) {
 std::vector<std::string> scenario_set_names(const Study& study) { return scenario_set_names(study.scenarios); }
 
 Study parse_study(std::string_view text, const std::string& origin) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << origin << ':' << e.source().begin.line << ':' << e.source().begin.column << ": TOML syntax: "
-       << e.description();
-    throw StudyError(os.str());
-  }
+  ResolvedStudyDocument resolved = resolve_study_document(text, origin);
+  toml::table& doc = resolved.document;
   Study study;
   study.source = origin;
+  study.files = std::move(resolved.files);
   study.scenarios.origin = origin;
   study.objective.metrics_at = origin;
   // The seed first: noise terms derive their streams from it.
@@ -422,11 +429,68 @@ Study load_study(const std::filesystem::path& path) {
   return study;
 }
 
+namespace {
+
+// Bounded runs: horizon / Ts * substeps <= max_rk4_steps for the study's own
+// [simulation] and for every scenario of every scenario set (a set may vary Ts).
+template <class AtKeys>
+void check_run_length(const Study& study, const AtKeys& at_keys) {
+  const SimulationOptions& sim = study.simulation;
+  const std::string rule = "RK4 steps per run horizon / Ts * substeps <= 1e9";
+  const auto steps_text = [&](double Ts) {
+    std::ostringstream os;
+    os << sim.horizon << " / " << Ts << " * " << sim.substeps << " = " << sim.horizon / Ts * sim.substeps;
+    return os.str();
+  };
+  if (!(sim.rk4_steps() <= max_rk4_steps)) {
+    // The key named: of Ts, horizon, substeps the one furthest beyond its default in
+    // steps (1e-3 s / Ts, horizon / 10 s, substeps / 1), among those a --set gave if any.
+    const SimulationOptions defaults;
+    const std::pair<std::string, double> factors[] = {{"simulation.Ts", defaults.Ts / sim.Ts},
+                                                      {"simulation.horizon", sim.horizon / defaults.horizon},
+                                                      {"simulation.substeps", static_cast<double>(sim.substeps)}};
+    bool any_override = false;
+    for (const auto& f : factors) any_override = any_override || study.overridden.count(f.first);
+    std::string key;
+    double largest = -1.0;
+    for (const auto& [k, factor] : factors)
+      if ((!any_override || study.overridden.count(k)) && factor > largest) key = k, largest = factor;
+    refuse(any_override ? at_keys({"simulation.Ts", "simulation.horizon", "simulation.substeps"})
+                        : at_keys({std::string_view(key)}),
+           key, rule, steps_text(sim.Ts));
+  }
+  for (const NamedScenarioSet& named : study.scenarios.sets) {
+    const std::string& name = named.name;
+    const ScenarioSet set = resolve_scenario_set(study, name);
+    for (const Scenario& scenario : set.scenarios) {
+      if (sim.horizon / scenario.Ts * sim.substeps <= max_rk4_steps) continue;
+      // Caused by --set horizon / substeps, or by the set's Ts values.
+      std::string at = at_keys({"simulation.horizon", "simulation.substeps"});
+      if (!study.overridden.contains("simulation.horizon") && !study.overridden.contains("simulation.substeps"))
+        for (const ScenarioAxis& axis : named.axes)
+          for (const ScenarioFactor& factor : axis.factors)
+            if (factor.info && factor.info->key == FactorKey::Ts) at = factor.at;
+      refuse(at, "scenarios.sets." + name + ".Ts",
+             rule + " (scenario " + std::to_string(scenario.id) + " of set '" + name + "')", steps_text(scenario.Ts));
+    }
+  }
+}
+
+}  // namespace
+
 void validate_study(const Study& study) {
   const std::string origin = study.origin();
-  const auto at_key = [&](std::string_view section, std::string_view key) {
-    const auto it = study.key_locations.find(std::string(section) + "." + std::string(key));
-    return it != study.key_locations.end() ? it->second : origin;
+  // Where a rule over `keys` ("section.key") is refused: the --set flags that set any of
+  // them (they caused the refusal), else the file position of the first key a file gives.
+  const auto at_keys = [&](std::initializer_list<std::string_view> keys) {
+    std::string flags;
+    for (const auto key : keys)
+      if (auto it = study.overridden.find(std::string(key)); it != study.overridden.end())
+        flags += (flags.empty() ? "" : ", ") + it->second;
+    if (!flags.empty()) return flags;
+    for (const auto key : keys)
+      if (auto it = study.key_locations.find(std::string(key)); it != study.key_locations.end()) return it->second;
+    return origin;
   };
   const ReachingGains& g = study.controller.gains;
   const bool uses_pdprl = std::find(study.laws.begin(), study.laws.end(), LawKind::pdprl) != study.laws.end();
@@ -437,29 +501,38 @@ void validate_study(const Study& study) {
       std::ostringstream got;
       got.precision(17);
       got << "k + k1 + k2 = " << lhs << ", eps1 + eps2 = " << g.eps1 + g.eps2 << " (residual " << residual << ")";
-      refuse(at_key("controller", "eps2"), "controller.eps2",
-             "continuity k + k1 + k2 = eps1 + eps2 within 1e-9 relative", got.str());
+      refuse(at_keys({"controller.eps2", "controller.eps1", "controller.k", "controller.k1", "controller.k2"}),
+             "controller.eps2", "continuity k + k1 + k2 = eps1 + eps2 within 1e-9 relative", got.str());
     }
   }
   if (study.fixed_time) {
     if (std::abs(g.alpha1 + g.alpha2 - 2.0) > 1e-9)
-      refuse(at_key("controller", "alpha2"), "controller.alpha2", "fixed time: alpha1 + alpha2 = 2",
-             std::to_string(g.alpha1 + g.alpha2));
+      refuse(at_keys({"controller.alpha2", "controller.alpha1", "controller.fixed_time"}), "controller.alpha2",
+             "fixed time: alpha1 + alpha2 = 2", std::to_string(g.alpha1 + g.alpha2));
     if (std::abs(g.beta1 + g.beta2 - 2.0) > 1e-9)
-      refuse(at_key("controller", "beta1"), "controller.beta1", "fixed time: beta1 + beta2 = 2",
-             std::to_string(g.beta1 + g.beta2));
+      refuse(at_keys({"controller.beta1", "controller.beta2", "controller.fixed_time"}), "controller.beta1",
+             "fixed time: beta1 + beta2 = 2", std::to_string(g.beta1 + g.beta2));
   }
   if (study.simulation.Ts > study.simulation.horizon)
-    refuse(at_key("simulation", "Ts"), "simulation.Ts", "Ts <= horizon", std::to_string(study.simulation.Ts));
-  if (study.laws.empty()) refuse(at_key("controller", "laws"), "controller.laws", "at least one law", "[]");
+    refuse(at_keys({"simulation.Ts", "simulation.horizon"}), "simulation.Ts", "Ts <= horizon",
+           std::to_string(study.simulation.Ts));
+  if (study.laws.empty())
+    refuse(at_keys({"controller.laws", "controller.law"}), "controller.laws", "at least one law", "[]");
+  check_run_length(study, at_keys);
   if (!(std::abs(study.x0[0]) < study.simulation.fall_limit)) {
-    const bool deg = study.key_locations.contains("initial.x1_deg");
-    refuse(at_key("initial", deg ? "x1_deg" : "x1"), deg ? "initial.x1_deg" : "initial.x1",
+    const bool deg = study.overridden.contains("initial.x1_deg") ||
+                     (!study.overridden.contains("initial.x1") && study.key_locations.contains("initial.x1_deg"));
+    const std::string key = deg ? "initial.x1_deg" : "initial.x1";
+    refuse(at_keys({key, "simulation.fall_limit"}), key,
            "|x1(0)| < fall_limit (" + std::to_string(study.simulation.fall_limit) + " rad)", std::to_string(study.x0[0]) + " rad");
   }
 }
 
-void apply_override(Study& study, std::string_view assignment) {
+namespace {
+
+// One `name=value` override, checked by its own key's rule only (apply_overrides
+// validates the cross-key rules once, after every override).
+void apply_assignment(Study& study, std::string_view assignment) {
   const std::string at = "--set " + std::string(assignment);
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
@@ -489,17 +562,18 @@ void apply_override(Study& study, std::string_view assignment) {
   if (parsed.size() != 1)
     throw StudyError(at + ": key '" + name + "': rule a single value (" + type_name(spec->type) + "), got " + text);
   const toml::node& node = *parsed.get("v");
-  if (spec->type == ValueType::real && node.is_string()) {
-    const std::string s = *node.value<std::string>();
-    if (s == "inf" || s == "+inf") {
-      apply(study, *spec, Value(std::numeric_limits<double>::infinity()), at);
-      validate_study(study);
-      return;
-    }
-  }
   apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
+  study.overridden[spec->section + "." + name] = at;
+}
+
+}  // namespace
+
+void apply_overrides(Study& study, const std::vector<std::string>& assignments) {
+  for (const auto& assignment : assignments) apply_assignment(study, assignment);
   validate_study(study);
 }
+
+void apply_override(Study& study, std::string_view assignment) { apply_overrides(study, {std::string(assignment)}); }
 
 std::optional<std::string> real_parameter_rule_violation(std::string_view name, double value) {
   const ParameterSpec* spec = find_spec("", name);

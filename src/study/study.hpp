@@ -2,7 +2,8 @@
 // A study: one declarative TOML file (studies/*.toml) that fully defines a reproducible
 // run, read once into typed settings (TOML never leaves src/study/). Core sections:
 //
-//   [study]        name, description, seed
+//   [study]        name, description, seed, extends (a base study: study/study_inheritance.hpp,
+//                  docs/study-inheritance.md)
 //   [plant]        type = "cart_pendulum" | "overhead_crane", g, L, m1, m2
 //   [initial]      x1_deg (or x1 in rad), x2, x3, x4
 //   [simulation]   Ts, substeps, horizon, u_max, fall_limit, trajectory_every,
@@ -25,7 +26,7 @@
 //
 // so a typo in any section refuses the whole file before anything runs. Every scalar
 // parameter (docs/parameters.md) can be overridden with `--set name=value`
-// (apply_override), which is validated by the same rules.
+// (apply_overrides: all applied, then validated once, by the same rules as the file).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -42,6 +43,7 @@
 #include "sim/disturbance.hpp"
 #include "sim/reach_settings.hpp"
 #include "sim/simulation.hpp"
+#include "study/study_source_file.hpp"
 #include "tune/pareto_settings.hpp"
 #include "tune/tune_settings.hpp"
 
@@ -51,6 +53,7 @@ struct Study {
   std::string name = "study";
   std::string description;
   std::filesystem::path source;  // the file it was read from (empty: built in code)
+  std::vector<StudySourceFile> files;  // that file, then every study it extends (in order)
   std::uint64_t seed = 1;
 
   PlantParams plant;
@@ -72,6 +75,8 @@ struct Study {
   // Where each key of the core sections was written ("section.key" -> "file:line:col"),
   // for the cross-key refusals of validate_study after --set.
   std::map<std::string, std::string> key_locations;
+  // "section.key" -> the "--set name=value" that set it last (refusals after --set name it).
+  std::map<std::string, std::string> overridden;
 
   /// The closed-loop spec of one law of this study.
   ClosedLoopSpec closed_loop(LawKind law) const;
@@ -96,7 +101,14 @@ Study load_study(const std::filesystem::path& path);
 /// Parses a study from text; `origin` names it in error messages.
 Study parse_study(std::string_view text, const std::string& origin);
 
-/// Applies one `name=value` override (DESIGN.md names) and re-validates the study.
+/// Applies every `name=value` override (docs/parameters.md names), in order, each checked
+/// by its own key's rule, then validates the study once: coupled gains
+/// (k + k1 + k2 = eps1 + eps2) change together. A refusal caused by an override names
+/// its `--set name=value` instead of a file line (docs/study-inheritance.md). Throws
+/// StudyError.
+void apply_overrides(Study& study, const std::vector<std::string>& assignments);
+
+/// apply_overrides with one assignment.
 void apply_override(Study& study, std::string_view assignment);
 
 /// Sets the study seed and re-derives every noise stream that comes from it (the

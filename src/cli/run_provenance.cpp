@@ -1,0 +1,27 @@
+#include "cli/run_provenance.hpp"
+
+#include <cstdio>
+
+#include "cli/provenance.hpp"
+#include "report/provenance_json.hpp"
+#include "util/seed_mixing.hpp"
+
+namespace smctune::cli {
+
+nlohmann::json run_provenance(const CommonOptions& options, const Study& study) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const StudySourceFile& f : study.files) {
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(f.bytes)));
+    files.push_back({{"path", f.path.string()}, {"bytes", f.bytes.size()}, {"fnv1a64", hash}});
+  }
+  nlohmann::json provenance = provenance_json(gather_provenance(options.threads, false));
+  provenance.erase("resumed");  // simulate and evaluate never resume
+  provenance["study_files"] = files;
+  provenance["overrides"] = options.overrides;
+  provenance["seed"] = study.seed;
+  provenance["seed_option"] = options.seed_given;
+  return provenance;
+}
+
+}  // namespace smctune::cli
