@@ -5,7 +5,7 @@ BUILD_DIR ?= build
 JOBS      ?= $(shell nproc)
 SMCTUNE   := $(BUILD_DIR)/smctune
 DEFAULT_STUDY ?= studies/paper-pendulum.toml
-# `make run`: tune the PDPRL gains (issue 4) -> results/tune-pendulum/
+# `make run`: tune the PDPRL gains -> results/tune-pendulum/
 TUNE_STUDY ?= studies/tune-pendulum.toml
 
 .PHONY: setup configure build run test bench clean sanitize fuzz fuzz-build fuzz-smoke

@@ -1,6 +1,6 @@
 #pragma once
 // Definitions that parametrise the per-trajectory objectives of closed_loop_metrics.hpp
-// (bands, thresholds, windows, filter cut-off). Plain data with defaults (STYLE 3);
+// (bands, thresholds, windows, filter cut-off). Plain data with defaults;
 // `problem()` names the first broken rule for the study parser to report. Units SI,
 // angles in rad, frequencies in Hz where the name says so.
 #include <array>

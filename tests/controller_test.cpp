@@ -1,4 +1,4 @@
-// The DTSMC control law enforces s1' = -R(s1) (DESIGN.md's corrected (29)), checked by
+// The DTSMC control law enforces s1' = -R(s1) (the corrected (29) of docs/corrections.md), checked by
 // differentiating s1 along the plant's own vector field; the exact z' mode detects an
 // ill-posed algebraic loop.
 #include <catch2/catch.hpp>

@@ -62,7 +62,7 @@ TEST_CASE("(22) as printed and corrected, paper gains", "[fit][bound]") {
   const double pi = std::numbers::pi;
   // Literal print: (1/k4)(1-beta2) + (1/k2)(alpha2-1) + (pi/2) sqrt(k3 k4)(1-beta2).
   CHECK(b.printed_22 == Approx(0.6 / 10.0 + 0.7 / 6.0 + pi / 2.0 * 5.0 * 0.6).epsilon(1e-12));
-  // DESIGN.md: 1/(k2(alpha2-1)) + pi/(2 sqrt(eps1 eps2)(1-beta2)) + 1/((eps1+eps2)(1-beta2)).
+  // docs/corrections.md: 1/(k2(alpha2-1)) + pi/(2 sqrt(eps1 eps2)(1-beta2)) + 1/((eps1+eps2)(1-beta2)).
   CHECK(b.corrected_22 == Approx(1.0 / (6.0 * 0.7) + pi / (2.0 * 5.0 * 0.6) + 1.0 / (10.0 * 0.6)).epsilon(1e-12));
   const double sup = *reaching_time_supremum(PiecewiseDoublePowerLaw{});
   REQUIRE(b.supremum.has_value());

@@ -1,4 +1,4 @@
-// The gain-space surrogate of T_inf (issue 5, item 3): the seeded admissible sampler, the
+// The gain-space surrogate of T_inf: the seeded admissible sampler, the
 // recovery of known weights, the held-out accuracy of both structures, and the
 // `surrogate_reach_time` entry point for the tuner.
 #include <catch2/catch.hpp>

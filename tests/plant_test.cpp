@@ -43,7 +43,7 @@ TEMPLATE_TEST_CASE("unforced plant conserves its mechanical energy", "[plant][en
 TEMPLATE_TEST_CASE("power balance dE/dt = u x4 (the input works on the actuated coordinate)", "[plant][energy]",
                    CartPendulum, OverheadCrane) {
   // For the cart-pendulum u = -F and x3 = -X, so the force's power F X' equals u x4: this
-  // pins down the sign convention DESIGN.md states for (33).
+  // pins down the sign convention docs/model.md states for (33).
   const TestType plant;
   const std::array<double, 4> x{0.4, -0.7, 0.1, 0.9};
   const double u = 3.0;

@@ -1,4 +1,4 @@
-// The [tune] reach_time_max constraint (issue 5, item 5): the penalty is zero exactly on
+// The [tune] reach_time_max constraint: the penalty is zero exactly on
 // the feasible side and grows with T_inf / reach_time_max; bad settings are refused; a
 // tune under a tight limit returns gains that honour it (checked by an independent
 // quadrature of their T_inf).

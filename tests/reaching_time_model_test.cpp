@@ -1,4 +1,4 @@
-// Ceres fits of the T(s0) models (issue 5, item 2): recovery of known parameters from
+// Ceres fits of the T(s0) models: recovery of known parameters from
 // synthetic data, the exact FPRL closed form, the 2 % target on the paper's gains, the
 // robust loss, and invalid evaluations reported (never NaN).
 #include <catch2/catch.hpp>

@@ -111,7 +111,7 @@ TEST_CASE("refusals name file:line, key and rule", "[study][refusal]") {
   }
 }
 
-TEST_CASE("set overrides (--set) by DESIGN.md name, validated like the file", "[study][set]") {
+TEST_CASE("set overrides (--set) by name (docs/parameters.md), validated like the file", "[study][set]") {
   Study s = parse_study(kValid, "x.toml");
   apply_override(s, "gamma1=1.7");
   CHECK(s.controller.surfaces.gamma1 == 1.7);

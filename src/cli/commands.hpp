@@ -1,5 +1,5 @@
 #pragma once
-// The verbs of `smctune` (DESIGN.md "Command line"). Each verb lives in its own
+// The verbs of `smctune` (docs/cli.md). Each verb lives in its own
 // <verb>_command.cpp: it declares its options on a CLI11 subcommand and calls the
 // library. Exit codes: 0 success, 1 runtime failure, 2 refused input (bad study file
 // or flag), 3 `tune` found no point meeting every [requirements] limit on the tuning set

@@ -8,7 +8,7 @@ namespace smctune::cli {
 void add_common_options(CLI::App& command, CommonOptions& o, bool study_required) {
   auto* study = command.add_option("study", o.study_path, "study file (studies/*.toml)");
   if (study_required) study->required();
-  command.add_option("--set", o.overrides, "override a study value by its DESIGN.md name, e.g. --set gamma1=1.2")
+  command.add_option("--set", o.overrides, "override a study value by its name (docs/parameters.md), e.g. --set gamma1=1.2")
       ->type_name("NAME=VALUE")
       ->take_all();
   command.add_flag("--json", o.json, "print exactly one JSON document on stdout");

@@ -2,7 +2,7 @@
 // Reaching time of the 1-D dynamics s' = -R(s) (Section 2.1.2, Fig. 4) for each law and
 // s0: exact (quadrature), simulated (rk4) and the supremum over s0 (null when the law is
 // not fixed-time). Laws: --law, else the study's; s0: --s0, else the study's [reach] s0.
-// Without a study the paper's gains (DESIGN.md) are used, --set still applies.
+// Without a study the paper's gains (docs/parameters.md) are used, --set still applies.
 // --json prints one document: an object {"law","s0","exact","simulated","sup"} when
 // there is exactly one case, else an array of such objects.
 #include <cmath>

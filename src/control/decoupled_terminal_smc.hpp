@@ -1,6 +1,6 @@
 #pragma once
 // Decoupled terminal sliding-mode control (DTSMC) of form (1)-(4): the control that
-// enforces s1' = -R(s1) for the reaching law R, DESIGN.md's corrected (29):
+// enforces s1' = -R(s1) for the reaching law R, the corrected (29) of docs/corrections.md:
 //
 //   s1' = c (x2 - z') + f1 + b1 u + d,           c = lambda1 gamma1 |x1 - z|^(gamma1-1)
 //   neglect:  u = -[c x2 + f1 + d_hat + R(s1)] / b1

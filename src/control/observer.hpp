@@ -9,7 +9,7 @@
 //   o.derivative(y, m, dx)      -> array    y'
 //
 // NoObserver:        d_hat = 0.
-// SuperTwistingObserver (standard, default; DESIGN.md): y = (x2_hat, w),
+// SuperTwistingObserver (standard, default; docs/corrections.md): y = (x2_hat, w),
 //   e = x2 - x2_hat,  d_hat = a |e|^(1/2) sgn e + w,  w' = b sgn e,  x2_hat' = dx + d_hat.
 //   Error dynamics e' = d - d_hat are the super-twisting algorithm, which converges in
 //   finite time when b exceeds the bound D on |d'| and a is large enough.

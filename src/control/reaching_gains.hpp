@@ -1,5 +1,5 @@
 #pragma once
-// The reaching-law gains of a study under their DESIGN.md names, and the dispatch
+// The reaching-law gains of a study under their docs/parameters.md names, and the dispatch
 // from a runtime LawKind to the static law types (FastPowerLaw (35), DoublePowerLaw
 // (36), PiecewiseDoublePowerLaw (13)/(37)). FPRL and DPRL reuse k, k1, k2 as the paper
 // does; eps1, eps2, alpha*, beta* belong to the PDPRL only; r, r1 to FPRL/DPRL.

@@ -1,5 +1,5 @@
 #pragma once
-// How the controller treats z' (z depends on u through s2', DESIGN.md "The controller"):
+// How the controller treats z' (z depends on u through s2', docs/model.md):
 //   neglect  z quasi-static: u = -[c x2 + f1 + d_hat + R(s1)] / b1
 //   exact    the algebraic loop solved in closed form:
 //            u = -[c x2 - c q g2 + f1 + d_hat + R(s1)] / (b1 - c q b2)

@@ -5,7 +5,7 @@
 // baseline scales computed); evaluate() can then be called many times, from
 // any thread, for any gains (it is const and keeps no state between calls).
 //
-// Parallel by slots (STYLE 9): tbb::parallel_for over scenarios writes result i into
+// Parallel by slots: tbb::parallel_for over scenarios writes result i into
 // slot i; aggregates and the cost are reduced afterwards in index order. Random streams
 // come from (seed, scenario id), fixed at construction, never from the thread. Same
 // inputs => byte-identical Evaluation at any thread count (tbb::global_control or the

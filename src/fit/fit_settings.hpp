@@ -1,5 +1,5 @@
 #pragma once
-// The [fit] settings of a study (`smctune fit`, issue 5). Every key is optional:
+// The [fit] settings of a study (`smctune fit`). Every key is optional:
 //
 //   [fit]
 //   s0_min = 1e-3            # log grid of s0 for the exact curve and the model fits

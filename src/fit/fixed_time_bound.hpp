@@ -17,7 +17,7 @@
 //  (22) as printed, read literally (misplaced parentheses), |s0| >= 1:
 //       (1 - beta2)/(eps1+eps2) + (alpha2 - 1)/k2 + (pi/2) sqrt(eps1 eps2)(1 - beta2)
 //       and for |s0| < 1:  2 (1 - beta2)/(eps1+eps2) + (pi/2) sqrt(eps1 eps2)(1 - beta2).
-//  (22) corrected (DESIGN.md), valid for every s0:
+//  (22) corrected (docs/corrections.md), valid for every s0:
 //       1/(k2(alpha2-1)) + pi/(2 sqrt(eps1 eps2)(1-beta2)) + 1/((eps1+eps2)(1-beta2)).
 //  piecewise-exact bound: the s0 -> inf limit of (15) plus T2(1) plus T3(1/e), a tighter
 //       bound assembled from the same pieces (still >= T(s0) for every s0).

@@ -1,6 +1,6 @@
 #pragma once
-// Gain-space surrogate of the PDPRL fixed-time supremum T_inf = sup_s0 T(s0) (issue 5,
-// item 3): the structure of the corrected bound (22) with fitted weights,
+// Gain-space surrogate of the PDPRL fixed-time supremum T_inf = sup_s0 T(s0):
+// the structure of the corrected bound (22) with fitted weights,
 //
 //   T_inf ~ c1 / (k2 (alpha2 - 1)) + c2 / (sqrt(eps1 eps2) (1 - beta2)) + c3 / ((eps1 + eps2)(1 - beta2))
 //
@@ -10,7 +10,7 @@
 // slack of the bound.
 //
 // Two structures (SurrogateStructure):
-//  * printed_22: the three terms above, as issue 5 asks. Its first term ignores k and k1,
+//  * printed_22: the three terms above, as specified. Its first term ignores k and k1,
 //    which set most of the outer stage s0 -> 1 (k s and k1 s^alpha1 dominate k2 s^alpha2
 //    near s = 1), so over a broad gain sample it explains T_inf only to R^2 ~ 0.8-0.9.
 //  * outer_exact: the first term replaced by the exact outer stage Q(k, k1, k2)/(alpha2-1)
@@ -18,8 +18,8 @@
 //    terms of (22) kept: R^2 > 0.99 on held-out gains. (With the exact middle and inner
 //    stages too the sum is T_inf itself: closed_form_supremum, no fit needed.)
 //
-// Admissible sample (fixed-time condition on, continuity constraint by construction,
-// STYLE.md 5): k, k1, k2 log-uniform in [gain_min, gain_max]; alpha1 uniform in
+// Admissible sample (fixed-time condition on, continuity constraint by construction):
+// k, k1, k2 log-uniform in [gain_min, gain_max]; alpha1 uniform in
 // [alpha1_min, alpha1_max], alpha2 = 2 - alpha1; beta2 uniform in [beta2_min, beta2_max],
 // beta1 = 2 - beta2; eps1 = f (k + k1 + k2) with f uniform in [split_min, split_max], and
 // eps2 = k + k1 + k2 - eps1 (> 0 since f < 1). Random numbers: std::mt19937_64 mapped to

@@ -1,5 +1,5 @@
 #pragma once
-// `smctune fit STUDY` (issue 5) as a library call: for each law of the study, the exact
+// `smctune fit STUDY` as a library call: for each law of the study, the exact
 // reaching-time curve T(s0) on a log grid (quadrature), rk4-simulated points, the Ceres
 // fit of its T(s0) model and the analytic bounds; the gain-space surrogate of the PDPRL
 // supremum on a seeded admissible sample with the tightness of the corrected (22); and,

@@ -1,6 +1,6 @@
 #pragma once
 // The exact reaching-time curve T(s0) = int_0^s0 ds/R(s) of s' = -R(s) (Section 2.1.2) on
-// a logarithmic grid of s0, for one law and gain set: the data every fit of issue 5 is
+// a logarithmic grid of s0, for one law and gain set: the data every fit is
 // made against. T by reaching_time_quadrature (1e-10 relative), the supremum T_inf where
 // the law is fixed-time (nullopt for FPRL). Units: s0 in units of s, times in seconds.
 // Failure behaviour: a bad grid throws std::invalid_argument ("key: expected ..., got ...").

@@ -1,5 +1,5 @@
 #pragma once
-// Parametric models of the reaching time T(s0) of s' = -R(s) (issue 5, item 2), fitted
+// Parametric models of the reaching time T(s0) of s' = -R(s), fitted
 // with Ceres (automatic differentiation) to the exact curve of reaching_time_curve.hpp.
 //
 // Why these forms. A law with R ~ C s^beta near 0 (beta < 1) and R ~ K s^p far away has
@@ -45,7 +45,7 @@ enum class ReachingTimeModelForm { saturating, two_stage, logarithmic };
 
 std::string_view to_string(ReachingTimeModelForm form);
 
-/// The form issue 5 fits for a law: logarithmic (FPRL), saturating (DPRL), two_stage (PDPRL).
+/// The form fitted for a law: logarithmic (FPRL), saturating (DPRL), two_stage (PDPRL).
 ReachingTimeModelForm model_form_for(LawKind law);
 
 /// Number of parameters of a form (4 saturating, 8 two_stage, 3 logarithmic) and their names.

@@ -1,6 +1,6 @@
 #pragma once
 // Runtime choice of plant for study files and scenarios. Both plants take the same
-// parameter names (DESIGN.md): g, L, m1 (unactuated body), m2 (actuated body).
+// parameter names (docs/parameters.md): g, L, m1 (unactuated body), m2 (actuated body).
 #include <string_view>
 #include <variant>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Scenario sets of a study's [scenarios] section: the runs an evaluation covers,
-// resolved once, up front, with explicit seeds (STYLE 11), and written to
+// resolved once, up front, with explicit seeds, and written to
 // results/<study>/scenarios.csv with an id per scenario.
 //
 // A set is an array of axes; the set is the Cartesian product of its axes (the first

@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop plant + DTSMC + observer, statically composed (STYLE 1): the hot loop
+// The closed loop plant + DTSMC + observer, statically composed: the hot loop
 // of smctune. `plant` is the true system that is integrated; `model` is the plant the
 // controller and the observer believe in (the nominal parameters of a study when a
 // scenario perturbs m1, L, ...). Their mismatch enters the primary channel as part of the

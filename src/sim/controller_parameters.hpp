@@ -1,5 +1,5 @@
 #pragma once
-// The controller parameters a tuner may search or fix, by their DESIGN.md names, and
+// The controller parameters a tuner may search or fix, by their docs/parameters.md names, and
 // access to them inside a ControllerSpec: the reaching-law gains (k, k1, k2, eps1, eps2,
 // alpha1, alpha2, beta1, beta2, r, r1), the surfaces (5)-(8) (lambda1, lambda2, gamma1,
 // gamma2, p, phi_s) and the observer (26) (obs_a, obs_b). Their admissible ranges are the
@@ -11,7 +11,7 @@
 
 namespace smctune {
 
-/// Every tunable controller parameter, in DESIGN.md order.
+/// Every tunable controller parameter, in docs/parameters.md order.
 std::span<const std::string_view> tunable_controller_parameters();
 
 bool is_tunable_controller_parameter(std::string_view name);

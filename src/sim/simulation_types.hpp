@@ -1,5 +1,5 @@
 #pragma once
-// Options, status and result of one closed-loop simulation (DESIGN.md "One simulation").
+// Options, status and result of one closed-loop simulation (docs/model.md, the closed loop as simulated).
 #include <cmath>
 #include <numbers>
 #include <stdexcept>

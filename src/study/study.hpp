@@ -122,13 +122,13 @@ void validate_study(const Study& study);
 /// The names `--set` accepts, in documentation order.
 std::vector<std::string> overridable_parameters();
 
-/// The admissible-range rule of the real parameter `name` (a DESIGN.md name) as it reads
+/// The admissible-range rule of the real parameter `name` (a docs/parameters.md name) as it reads
 /// in error messages (e.g. "0 < alpha1 < 1") when `value` breaks it; nothing when it
 /// holds. The same rules as study files and --set. Throws std::invalid_argument when
 /// `name` is not a real parameter.
 std::optional<std::string> real_parameter_rule_violation(std::string_view name, double value);
 
-/// Continuity rule of DESIGN.md: |k + k1 + k2 - eps1 - eps2| <= tol * max(1, k + k1 + k2).
+/// Continuity rule of docs/model.md: |k + k1 + k2 - eps1 - eps2| <= tol * max(1, k + k1 + k2).
 inline constexpr double continuity_tolerance = 1e-9;
 
 }  // namespace smctune

@@ -1,5 +1,5 @@
 #pragma once
-// Residuals of the constraints a tuned controller must honour (DESIGN.md "The controller"):
+// Residuals of the constraints a tuned controller must honour (docs/model.md):
 //
 //   continuity  k + k1 + k2 - (eps1 + eps2)   = 0   (PDPRL continuous at |s| = 1, (13))
 //   eps2        eps2                          > 0   (reported as its value)

@@ -1,6 +1,6 @@
 #pragma once
 // The NLopt algorithms `smctune tune` offers, by their NLopt names without the
-// "NLOPT_" prefix, and what each one needs (issue 4, "Algorithms"):
+// "NLOPT_" prefix, and what each one needs:
 //
 //   name          kind    needs a local   accepts an equality constraint
 //   GN_DIRECT_L   global  no              no

@@ -1,6 +1,6 @@
 #pragma once
 // The search space of `smctune tune`: the map from a decision vector y in the unit box
-// [0, 1]^n onto a ControllerSpec (STYLE 5: the constraint holds by construction).
+// [0, 1]^n onto a ControllerSpec (the constraint holds by construction).
 //
 //   coordinate i:  v_i = lower_i + y_i (upper_i - lower_i)                   (linear)
 //                  v_i = exp(ln lower_i + y_i (ln upper_i - ln lower_i))     (log = true)

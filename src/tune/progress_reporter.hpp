@@ -1,5 +1,5 @@
 #pragma once
-// Progress of a tuning run on stderr (issue 4, "Progress"):
+// Progress of a tuning run on stderr:
 //   bar    (stderr is a terminal): one line redrawn in place at most 10 times a second,
 //          "tune [#####.....] 312/1000 evals  best 0.4821  stage 1/2 GN_CRS2_LM  ETA 0:42"
 //   lines  (otherwise): the same facts as a plain line every `line_period` seconds

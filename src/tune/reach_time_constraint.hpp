@@ -1,5 +1,5 @@
 #pragma once
-// The fixed-time reaching constraint of a [tune] table (issue 5, item 5):
+// The fixed-time reaching constraint of a [tune] table:
 //
 //   T_inf(gains) = sup_s0 T(s0) = int_0^inf ds / R(s)  <=  reach_time_max   (s)
 //

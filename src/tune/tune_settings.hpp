@@ -1,5 +1,5 @@
 #pragma once
-// The [tune] settings of a study: what `smctune tune` searches and how (issue 4).
+// The [tune] settings of a study: what `smctune tune` searches and how.
 //
 //   [tune]
 //   law = "pdprl"                  # the law whose gains are tuned (fprl | dprl | pdprl)
@@ -56,7 +56,7 @@ namespace smctune {
 enum class ConstraintMode { eliminate, equality };
 
 struct FreeParameter {
-  std::string name;   // DESIGN.md name, or eps1_share under constraint = eliminate
+  std::string name;   // docs/parameters.md name, or eps1_share under constraint = eliminate
   double lower = 0.0;
   double upper = 1.0;
   bool log_scale = false;
@@ -91,7 +91,7 @@ struct TuneSettings {
   double nonfinite_cost = 1e6;
   std::string scenario_set;                   // empty: [scenarios].default
   std::string heldout_set;                    // empty: no held-out check
-  // Fixed-time reaching constraint (issue 5): sup_s0 T(s0) <= reach_time_max (s), with
+  // Fixed-time reaching constraint: sup_s0 T(s0) <= reach_time_max (s), with
   // T from `reach_time_model`: "exact" (quadrature / closed form, src/sim/reaching_time)
   // or "surrogate" (the fitted gain-space model of src/fit/gain_surrogate, needs the
   // fixed-time condition). Enforced as an exterior penalty on the cost,

@@ -1,5 +1,5 @@
 #pragma once
-// `smctune tune STUDY` as a library call (STYLE 14): tunes the [tune] law over the
+// `smctune tune STUDY` as a library call: tunes the [tune] law over the
 // tuning set with the study's weighted cost (src/evaluate/), then evaluates the tuned
 // and the baseline gains (the study's [controller], i.e. the paper's) on the tuning set
 // and on the held-out set. Typed in, typed out: study/ builds the TuneProblem

@@ -1,5 +1,5 @@
 #pragma once
-// The NLopt driver of `smctune tune` (issue 4): runs the [[tune.stage]] pipeline (e.g. a
+// The NLopt driver of `smctune tune`: runs the [[tune.stage]] pipeline (e.g. a
 // global search then a local polish) over a ParameterSpace, minimising a TuningCost.
 //
 // - Each stage starts from the best point so far (the first from the baseline gains,

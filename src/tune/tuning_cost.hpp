@@ -1,5 +1,5 @@
 #pragma once
-// The one type-erased edge of the tuner (STYLE 1): what it minimises. A TuningCost maps
+// The one type-erased edge of the tuner: what it minimises. A TuningCost maps
 // a controller to a scalar cost and the aggregated objectives that make it up (logged
 // with every evaluation). In `smctune tune` it is the study's weighted objective over
 // its scenario set (src/evaluate/); tests use toy functions.

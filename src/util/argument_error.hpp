@@ -1,5 +1,5 @@
 #pragma once
-// The library's misuse error for numeric arguments (STYLE 7, second tier): throws
+// The library's misuse error for numeric arguments: throws
 // std::invalid_argument with "key: expected <rule>, got <value>" (17 significant digits).
 #include <string>
 

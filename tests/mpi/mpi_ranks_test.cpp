@@ -1,4 +1,4 @@
-// `mpirun -np N smctune evaluate|tune|pareto` end to end against one process (issue 13):
+// `mpirun -np N smctune evaluate|tune|pareto` end to end against one process:
 // every output file and stdout byte-identical (tuned.json outside "provenance"), with
 // uneven and empty blocks; a rank that throws ends the run with exit 1 and its message,
 // promptly; SIGINT to rank 0 leaves a partial result and a log that --resume, again
