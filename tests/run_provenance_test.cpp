@@ -46,7 +46,7 @@ nlohmann::json without_provenance(nlohmann::json j) {
 
 }  // namespace
 
-TEST_CASE("simulate.json records provenance; outside it two runs are identical", "[cli][provenance]") {
+TEST_CASE("simulate.json records provenance, outside it two runs are identical", "[cli][provenance]") {
   const std::string dir = test::temporary_directory("provenance-simulate");
   const std::string flags = " --law pdprl --set horizon=0.5 --set gamma1=1.1 --seed 3";
   const auto a = test::run_cli("simulate studies/paper-pendulum-disturbed.toml" + flags + " --out '" + dir + "/a'");
@@ -84,7 +84,7 @@ TEST_CASE("simulate.json records provenance; outside it two runs are identical",
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("evaluate.json records provenance; outside it runs at 1 and 2 threads are identical", "[cli][provenance]") {
+TEST_CASE("evaluate.json records provenance, outside it runs at 1 and 2 threads are identical", "[cli][provenance]") {
   const std::string dir = test::temporary_directory("provenance-evaluate");
   const std::string common = "evaluate studies/robust-pendulum.toml --law pdprl --set horizon=0.3 --json";
   const auto a = test::run_cli(common + " --threads 1 --out '" + dir + "/a'");

@@ -143,7 +143,7 @@ gamma1 = 1.3
   CHECK(std::filesystem::path(d.files[1].path).filename() == "base.toml");
 }
 
-TEST_CASE("tables merge key by key; arrays of tables and inline tables replace", "[study][extends]") {
+TEST_CASE("tables merge key by key, arrays of tables and inline tables replace", "[study][extends]") {
   Files files;
   files.write("base.toml", kBase);
   SECTION("[[disturbance]] in the derived file replaces the base's whole array") {
