@@ -63,7 +63,7 @@ TEST_CASE("nominal loop, exact z': s1(t) follows the 1-D solution of s1' = -R(s1
   }
 }
 
-TEST_CASE("standard observer tracks d = 0.2 sin t; the printed (26) does not converge", "[closed_loop][observer]") {
+TEST_CASE("standard observer tracks d = 0.2 sin t, the printed (26) does not converge", "[closed_loop][observer]") {
   ClosedLoopSpec spec = paper_spec(LawKind::pdprl);
   spec.disturbance = paper_sine();
   spec.options.observer_window_start = 5.0;  // RMS over t in [5, 10]

@@ -79,7 +79,7 @@ TEST_CASE("a forced divergence gets the documented finite penalty and a failure 
   CHECK(w.failures > 0);
 }
 
-TEST_CASE("baseline scales: the study's gains score the sum of weights; others differ", "[evaluator]") {
+TEST_CASE("baseline scales: the study's gains score the sum of weights, others differ", "[evaluator]") {
   const Study study = robust_study(3.0);
   const Evaluator evaluator(evaluation_inputs(study));
   const Evaluation base = evaluator.evaluate_baseline(LawKind::pdprl);

@@ -51,7 +51,7 @@ TEST_CASE("fit_surrogate recovers known weights from T_inf = c . phi", "[fit][su
   CHECK(model.max_rel_error_holdout < 1e-9);
 }
 
-TEST_CASE("surrogate on exact T_inf: outer_exact reaches R^2 >= 0.99 held out; printed_22 reported",
+TEST_CASE("surrogate on exact T_inf: outer_exact reaches R^2 >= 0.99 held out, printed_22 reported",
           "[fit][surrogate]") {
   const auto train = evaluate_gain_samples(sample_admissible_gains(300, 1));
   const auto holdout = evaluate_gain_samples(sample_admissible_gains(200, 2));

@@ -131,7 +131,7 @@ TEST_CASE("the baseline's decision reproduces its gains and eps1 share", "[tune]
   CHECK(c.surfaces.lambda1 == Approx(5.0));
 }
 
-TEST_CASE("fixed values override the controller; unsearched eps1 keeps the baseline share", "[tune][space]") {
+TEST_CASE("fixed values override the controller, unsearched eps1 keeps the baseline share", "[tune][space]") {
   const Built b = build(kController + R"([tune]
 [tune.free]
 k2 = { lower = 1.0, upper = 20.0 }

@@ -34,7 +34,7 @@ TEST_CASE("block_of tiles the scenarios in rank order, balanced", "[ranks]") {
   CHECK_THROWS_AS(block_of(4, 0, 0), std::invalid_argument);
 }
 
-TEST_CASE("rank messages round-trip; truncated or overlong ones are refused", "[ranks]") {
+TEST_CASE("rank messages round-trip, truncated or overlong ones are refused", "[ranks]") {
   ControllerSpec c;
   c.gains.k2 = 7.25;
   c.zdot = ZdotMode::exact;
