@@ -27,7 +27,7 @@ std::string refusal(const std::string& assignment) {
 
 }  // namespace
 
-TEST_CASE("--set: a value with more TOML after a newline is refused", "[study][set]") {
+TEST_CASE("set override: a value with more TOML after a newline is refused", "[study][set]") {
   CHECK_THAT(refusal("k=2\nk1=99"), Contains("--set k=2\nk1=99: key 'k': rule a single value (a number)"));
   CHECK_THAT(refusal("zdot=exact\"\nw=\"x"), Contains("key 'zdot'"));
   CHECK_THAT(refusal("gamma1=1.2\n[x]\ny=1"), Contains("key 'gamma1'"));

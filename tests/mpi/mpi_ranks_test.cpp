@@ -71,15 +71,23 @@ pid_t rank_zero_of(pid_t mpirun) {
   return -1;
 }
 
-// tuned.json without its "provenance" (wall time, commit, threads, replayed count).
-std::string without_provenance(const std::string& path) {
-  nlohmann::json j = nlohmann::json::parse(slurp(path));
+// A JSON document without its "provenance" (wall time, commit, threads, ranks, study
+// hashes): the only part allowed to differ between one process and N ranks.
+std::string json_without_provenance(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
   REQUIRE(j.contains("provenance"));
   j.erase("provenance");
   return j.dump(1);
 }
 
-// Every file of two output trees equal (tuned.json outside "provenance"); returns the
+std::string without_provenance(const std::string& path) { return json_without_provenance(slurp(path)); }
+
+bool has_provenance(const fs::path& file) {
+  const std::string name = file.filename().string();
+  return name == "tuned.json" || name == "evaluate.json" || name == "simulate.json";
+}
+
+// Every file of two output trees equal (JSON results outside "provenance"); returns the
 // number of files compared.
 std::size_t expect_same_tree(const std::string& a, const std::string& b) {
   std::size_t files = 0;
@@ -88,7 +96,7 @@ std::size_t expect_same_tree(const std::string& a, const std::string& b) {
     const std::string relative = fs::relative(entry.path(), a).string();
     INFO(relative);
     REQUIRE(fs::exists(b + "/" + relative));
-    if (entry.path().filename() == "tuned.json")
+    if (has_provenance(entry.path()))
       CHECK(without_provenance(entry.path().string()) == without_provenance(b + "/" + relative));
     else
       CHECK(slurp(entry.path().string()) == slurp(b + "/" + relative));
@@ -165,7 +173,7 @@ TEST_CASE("mpirun evaluate: 2 and 3 ranks give one process's bytes", "[mpi][eval
       const auto many = run_ranks(ranks, args + out + "' --threads " + (ranks == 3 ? "2" : "1"));
       INFO(many.err);
       REQUIRE(many.exit_code == 0);
-      CHECK(many.out == one.out);
+      CHECK(json_without_provenance(many.out) == json_without_provenance(one.out));
       CHECK(expect_same_tree(dir + "/one-" + set, dir + out) == 3);
     }
   }
