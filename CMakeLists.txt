@@ -27,13 +27,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED)   # header-only: Boost.Math quadrature
 find_package(Catch2 2 REQUIRED)
+# xsimd (Debian's libxsimd-dev, header-only): its exported CMake target links an `xtl`
+# target Debian does not ship, so only its include directory is used.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 
 set(SMCTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # Objectives: per-trajectory accumulators and ensemble reducers, no I/O (objectives/).
 file(GLOB_RECURSE SMCTUNE_OBJECTIVE_SOURCES CONFIGURE_DEPENDS objectives/*.cpp)
 add_library(smctune_objectives STATIC ${SMCTUNE_OBJECTIVE_SOURCES})
-target_include_directories(smctune_objectives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(smctune_objectives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(smctune_objectives PRIVATE ${SMCTUNE_WARNINGS})
 set_target_properties(smctune_objectives PROPERTIES LINKER_LANGUAGE CXX)
 
@@ -49,6 +52,18 @@ target_compile_definitions(smctune_lib PUBLIC SMCTUNE_VERSION="${PROJECT_VERSION
 target_link_libraries(smctune_lib PUBLIC
   smctune_objectives Eigen3::Eigen NLopt::nlopt Ceres::ceres TBB::tbb
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Boost::boost)
+target_include_directories(smctune_lib PRIVATE ${XSIMD_INCLUDE_DIR})
+# The batch backend's per-width kernels (docs/batch-backend.md): only these files get
+# wide-vector flags; the binary picks the widest one the CPU runs at run time, so the
+# default build runs on any x86-64. -ffp-contract=off: no fused multiply-adds the scalar
+# maths does not have.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(src/sim/batch_kernel_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-ffp-contract=off")
+  set_source_files_properties(src/sim/batch_kernel_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  set_source_files_properties(src/sim/batch_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()
 
 # Hand-written reference loop of the paper scenario (tests/bench/): the yardstick that
 # `smctune bench` measures the library against.

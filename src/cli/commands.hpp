@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "evaluate/evaluator.hpp"
 #include "study/study.hpp"
 
 namespace smctune::cli {
@@ -34,6 +35,11 @@ Study load_study_with_overrides(const CommonOptions& options);
 /// What makes two tuning runs "the same run" for --resume: the study text, the
 /// overrides, the seed and the program version (not --threads).
 std::string run_fingerprint(const CommonOptions& options, const Study& study);
+
+/// Adds --backend scalar|batch (docs/batch-backend.md) to a verb that evaluates; the
+/// default "batch" falls back to scalar where no SIMD width is available.
+void add_backend_option(CLI::App& command, std::string& backend);
+BackendOptions backend_options(const std::string& backend);
 
 /// Output directory for a study: --out, else results/<study name>.
 std::string output_directory(const CommonOptions& options, const Study& study);

@@ -41,4 +41,18 @@ std::string output_directory(const CommonOptions& o, const Study& study) {
   return o.out_dir.empty() ? "results/" + study.name : o.out_dir;
 }
 
+void add_backend_option(CLI::App& command, std::string& backend) {
+  command
+      .add_option("--backend", backend,
+                  "simulator: batch (SIMD lanes, default; scalar where unavailable) or scalar")
+      ->check(CLI::IsMember({"scalar", "batch"}))
+      ->default_val("batch");
+}
+
+BackendOptions backend_options(const std::string& backend) {
+  BackendOptions o;
+  o.backend = backend == "scalar" ? EvaluatorBackend::scalar : EvaluatorBackend::batch;
+  return o;
+}
+
 }  // namespace smctune::cli

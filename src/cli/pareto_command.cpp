@@ -15,7 +15,13 @@
 namespace smctune::cli {
 namespace {
 
-void run_pareto(const CommonOptions& o) {
+struct ParetoOptions {
+  CommonOptions common;
+  std::string backend = "batch";
+};
+
+void run_pareto(const ParetoOptions& po) {
+  const CommonOptions& o = po.common;
   const Study study = load_study_with_overrides(o);
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
@@ -24,6 +30,8 @@ void run_pareto(const CommonOptions& o) {
   options.fingerprint_text = run_fingerprint(o, study);
   options.progress = default_progress_mode(o.quiet);
   options.threads = o.threads;
+  options.backend = backend_options(po.backend);
+  options.fingerprint_text += "\nbackend " + po.backend;
   const nlohmann::json doc = pareto_sweep(study, options);
   if (o.json) {
     std::cout << doc.dump(2) << '\n';
@@ -44,9 +52,10 @@ void run_pareto(const CommonOptions& o) {
 }  // namespace
 
 void add_pareto_command(CLI::App& app) {
-  auto options = std::make_shared<CommonOptions>();
+  auto options = std::make_shared<ParetoOptions>();
   CLI::App* cmd = app.add_subcommand("pareto", "speed-versus-chattering front: one tune per weight of [pareto]");
-  add_common_options(*cmd, *options);
+  add_common_options(*cmd, options->common);
+  add_backend_option(*cmd, options->backend);
   cmd->callback([options] { run_pareto(*options); });
 }
 

@@ -37,6 +37,7 @@ extern "C" void on_sigint(int) {
 struct TuneOptions {
   CommonOptions common;
   bool resume = false;
+  std::string backend = "batch";
 };
 
 void run_tune(const TuneOptions& o) {
@@ -51,6 +52,8 @@ void run_tune(const TuneOptions& o) {
   options.interrupt = &g_interrupted;
   options.progress = default_progress_mode(o.common.quiet);
   options.threads = o.common.threads;
+  options.backend = backend_options(o.backend);
+  options.fingerprint_text += "\nbackend " + o.backend;  // --resume must not mix simulators
 
   g_interrupted = false;
   struct sigaction action {};
@@ -92,6 +95,7 @@ void add_tune_command(CLI::App& app) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand("tune", "tune the study's [tune] gains with NLopt over its scenario set");
   add_common_options(*cmd, options->common);
+  add_backend_option(*cmd, options->backend);
   cmd->add_flag("--resume", options->resume, "replay <out>/evaluations.log as a cache and continue the run");
   cmd->callback([options] { run_tune(*options); });
 }

@@ -2,7 +2,8 @@
 // Reaching laws s' = -R(s) of the paper. R is odd, R(0) = 0 and s R(s) > 0 for s != 0,
 // so V = s^2/2 decreases (30)-(32). Concept table (valid expressions, L a law):
 //
-//   law.rate(s)            -> T       R(s) for a scalar T (double or ceres::Jet)
+//   law.rate(s)            -> T       R(s) for T = double or an xsimd batch (one s per
+//                                     lane; util/lane_math.hpp)
 //   law.small_s_exponent() -> double  beta with R(s) ~ C |s|^beta as s -> 0
 //                                     (beta < 1: finite-time reaching)
 //   law.large_s_exponent() -> double  the largest power of |s| in R as s -> inf
@@ -15,19 +16,22 @@
 #include <span>
 #include <string_view>
 
+#include "util/lane_math.hpp"
+
 namespace smctune {
 
 enum class LawKind { fprl, dprl, pdprl };
 
 std::string_view to_string(LawKind kind);
 
-/// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0.
+/// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0 (and for
+/// a NaN s).
 template <class T>
 T signed_power(const T& s, double a) {
+  using std::abs;
   using std::pow;
-  if (s > 0.0) return pow(s, a);
-  if (s < 0.0) return -pow(-s, a);
-  return T(0.0);
+  const T magnitude = pow(abs(s), T(a));
+  return select(s > T(0.0), magnitude, select(s < T(0.0), T(-magnitude), T(0.0)));
 }
 
 template <class L>

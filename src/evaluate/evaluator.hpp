@@ -33,6 +33,20 @@ namespace smctune {
 
 struct Study;
 
+/// Which simulator runs the scenarios (docs/batch-backend.md). `batch` advances W
+/// scenarios that share Ts in lock-step on SIMD lanes, the same maths as `scalar` with
+/// vector sin, cos and pow: metrics agree with the scalar path's to the documented
+/// tolerance, statuses exactly. Where no batch width is available (no SIMD support
+/// compiled in or run by the CPU) `batch` falls back to `scalar`.
+enum class EvaluatorBackend { scalar, batch };
+
+std::string_view to_string(EvaluatorBackend backend);
+
+struct BackendOptions {
+  EvaluatorBackend backend = EvaluatorBackend::batch;
+  int batch_width = 0;  // lanes per batch: 0 = the widest this CPU runs (8 AVX-512, 4 AVX2, 2 SSE2)
+};
+
 /// One scenario's run: status and the (failure-penalised when failed) objectives.
 struct ScenarioOutcome {
   SimulationStatus status = SimulationStatus::completed;
@@ -64,7 +78,8 @@ class Evaluator {
  public:
   /// Resolves the scenario set (empty: the study's default) and the [objective] table.
   /// Throws StudyError for bad input (nothing has run or been written then).
-  explicit Evaluator(const Study& study, std::string_view scenario_set = {});
+  /// `backend` chooses the simulator for every evaluation, the baseline's included.
+  explicit Evaluator(const Study& study, std::string_view scenario_set = {}, BackendOptions backend = {});
   ~Evaluator();
   Evaluator(Evaluator&&) noexcept;
   Evaluator& operator=(Evaluator&&) noexcept;
@@ -81,6 +96,10 @@ class Evaluator {
   const WeightedCost& cost() const;
   const ControllerSpec& baseline_controller() const;
   const SimulationOptions& simulation_options() const;  // shared by every scenario (Ts per scenario)
+  /// The backend in use (batch only when a width is available) and its lanes per batch
+  /// (0 for scalar).
+  EvaluatorBackend backend() const;
+  int batch_width() const;
 
  private:
   struct Impl;

@@ -27,20 +27,28 @@
 
 namespace smctune {
 
-struct OverheadCraneParams {
-  double g = 9.8;   // gravity (m/s^2)
-  double L = 1.0;   // rope length (m)
-  double m1 = 1.0;  // payload mass (kg)
-  double m2 = 5.0;  // trolley mass (kg)
-  bool operator==(const OverheadCraneParams&) const = default;
+// The parameter scalar S: double, or an xsimd batch with per-lane parameters (as the
+// cart-pendulum's).
+template <class S>
+struct BasicOverheadCraneParams {
+  S g = S(9.8);   // gravity (m/s^2)
+  S L = S(1.0);   // rope length (m)
+  S m1 = S(1.0);  // payload mass (kg)
+  S m2 = S(5.0);  // trolley mass (kg)
+  bool operator==(const BasicOverheadCraneParams&) const = default;
 };
+using OverheadCraneParams = BasicOverheadCraneParams<double>;
 
-class OverheadCrane {
+template <class S>
+class BasicOverheadCrane {
  public:
   static constexpr std::string_view name = "overhead_crane";
+  using Params = BasicOverheadCraneParams<S>;
+  template <class S2>
+  using with_scalar = BasicOverheadCrane<S2>;
 
-  explicit OverheadCrane(const OverheadCraneParams& params = {}) : p_(params) {}
-  const OverheadCraneParams& params() const { return p_; }
+  explicit BasicOverheadCrane(const Params& params = {}) : p_(params) {}
+  const Params& params() const { return p_; }
 
   template <class T>
   AffineTerms<T> terms(const PlantState<T>& x) const {
@@ -65,7 +73,9 @@ class OverheadCrane {
   }
 
  private:
-  OverheadCraneParams p_;
+  Params p_;
 };
+
+using OverheadCrane = BasicOverheadCrane<double>;
 
 }  // namespace smctune

@@ -109,7 +109,7 @@ std::string command_output(const char* command) {
   return out;
 }
 
-nlohmann::json provenance_json(const TuneSummary& summary, const TuneStudyOptions& options) {
+nlohmann::json provenance_json(const TuneSummary& summary, const TuneStudyOptions& options, const Evaluator& tuning) {
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
   const std::string commit = command_output("git rev-parse HEAD 2>/dev/null");
@@ -118,6 +118,8 @@ nlohmann::json provenance_json(const TuneSummary& summary, const TuneStudyOption
           {"replayed_evaluations", summary.replayed},
           {"resumed", options.resume},
           {"threads", options.threads},
+          {"backend", std::string(to_string(tuning.backend()))},
+          {"batch_width", tuning.batch_width()},
           {"git_commit", commit.empty() ? "unknown" : commit},
           {"git_dirty", !dirty.empty()},
           {"smctune", SMCTUNE_VERSION},
@@ -166,9 +168,10 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
   if (!section) throw StudyError(origin + ": key 'tune': rule `smctune tune` needs a [tune] section, got none");
   const TuneSettings settings = parse_tune_settings(*section, origin);
   const ParameterSpace space = ParameterSpace::build(study, settings);
-  const Evaluator tuning(study, settings.scenario_set);
+  const Evaluator tuning(study, settings.scenario_set, options.backend);
   std::unique_ptr<Evaluator> heldout;
-  if (!settings.heldout_set.empty()) heldout = std::make_unique<Evaluator>(study, settings.heldout_set);
+  if (!settings.heldout_set.empty())
+    heldout = std::make_unique<Evaluator>(study, settings.heldout_set, options.backend);
 
   TuningCost cost;
   cost.objective_names = logged_objective_names();
@@ -271,7 +274,7 @@ TuneStudyResult tune_study(const Study& study, const TuneStudyOptions& options) 
     doc["reach_time_constraint"] = reach_limit->to_json(tuned.gains);
     doc["baseline_reach_time_constraint"] = reach_limit->to_json(baseline.gains);
   }
-  doc["provenance"] = provenance_json(summary, options);
+  doc["provenance"] = provenance_json(summary, options, tuning);
 
   // history.csv
   std::string history = "evaluation,stage,algorithm,cost,best_cost";

@@ -27,6 +27,7 @@
 
 #include "study/study.hpp"
 #include "tune/progress_reporter.hpp"
+#include "evaluate/evaluator.hpp"
 #include "tune/tuner.hpp"
 
 namespace smctune {
@@ -38,6 +39,7 @@ struct TuneStudyOptions {
   const std::atomic<bool>* interrupt = nullptr;
   ProgressMode progress = ProgressMode::none;
   int threads = 0;                              // provenance only (0: all cores)
+  BackendOptions backend;                       // simulator of every evaluation
 };
 
 struct TuneStudyResult {
