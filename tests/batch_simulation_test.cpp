@@ -224,11 +224,7 @@ TEST_CASE("lanes that stop early get the scalar status, instant and penalty; the
   std::vector<LaneCase> cases;
   cases.push_back({paper.plant, paper.x0, paper.disturbance});                        // 0 completes
   cases.push_back({paper.plant, {0.4, 0.0, 0.1, 0.0}, Disturbance()});                // 1 completes
-  DisturbanceTerm push;
-  push.kind = DisturbanceTerm::Kind::step;
-  push.value = 400.0;  // rad/s^2 from t = 0.2 s: far beyond what the control rejects
-  push.t_step = 0.2;
-  cases.push_back({paper.plant, paper.x0, Disturbance({push})});                      // 2 falls
+  cases.push_back({paper.plant, {1.5, 60.0, 0.0, 0.0}, paper.disturbance});          // 2 falls (60 rad/s past 1.5 rad)
   cases.push_back({paper.plant, {0.2, 1e200, 0.0, 0.0}, Disturbance()});             // 3 non-finite at t = 0
   DisturbanceTerm blast;
   blast.kind = DisturbanceTerm::Kind::constant;
@@ -315,7 +311,7 @@ TEST_CASE("exact z' mode: a lane whose control is singular stops as singular_con
   }
 }
 
-TEST_CASE("--backend scalar and a refused width", "[batch][evaluator]") {
+TEST_CASE("the scalar backend has no width; an unavailable width is refused", "[batch][evaluator]") {
   const Study study = robust_study(0.5);
   const Evaluator scalar(study, {}, {EvaluatorBackend::scalar, 0});
   CHECK(scalar.batch_width() == 0);

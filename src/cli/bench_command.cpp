@@ -144,12 +144,22 @@ void run_bench(const BenchOptions& o) {
       const std::vector<BatchLane> lanes(static_cast<std::size_t>(width), BatchLane{spec.plant, spec.x0, &spec.disturbance});
       batch.emplace(width, lanes);
     }
-    // Interleave the contenders in rounds so drifts in machine load hit all of them.
+    // Interleave the contenders in rounds so drifts in machine load hit all of them. Each
+    // timed unit is `reps` simulations (the batch's width), so the three contenders' units
+    // last about as long and "best of" favours none of them on a loaded machine.
+    const int reps = std::max(width, 1);
     double lib = 1e300, tight = 1e300, batched = 1e300;
     for (int round = 0; round < 3; ++round) {
-      lib = std::min(lib, best_seconds([&] { const auto r = simulate(spec); steps = r.steps; sink = sink + r.final_state[0]; },
-                                       o.min_time / 3));
-      tight = std::min(tight, best_seconds([&] { sink = sink + bench::tight_loop_simulate(tp).x[0]; }, o.min_time / 3));
+      lib = std::min(lib, best_seconds([&] {
+                       for (int k = 0; k < reps; ++k) {
+                         const auto r = simulate(spec);
+                         steps = r.steps;
+                         sink = sink + r.final_state[0];
+                       }
+                     }, o.min_time / 3) / reps);
+      tight = std::min(tight, best_seconds([&] {
+                         for (int k = 0; k < reps; ++k) sink = sink + bench::tight_loop_simulate(tp).x[0];
+                       }, o.min_time / 3) / reps);
       if (batch)
         batched = std::min(batched, best_seconds([&] {
                              simulate_batch(*batch, spec.controller, spec.plant, spec.options, batch_out);
