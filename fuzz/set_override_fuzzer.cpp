@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!assignments.empty() && assignments.back().empty()) assignments.pop_back();
   smctune::Study study = base_study();
   try {
-    for (const std::string& assignment : assignments) smctune::apply_override(study, assignment);
+    smctune::apply_overrides(study, assignments);  // what the CLI does: all applied, then validated once
     for (const std::string& name : smctune::scenario_set_names(study)) (void)smctune::resolve_scenario_set(study, name);
   } catch (const smctune::StudyError&) {
     return 0;  // the documented refusal of a bad --set
