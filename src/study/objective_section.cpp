@@ -11,16 +11,6 @@ namespace {
 
 using namespace section_input;
 
-std::string known_objectives() {
-  std::string s = "a known objective (";
-  bool first = true;
-  for (const auto& o : objective_catalog()) {
-    s += (first ? "" : ", ") + std::string(o.name);
-    first = false;
-  }
-  return s + ")";
-}
-
 double non_negative(const toml::node& v, const std::string& origin, const std::string& key) {
   const double x = require_number(v, origin, key);
   if (!(x >= 0.0) || !std::isfinite(x)) refuse(where(origin, v), key, "finite " + key.substr(key.rfind('.') + 1) + " >= 0", node_text(v));

@@ -12,16 +12,6 @@ namespace {
 
 using namespace section_input;
 
-std::string known_objectives() {
-  std::string s = "a known objective (";
-  bool first = true;
-  for (const auto& o : objective_catalog()) {
-    s += (first ? "" : ", ") + std::string(o.name);
-    first = false;
-  }
-  return s + ")";
-}
-
 RequirementLimit parse_limit(const toml::node& v, const std::string& origin, const std::string& key) {
   const std::string rule = "a number, \"baseline\" or { baseline = factor }";
   if (auto x = number_of(v)) {

@@ -9,6 +9,7 @@
 
 #include <toml++/toml.h>
 
+#include "objectives/objective_catalog.hpp"
 #include "study/study_error.hpp"
 #include "util/rule_violation.hpp"
 
@@ -42,6 +43,18 @@ inline std::string node_text(const toml::node& node) {
   else if (auto b = node.value_exact<bool>()) os << (*b ? "true" : "false");
   else os << "a value";
   return os.str();
+}
+
+/// The rule a key naming an objective breaks: "a known objective (name, name, ...)", in
+/// catalogue order ([objective.terms] and [requirements] keys).
+inline std::string known_objectives() {
+  std::string s = "a known objective (";
+  bool first = true;
+  for (const auto& o : objective_catalog()) {
+    s += (first ? "" : ", ") + std::string(o.name);
+    first = false;
+  }
+  return s + ")";
 }
 
 inline std::string number_text(double v) {
