@@ -33,9 +33,21 @@
 namespace smctune {
 
 // flatten: inline the plant, law, observer and metrics into this one loop (measured with
-// callgrind: the out-of-line plant terms alone cost ~10 % of the instructions).
+// callgrind: the out-of-line plant terms alone cost ~10 % of the instructions). Not under
+// AddressSanitizer: flattening the instrumented call tree makes gcc spend minutes on each
+// instantiation (`make sanitize`), and speed is not what a sanitized build is for.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SMCTUNE_SANITIZED_BUILD 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(SMCTUNE_SANITIZED_BUILD)
+#define SMCTUNE_FLATTEN
+#else
+#define SMCTUNE_FLATTEN [[gnu::flatten]]
+#endif
 template <UnderactuatedPlant Plant, class Controller, class Observer>
-[[gnu::flatten]] SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model,
+SMCTUNE_FLATTEN SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model,
                                                        const Controller& controller, const Observer& observer,
                                                        const Disturbance& disturbance, const PlantState<double>& x0,
                                                        const SimulationOptions& options) {
