@@ -290,7 +290,7 @@ TEST_CASE("the shipped studies build on paper-pendulum.toml and keep the paper's
   const std::string dir = std::string(SMCTUNE_SOURCE_DIR) + "/studies/";
   const Study paper = load_study(dir + "paper-pendulum.toml");
   CHECK(paper.files.size() == 1);
-  for (const char* name : {"paper-pendulum-disturbed", "robust-pendulum", "tune-pendulum", "pareto-pendulum",
+  for (const char* name : {"paper-pendulum-disturbed", "robust-pendulum", "pendulum-tuning", "tune-pendulum", "pareto-pendulum",
                            "fit-reaching", "paper-reaching"}) {
     INFO(name);
     const Study s = load_study(dir + name + ".toml");
