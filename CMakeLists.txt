@@ -138,7 +138,11 @@ set_target_properties(smctune_evaluate PROPERTIES SOURCES "${SMCTUNE_EVALUATE_SO
 smctune_module(fit DEPENDS scenario PUBLIC Ceres::ceres)
 smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt)
 smctune_module(study DEPENDS tune PRIVATE tomlplusplus::tomlplusplus)
-smctune_module(report DEPENDS study PUBLIC nlohmann_json::nlohmann_json)
+# report.html: Markdown rendered by cmark-gfm (Debian libcmark-gfm-dev, GitHub tables).
+find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
+find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
+smctune_module(report DEPENDS study PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
 
 # The library as one target (what tests, tools and find_package(smctune) users link).
 add_library(smctune_lib INTERFACE)

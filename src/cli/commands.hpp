@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "study/study.hpp"
 
@@ -24,6 +25,7 @@ struct CommonOptions {
   std::uint64_t seed = 0;              // 0 with seed_given = false: the study's seed
   bool seed_given = false;
   bool quiet = false;
+  bool no_report = false;              // --no-report (tune, pareto, fit, evaluate)
 };
 
 /// Adds study/--set/--json/--out/--threads/--seed/--quiet to a subcommand.
@@ -39,6 +41,17 @@ std::string run_fingerprint(const CommonOptions& options, const Study& study);
 /// Output directory for a study: --out, else results/<study name>.
 std::string output_directory(const CommonOptions& options, const Study& study);
 
+/// Adds --no-report to a verb that writes a run report (report/run_report.hpp).
+void add_report_option(CLI::App& command, CommonOptions& options);
+
+/// The end of a tune, pareto, fit or evaluate run: copies the study and writes run.json
+/// into `out_dir` (report/run_record.hpp), then, unless --no-report, the report
+/// (report.md, report.html, report/). `options`: the verb's own choices; `wall_time_s`
+/// goes into the provenance.
+void finish_run_folder(const std::string& verb, const CommonOptions& common, const Study& study,
+                       const std::string& out_dir, const nlohmann::json& options, double wall_time_s);
+
+void add_report_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);

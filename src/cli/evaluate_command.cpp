@@ -57,6 +57,8 @@ void run_evaluate(const EvaluateOptions& o) {
   const std::string out = output_directory(o.common, study);
   write_evaluation_files(out, evaluator, evaluations);
   write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");
+  finish_run_folder("evaluate", o.common, study, out,
+                    {{"scenario_set", o.scenario_set}, {"laws", o.laws}}, seconds);
 
   if (o.common.json) {
     std::cout << document.dump(2) << '\n';
@@ -81,6 +83,7 @@ void add_evaluate_command(CLI::App& app) {
   auto options = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand("evaluate", "evaluate the study's controllers over a scenario set");
   add_common_options(*cmd, options->common);
+  add_report_option(*cmd, options->common);
   cmd->add_option("--scenarios", options->scenario_set, "scenario set of [scenarios.sets] (default: [scenarios].default)");
   cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember(law_kind_names()));
   cmd->callback([options] { run_evaluate(*options); });

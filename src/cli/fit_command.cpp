@@ -4,6 +4,7 @@
 // their 1-D predictions. Writes <out>/fit.json (atomically), reaching_time_<law>.csv,
 // reaching_time_<law>_simulated.csv, reaching_time.gp and, with gnuplot, reaching_time.png
 // and .svg. --json prints fit.json's document on stdout and nothing else.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -18,6 +19,7 @@ namespace smctune::cli {
 namespace {
 
 void run_fit(const CommonOptions& o) {
+  const auto started = std::chrono::steady_clock::now();
   const Study study = load_study_with_overrides(o);
   const ReachingFitReport report = run_reaching_fit(reaching_fit_inputs(study));
   const nlohmann::json document = to_json(report);
@@ -28,6 +30,8 @@ void run_fit(const CommonOptions& o) {
   }
   const bool plotted = render_gnuplot(out + "/reaching_time.gp", reaching_time_plot_script(report, "reaching_time"));
   write_file_atomic(out + "/fit.json", document.dump(2) + "\n");
+  finish_run_folder("fit", o, study, out, nlohmann::json::object(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (o.json) {
     std::cout << document.dump(2) << '\n';
     return;
@@ -71,6 +75,7 @@ void add_fit_command(CLI::App& app) {
   auto options = std::make_shared<CommonOptions>();
   CLI::App* cmd = app.add_subcommand("fit", "reaching-time models, bounds and the T_inf surrogate (Ceres)");
   add_common_options(*cmd, *options);
+  add_report_option(*cmd, *options);
   cmd->callback([options] { run_fit(*options); });
 }
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "evaluate/evaluator.hpp"
 #include "evaluate/rank_distribution.hpp"
 #include "study/study_error.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   // Lives until main returns: on rank 0 its destructor stops the workers, on every path.
   smctune::RankSession ranks(argc, argv);
   if (ranks.is_worker()) return smctune::Evaluator::serve_ranks(ranks);
+  smctune::cli::remember_command_line(argc, argv);
   CLI::App app{"smctune: tune decoupled terminal sliding-mode controllers (DTSMC + PDPRL + STDO)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", SMCTUNE_VERSION);
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
   smctune::cli::add_tune_command(app);
   smctune::cli::add_reproduce_command(app);
   smctune::cli::add_pareto_command(app);
+  smctune::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

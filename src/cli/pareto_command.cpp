@@ -2,6 +2,7 @@
 // The speed-versus-chattering front: one tune per weight of the study's [pareto] table
 // (src/tune/pareto_sweep.hpp) into <out>/w_<i>/, the front in pareto.json, pareto.csv
 // and pareto.png/.svg.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +22,7 @@ namespace smctune::cli {
 namespace {
 
 void run_pareto(const CommonOptions& o) {
+  const auto started = std::chrono::steady_clock::now();
   const Study study = load_study_with_overrides(o);
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
@@ -44,6 +46,8 @@ void run_pareto(const CommonOptions& o) {
   };
   const ParetoResult result = pareto_sweep(problem, options, hooks);
   const nlohmann::json doc = write_pareto_result(out_dir, result);
+  finish_run_folder("pareto", o, study, out_dir.string(), nlohmann::json::object(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (o.json) {
     std::cout << doc.dump(2) << '\n';
     return;
@@ -66,6 +70,7 @@ void add_pareto_command(CLI::App& app) {
   auto options = std::make_shared<CommonOptions>();
   CLI::App* cmd = app.add_subcommand("pareto", "speed-versus-chattering front: one tune per weight of [pareto]");
   add_common_options(*cmd, *options);
+  add_report_option(*cmd, *options);
   cmd->callback([options] { run_pareto(*options); });
 }
 

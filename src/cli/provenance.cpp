@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -25,7 +28,30 @@ std::string command_output(const char* command) {
   return out;
 }
 
+std::vector<std::string>& remembered_arguments() {
+  static std::vector<std::string> arguments;
+  return arguments;
+}
+
 }  // namespace
+
+void remember_command_line(int argc, char** argv) {
+  remembered_arguments().assign(argv, argv + argc);
+}
+
+std::string command_line() {
+  std::string line;
+  for (const std::string& a : remembered_arguments()) {
+    const bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?[]{}()<>|;&#~") == std::string::npos;
+    std::string word = plain ? a : std::string("'");
+    if (!plain) {
+      for (char c : a) word += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      word += '\'';
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return line;
+}
 
 Provenance gather_provenance(int threads, bool resumed) {
   Provenance p;
@@ -47,6 +73,8 @@ Provenance gather_provenance(int threads, bool resumed) {
   p.threads = threads;
   p.ranks = rank_count();
   p.resumed = resumed;
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) == 0) p.host = host;
   return p;
 }
 

@@ -1,4 +1,4 @@
-// smctune reproduce [--studies DIR] [--out DIR] [--json]
+// smctune reproduce [--studies DIR] [--out DIR] [--json] [--quick] [--no-identify]
 // Regenerates the paper's Fig. 4, Section 3.2.1 and Section 3.2.2 cases from the shipped
 // studies into <out>/report.md with figures (default out: results/reproduce).
 #include <iostream>
@@ -14,12 +14,22 @@ struct ReproduceOptions {
   std::string studies = "studies";
   std::string out = "results/reproduce";
   bool json = false;
+  bool quick = false;
+  bool no_identify = false;
 };
 
 void run_reproduce(const ReproduceOptions& o) {
   const std::filesystem::path dir = o.studies;
-  const nlohmann::json result = write_paper_reproduction(
-      {dir / "paper-reaching.toml", dir / "paper-pendulum.toml", dir / "paper-pendulum-disturbed.toml"}, o.out);
+  ReproductionInputs inputs{dir / "paper-reaching.toml", dir / "paper-pendulum.toml", dir / "paper-pendulum-disturbed.toml"};
+  inputs.identify = !o.no_identify;
+  if (o.quick) {  // a small identification budget (tests)
+    inputs.identification.starts = 6;
+    inputs.identification.local_searches = 1;
+    inputs.identification.local_evaluations = 20;
+    inputs.identification.profile_points = 3;
+    inputs.identification.profile_evaluations = 5;
+  }
+  const nlohmann::json result = write_paper_reproduction(inputs, o.out);
   if (o.json) std::cout << result.dump(2) << '\n';
   else std::cout << "wrote " << o.out << "/report.md (figures beside it)\n";
 }
@@ -32,6 +42,8 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--studies", options->studies, "directory of the paper studies (default studies)");
   cmd->add_option("--out", options->out, "output directory (default results/reproduce)");
   cmd->add_flag("--json", options->json, "print the numbers as one JSON document");
+  cmd->add_flag("--quick", options->quick, "identify gamma1, gamma2, p, phi_s with a small budget (a check, not the answer)");
+  cmd->add_flag("--no-identify", options->no_identify, "skip the identification of gamma1, gamma2, p, phi_s");
   cmd->callback([options] { run_reproduce(*options); });
 }
 

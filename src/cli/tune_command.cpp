@@ -86,6 +86,8 @@ void run_tune(const TuneOptions& o) {
   restore();
   const TuneStudyResult& result = *tuned;
   const nlohmann::json d = write_tune_result(out_dir, result, gather_provenance(o.common.threads, o.resume));
+  if (!result.summary.interrupted)
+    finish_run_folder("tune", o.common, study, out_dir.string(), nlohmann::json::object(), result.summary.wall_time);
 
   if (o.common.json) {
     std::cout << d.dump(2) << '\n';
@@ -119,6 +121,7 @@ void add_tune_command(CLI::App& app) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand("tune", "tune the study's [tune] gains with NLopt over its scenario set");
   add_common_options(*cmd, options->common);
+  add_report_option(*cmd, options->common);
   cmd->add_flag("--resume", options->resume, "replay <out>/evaluations.log as a cache and continue the run");
   cmd->callback([options] { run_tune(*options); });
 }

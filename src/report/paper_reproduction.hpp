@@ -11,16 +11,30 @@
 //                           and cart, chattering, for the three laws.
 //   Figs. 8-10 (3.2.2)      d = 0.2 sin t: the standard super-twisting observer against
 //                           the printed (26), estimate and RMS error.
+//   chattering              why the PDPRL chatters more with the paper's gains (near-zero rates)
+//   identification          gamma1, gamma2, p, phi_s by least squares on the six printed
+//                           settling times (tune/settling_identification.hpp), then Section
+//                           3.2.1 again at the identified values
+//   claims                  each claim of the paper, reproduced or not by a stated rule on
+//                           the numbers above (docs/reports.md), at the top of the report
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
+#include "tune/settling_identification.hpp"
+
 namespace smctune {
+
+/// gamma1, gamma2 in [1.01, 1.99], p in [0.05, 0.95], phi_s in [0.2, 20] (log); 24
+/// starts, 3 local searches of 200 evaluations, profiles of 7 points x 40 evaluations.
+SettlingIdentificationSettings default_paper_identification();
 
 struct ReproductionInputs {
   std::filesystem::path reaching_study;    // studies/paper-reaching.toml
   std::filesystem::path pendulum_study;    // studies/paper-pendulum.toml
   std::filesystem::path disturbed_study;   // studies/paper-pendulum-disturbed.toml
+  bool identify = true;                    // identify gamma1, gamma2, p, phi_s (the slow part)
+  SettlingIdentificationSettings identification = default_paper_identification();
 };
 
 /// Runs every case, writes report.md, CSVs, gnuplot scripts and figures into out_dir, and

@@ -19,6 +19,7 @@ struct Provenance {
   int threads = 0;                      // --threads (0: all cores)
   int ranks = 1;                        // MPI ranks (mpirun -np; docs/cluster.md)
   bool resumed = false;                 // --resume
+  std::string host;                     // gethostname(2)
 };
 
 }  // namespace smctune

@@ -14,7 +14,8 @@ nlohmann::json provenance_json(const Provenance& p) {
           {"eigen", p.eigen},
           {"tomlplusplus", p.tomlplusplus},
           {"nlohmann_json", p.nlohmann_json},
-          {"compiler", p.compiler}};
+          {"compiler", p.compiler},
+          {"host", p.host}};
 }
 
 }  // namespace smctune

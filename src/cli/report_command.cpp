@@ -1,0 +1,46 @@
+// smctune report DIR
+// Rebuilds the report of a tune, pareto, fit or evaluate run folder (report/run_report.hpp):
+// DIR/report.md, DIR/report.html (figures embedded) and DIR/report/ (figure data, gnuplot
+// scripts, PNG, SVG). A missing or corrupt input file: exit 2, the file named, nothing
+// written. The verbs themselves call finish_run_folder() at the end of a run.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/provenance.hpp"
+#include "report/provenance_json.hpp"
+#include "report/run_record.hpp"
+#include "report/run_report.hpp"
+
+namespace smctune::cli {
+
+void add_report_option(CLI::App& command, CommonOptions& options) {
+  command.add_flag("--no-report", options.no_report, "do not write report.md, report.html and report/ at the end");
+}
+
+void finish_run_folder(const std::string& verb, const CommonOptions& common, const Study& study,
+                       const std::string& out_dir, const nlohmann::json& options, double wall_time_s) {
+  RunRecord record;
+  record.verb = verb;
+  record.overrides = common.overrides;
+  record.options = options;
+  nlohmann::json provenance = provenance_json(gather_provenance(common.threads, false));
+  provenance.erase("resumed");
+  provenance["command_line"] = command_line();
+  provenance["wall_time_s"] = wall_time_s;
+  record.provenance = provenance;
+  write_run_record(out_dir, study, record);
+  if (!common.no_report) write_run_report(out_dir);
+}
+
+void add_report_command(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("report", "write report.md and report.html of a tune, pareto, fit or evaluate folder");
+  cmd->add_option("dir", *dir, "the run's output folder (results/<study>)")->required();
+  cmd->callback([dir] {
+    write_run_report(*dir);
+    std::printf("wrote %s/report.md, report.html and report/\n", dir->c_str());
+  });
+}
+
+}  // namespace smctune::cli

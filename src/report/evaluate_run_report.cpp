@@ -1,0 +1,176 @@
+// The evaluate sections of a run report (docs/reports.md "evaluate"): every objective's
+// distribution over the scenarios per law (a box plot with every scenario as a point,
+// from metrics.csv), the aggregates of evaluate.json, and the worst scenarios.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+
+#include "objectives/objective_catalog.hpp"
+#include "report/gnuplot.hpp"
+#include "report/run_report_sections.hpp"
+#include "study/study.hpp"
+#include "util/study_error.hpp"
+
+namespace smctune {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+double parse_cell(const std::string& text, const fs::path& file, std::size_t row) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    throw StudyError(file.string() + ":" + std::to_string(row + 1) + ": corrupt: not a number, got '" + text + "'");
+  return v;
+}
+
+// Median of the values (the mean of the two middle ones for an even count).
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string distribution_script(const std::vector<std::string>& laws, const std::vector<std::pair<std::string, std::size_t>>& panels,
+                                std::size_t scenarios) {
+  std::string body = "set datafile separator ','\nset grid ytics\nset style fill empty\nset boxwidth 0.5\n"
+                     "set style boxplot nooutliers\nunset key\nset xrange [0.4:" + std::to_string(laws.size()) + ".6]\nset xtics (";
+  for (std::size_t i = 0; i < laws.size(); ++i) body += (i ? ", '" : "'") + laws[i] + "' " + std::to_string(i + 1);
+  body += ")\n";
+  const std::size_t columns = panels.size() < 3 ? panels.size() : 3;
+  const std::size_t rows = (panels.size() + columns - 1) / columns;
+  body += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
+          " title 'distribution over the scenarios (box: quartiles, whiskers 1.5 IQR; dots: every scenario)'\n";
+  for (const auto& [name, column] : panels) {
+    body += "set title '" + name + "'\nplot ";
+    for (std::size_t i = 0; i < laws.size(); ++i) {
+      char buf[600];
+      std::snprintf(buf, sizeof buf,
+                    "%s'distribution_%s.csv' using (%zu):%zu with boxplot lc %zu, "
+                    "'distribution_%s.csv' using (%zu + 0.3*($2/%zu.0 - 0.5)):%zu with points pt 7 ps 0.4 lc %zu",
+                    i ? ", " : "", laws[i].c_str(), i + 1, column, i + 1, laws[i].c_str(), i + 1,
+                    std::max<std::size_t>(scenarios, 1), column, i + 1);
+      body += buf;
+    }
+    body += "\n";
+  }
+  body += "unset multiplot\n";
+  return png_and_svg_script("distribution", 1400, static_cast<int>(360 * rows + 60), body);
+}
+
+}  // namespace
+
+ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir) {
+  const fs::path file = dir / "evaluate.json";
+  const json e = read_run_json(file);
+  const json& evaluations = required_field(e, "evaluations", file);
+  const std::string set_name = required_field(e, "scenario_set", file).get<std::string>();
+  const fs::path metrics_file = dir / "metrics.csv";
+  const auto metrics = read_run_csv(metrics_file);
+  const auto& header = metrics.front();
+  if (header.size() < 4 || header[0] != "law" || header[1] != "scenario")
+    throw StudyError(metrics_file.string() + ": corrupt: header must start with law,scenario,status,failed");
+  read_run_csv(dir / "scenarios.csv");
+  const ScenarioSet set = resolve_scenario_set(run.study, set_name == "base" ? std::string() : set_name);
+
+  // law -> rows of metrics.csv, in file order.
+  std::vector<std::string> laws;
+  std::map<std::string, std::vector<std::size_t>> rows_of;
+  for (std::size_t i = 1; i < metrics.size(); ++i) {
+    const std::string& law = metrics[i][0];
+    if (!rows_of.contains(law)) laws.push_back(law);
+    rows_of[law].push_back(i);
+    for (std::size_t c = 3; c < header.size(); ++c) parse_cell(metrics[i][c], metrics_file, i);
+  }
+  for (const json& ev : evaluations) {
+    const std::string law = required_field(ev, "law", file).get<std::string>();
+    if (!rows_of.contains(law) || rows_of[law].size() != set.scenarios.size())
+      throw StudyError(metrics_file.string() + ": corrupt: law " + law + " has " +
+                       std::to_string(rows_of.contains(law) ? rows_of[law].size() : 0) + " rows, the set " +
+                       std::to_string(set.scenarios.size()) + " scenarios");
+  }
+  const auto column_of = [&](const std::string& name) -> std::size_t {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw StudyError(metrics_file.string() + ": corrupt: no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+
+  ReportSection out;
+  std::string& md = out.markdown;
+  md += "## Result\n\nScenario set `" + set.name + "`, " + std::to_string(set.scenarios.size()) + " scenarios.\n\n";
+  std::vector<std::vector<std::string>> cost_rows;
+  for (const json& ev : evaluations)
+    cost_rows.push_back({ev["law"].get<std::string>(), report_value(ev["cost"]), report_value(ev["failures"]),
+                         report_value(ev["success_rate"])});
+  md += markdown_table({"law", "cost J", "failed runs", "success rate"}, cost_rows);
+
+  // The objectives plotted: the cost terms first, then the usual ones.
+  std::vector<std::string> plotted;
+  const auto add = [&](const std::string& n) {
+    if (std::find(plotted.begin(), plotted.end(), n) == plotted.end() && plotted.size() < 9) plotted.push_back(n);
+  };
+  if (!evaluations.empty() && evaluations[0].contains("terms"))
+    for (const json& term : evaluations[0]["terms"]) add(term["objective"].get<std::string>());
+  for (const char* n : {"settling_time_x1", "settling_time_x3", "overshoot_x1", "chattering_tv", "max_abs_u", "effort"}) add(n);
+
+  md += "## Distribution over the scenarios\n\nFrom metrics.csv (failed runs penalised); mean, p90 and max are "
+        "evaluate.json's aggregates, the median and the minimum are computed here from metrics.csv.\n\n";
+  std::vector<std::vector<std::string>> dist_rows;
+  for (const auto& info : objective_catalog()) {
+    const std::string name(info.name);
+    const std::size_t c = column_of(name);
+    for (const json& ev : evaluations) {
+      const std::string law = ev["law"].get<std::string>();
+      std::vector<double> values;
+      for (std::size_t r : rows_of[law]) values.push_back(parse_cell(metrics[r][c], metrics_file, r));
+      const json& agg = required_field(required_field(ev, "aggregated", file), name, file);
+      dist_rows.push_back({name, law, std::string(info.unit), report_number(*std::min_element(values.begin(), values.end())),
+                           report_number(median(values)), report_value(agg["mean"]), report_value(agg["p90"]),
+                           report_value(agg["max"])});
+    }
+  }
+  md += "![distribution](report/distribution.png)\n\n";
+  md += markdown_table({"objective", "law", "unit", "min", "median", "mean", "p90", "max"}, dist_rows);
+  ReportFigure figure{"distribution", "", {}};
+  std::vector<std::pair<std::string, std::size_t>> panels;
+  for (const auto& n : plotted) panels.emplace_back(n, column_of(n) + 1);
+  figure.script = distribution_script(laws, panels, set.scenarios.size());
+  for (const auto& law : laws) {
+    std::string csv;
+    for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + header[c];
+    csv += "\n";
+    for (std::size_t r : rows_of[law]) {
+      for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + metrics[r][c];
+      csv += "\n";
+    }
+    figure.data.push_back({"distribution_" + law + ".csv", csv});
+  }
+  out.figures.push_back(std::move(figure));
+
+  // The worst scenarios of each law by the first plotted objective.
+  const std::string ranking = plotted.front();
+  const std::size_t rc = column_of(ranking);
+  md += "## Worst scenarios\n\nThe five worst scenarios of each law by `" + ranking + "`:\n\n";
+  std::vector<std::vector<std::string>> worst_rows;
+  for (const auto& law : laws) {
+    std::vector<std::size_t> rows = rows_of[law];
+    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) {
+      return parse_cell(metrics[a][rc], metrics_file, a) > parse_cell(metrics[b][rc], metrics_file, b);
+    });
+    for (std::size_t i = 0; i < rows.size() && i < 5; ++i) {
+      const std::size_t id = static_cast<std::size_t>(parse_cell(metrics[rows[i]][1], metrics_file, rows[i]));
+      if (id >= set.scenarios.size()) throw StudyError(metrics_file.string() + ": corrupt: scenario " + std::to_string(id));
+      const Scenario& s = set.scenarios[id];
+      worst_rows.push_back({law, std::to_string(id), metrics[rows[i]][2], report_number(parse_cell(metrics[rows[i]][rc], metrics_file, rows[i])),
+                            report_number(s.x0[0] * 57.29577951308232), report_number(s.plant.m1), report_number(s.plant.L),
+                            s.disturbance_name});
+    }
+  }
+  md += markdown_table({"law", "scenario", "status", ranking, "x1(0) (deg)", "m1", "L", "disturbance"}, worst_rows);
+  md += "## Scenarios\n\nThe set `" + set.name + "` as resolved from the study:\n\n" + scenario_table(set);
+  return out;
+}
+
+}  // namespace smctune

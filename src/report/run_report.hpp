@@ -1,0 +1,32 @@
+#pragma once
+// `smctune report DIR`: the report of a tune, pareto, fit or evaluate run folder, rebuilt
+// from the folder alone (run.json, the copied study, the verb's JSON and CSV files;
+// report/run_record.hpp), written as
+//
+//   DIR/report.md     Markdown: the study verbatim with its hash, how to regenerate the
+//                     run, the resolved scenarios, the verb's sections (docs/reports.md),
+//                     and last the provenance block, the only part that may differ
+//                     between two runs of the same study and seed
+//   DIR/report.html   the same Markdown rendered by cmark-gfm, figures embedded (base64)
+//   DIR/report/       each figure's CSV data, gnuplot script, PNG and SVG
+//
+// Every number comes from the folder's JSON or from simulations re-run from its gains;
+// none is typed in. A missing or corrupt input: StudyError naming the file (exit 2),
+// thrown before anything is written.
+#include <filesystem>
+#include <string>
+
+namespace smctune {
+
+/// The line that starts the provenance block of every report.md.
+inline constexpr const char* report_provenance_marker = "<!-- provenance: the only part of this report that may differ between two runs -->";
+
+struct RunReport {
+  std::string markdown;
+  std::string html;
+};
+
+/// Builds and writes DIR/report.md, DIR/report.html and DIR/report/. Returns them.
+RunReport write_run_report(const std::filesystem::path& dir);
+
+}  // namespace smctune

@@ -1,0 +1,294 @@
+// The tune sections of a run report (docs/reports.md "tune"): summary, gains with their
+// bounds, every objective of both gain sets per set, requirement margins, convergence per
+// stage (history.csv), and the responses x1, x3, u, s1 of the best, median and worst
+// scenario of the tuning set, tuned over baseline, re-simulated from tuned.json's gains.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "objectives/objective_catalog.hpp"
+#include "objectives/failure_penalty.hpp"
+#include "report/gnuplot.hpp"
+#include "report/run_report_sections.hpp"
+#include "report/simulation_report.hpp"
+#include "sim/controller_parameters.hpp"
+#include "study/study.hpp"
+#include "util/study_error.hpp"
+
+namespace smctune {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+double cell_number(const std::string& text, const fs::path& file, std::size_t row, const std::string& column) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    throw StudyError(file.string() + ": row " + std::to_string(row) + ", column '" + column + "': not a number, got '" + text + "'");
+  return v;
+}
+
+ControllerSpec controller_from_json(const Study& study, const json& gains, LawKind law, const fs::path& file) {
+  ControllerSpec c = study.controller;
+  c.law = law;
+  for (const auto& [name, value] : gains.items()) {
+    if (!value.is_number()) throw StudyError(file.string() + ": gain '" + name + "' is not a number");
+    try {
+      controller_parameter(c, name) = value.get<double>();
+    } catch (const std::invalid_argument&) {
+      throw StudyError(file.string() + ": unknown gain '" + name + "'");
+    }
+  }
+  return c;
+}
+
+// The run of one scenario as the evaluator makes it (true plant of the scenario, the
+// controller on the nominal model, the study's metric settings), every 10 ms recorded.
+SimulationResult rerun(const Study& study, const ControllerSpec& controller, const Scenario& scenario) {
+  ClosedLoopSpec spec = study.closed_loop(controller.law);
+  spec.controller = controller;
+  spec = scenario_closed_loop(spec, scenario);
+  spec.model = study.plant;
+  spec.options.metrics = study.objective.metrics;
+  spec.options.record_every = std::max(1, static_cast<int>(std::lround(0.01 / scenario.Ts)));
+  return simulate(spec);
+}
+
+std::string active_bound(const json& free, double value) {
+  const double lo = free["lower"].get<double>(), hi = free["upper"].get<double>();
+  const bool log = free.value("log", false);
+  const auto at = [&](double x) { return log ? std::log(x) : x; };
+  const double span = at(hi) - at(lo);
+  if (!(span > 0.0)) return "fixed";
+  if (at(value) - at(lo) <= 1e-3 * span) return "lower";
+  if (at(hi) - at(value) <= 1e-3 * span) return "upper";
+  return "-";
+}
+
+std::string verdict_of(double improvement) {
+  if (improvement > 0.0) return "better";
+  if (improvement < 0.0) return "worse";
+  return "same";
+}
+
+std::string responses_script() {
+  std::string body = "set datafile separator ','\nset grid\nset key top right font ',8'\n";
+  body += "set multiplot layout 4,3 title 'tuned (solid) over baseline (dashed): best, median and worst scenario'\n";
+  const char* roles[] = {"best", "median", "worst"};
+  const struct {
+    int column;
+    double scale;
+    const char* label;
+  } rows[] = {{2, 57.29577951308232, "x1 (deg)"}, {4, 1.0, "x3 (m)"}, {6, 1.0, "u"}, {7, 1.0, "s1"}};
+  for (const auto& row : rows) {
+    for (const char* role : roles) {
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "set title '%s'\nset ylabel '%s'\nset xlabel 't (s)'\n"
+                    "plot 'response_%s_baseline.csv' using 1:($%d*%g) with lines dt 2 lw 1.2 lc rgb '#888888' title 'baseline', "
+                    "'response_%s_tuned.csv' using 1:($%d*%g) with lines lw 1.5 lc rgb '#0060c0' title 'tuned'\n",
+                    role, row.label, role, row.column, row.scale, role, row.column, row.scale);
+      body += buf;
+    }
+  }
+  body += "unset multiplot\n";
+  return png_and_svg_script("responses", 1500, 1300, body);
+}
+
+std::string convergence_script(std::size_t stages) {
+  std::string body = "set datafile separator ','\nset grid\nset key top right\nset xlabel 'evaluation'\n"
+                     "set ylabel 'cost J'\nset logscale y\nset title 'best cost so far (line) and each evaluation (dots), per stage'\n"
+                     "set yrange [*:*]\nplot ";
+  for (std::size_t s = 0; s < stages; ++s) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "%s'convergence.csv' using 1:($2==%zu?$3:1/0) with points pt 7 ps 0.3 lc %zu notitle, "
+                  "'convergence.csv' using 1:($2==%zu?$4:1/0) with lines lw 2 lc %zu title 'stage %zu'",
+                  s ? ", " : "", s, s + 1, s, s + 1, s);
+    body += buf;
+  }
+  body += "\n";
+  return png_and_svg_script("convergence", 1000, 500, body);
+}
+
+void objectives_tables(const json& comparison, const fs::path& file, std::string& md) {
+  for (const json& set : comparison) {
+    const std::string name = required_field(set, "set", file).get<std::string>();
+    md += "### Set `" + name + "` (" + set.value("role", std::string("?")) + ", " + report_value(set.value("scenarios", json())) +
+          " scenarios)\n\n";
+    md += "Cost J: baseline " + report_value(set["cost"]["baseline"]) + ", tuned " + report_value(set["cost"]["tuned"]) +
+          "; failed runs: baseline " + report_value(set["failures"]["baseline"]) + ", tuned " +
+          report_value(set["failures"]["tuned"]) + ". Change = (baseline - tuned) / |baseline| for a lower-is-better "
+          "objective (> 0: the tuned gains are better).\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const json& o : required_field(set, "objectives", file))
+      rows.push_back({o["objective"].get<std::string>(), o["aggregate"].get<std::string>(), o["unit"].get<std::string>(),
+                      o["direction"].get<std::string>() + " is better", report_value(o["baseline"]), report_value(o["tuned"]),
+                      report_percent(o["relative_improvement"].get<double>()),
+                      verdict_of(o["relative_improvement"].get<double>())});
+    md += markdown_table({"objective", "aggregate", "unit", "direction", "baseline", "tuned", "change", "tuned is"}, rows);
+    if (set.contains("requirements") && !set["requirements"].empty()) {
+      md += "Requirements on `" + name + "` (margin = how far inside its limit, as a fraction of the limit; < 0: "
+            "violated):\n\n";
+      std::vector<std::vector<std::string>> req;
+      for (const json& r : set["requirements"])
+        req.push_back({r.value("requirement", std::string()), report_value(r.value("limit", json())),
+                       report_value(r.value("baseline", json())), report_value(r.value("baseline_margin", json())),
+                       report_value(r.value("tuned", json())), report_value(r.value("tuned_margin", json())),
+                       r.value("tuned_holds", false) ? "holds" : "violated"});
+      md += markdown_table({"requirement", "limit", "baseline", "baseline margin", "tuned", "tuned margin", "tuned"}, req);
+    }
+  }
+}
+
+}  // namespace
+
+ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
+  const fs::path file = dir / "tuned.json";
+  const json t = read_run_json(file);
+  for (const char* key : {"law", "status", "termination", "evaluations", "evaluation_budget", "best_evaluation", "cost",
+                          "gains", "baseline_gains", "searched", "settings", "stages", "comparison", "tuning_set",
+                          "residuals"})
+    required_field(t, key, file);
+  const fs::path history_file = dir / "history.csv";
+  const auto history = read_run_csv(history_file);
+  const std::vector<std::string>& header = history.front();
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw StudyError(history_file.string() + ": no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t c_eval = column("evaluation"), c_stage = column("stage"), c_cost = column("cost"),
+                    c_best = column("best_cost");
+  if (history.size() < 2) throw StudyError(history_file.string() + ": no evaluation rows");
+  if (history.size() - 1 != t["evaluations"].get<std::size_t>())
+    throw StudyError(history_file.string() + ": " + std::to_string(history.size() - 1) + " rows, but tuned.json says " +
+                     std::to_string(t["evaluations"].get<std::size_t>()) + " evaluations");
+
+  const auto law = parse_law_kind(t["law"].get<std::string>());
+  if (!law) throw StudyError(file.string() + ": unknown law '" + t["law"].get<std::string>() + "'");
+  const Study& study = run.study;
+  const json& settings = t["settings"];
+
+  ReportSection out;
+  std::string& md = out.markdown;
+  md += "## Result\n\n";
+  md += markdown_table({"law", "status", "termination", "evaluations", "budget", "best evaluation", "cost J"},
+                       {{t["law"].get<std::string>(), t["status"].get<std::string>(), t["termination"].get<std::string>(),
+                         report_value(t["evaluations"]), report_value(t["evaluation_budget"]),
+                         report_value(t["best_evaluation"]), report_value(t["cost"])}});
+
+  // Gains.
+  md += "## Gains\n\nThe searched coordinates (baseline: the search's start, evaluation 0 of history.csv; active bound: "
+        "within 0.1 % of the range, in log space for a log coordinate):\n\n";
+  std::vector<std::vector<std::string>> free_rows;
+  for (const json& f : required_field(settings, "free", file)) {
+    const std::string name = f["name"].get<std::string>();
+    const double tuned = required_field(t["searched"], name, file).get<double>();
+    free_rows.push_back({name, report_value(f["lower"]), report_value(f["upper"]), f.value("log", false) ? "log" : "linear",
+                         report_number(cell_number(history[1][column(name)], history_file, 1, name)),
+                         report_number(tuned), active_bound(f, tuned)});
+  }
+  md += markdown_table({"coordinate", "lower", "upper", "scale", "baseline", "tuned", "active bound"}, free_rows);
+  md += "Every controller parameter (eps2 follows from continuity k + k1 + k2 = eps1 + eps2 for the PDPRL):\n\n";
+  std::vector<std::vector<std::string>> gain_rows;
+  for (const auto& [name, value] : t["gains"].items()) {
+    const double base = required_field(t["baseline_gains"], name, file).get<double>();
+    const double tuned = value.get<double>();
+    gain_rows.push_back({name, report_number(base), report_number(tuned),
+                         base != 0.0 ? report_percent((tuned - base) / std::abs(base)) : std::string("-")});
+  }
+  md += markdown_table({"parameter", "baseline", "tuned", "tuned / baseline - 1"}, gain_rows);
+  md += "Residuals of the tuned gains: continuity k + k1 + k2 - eps1 - eps2 = " +
+        report_value(t["residuals"].value("continuity_k_k1_k2_minus_eps1_eps2", json())) + ".\n\n";
+
+  // Objectives and requirements.
+  md += "## Objectives and requirements\n\n";
+  objectives_tables(t["comparison"], file, md);
+
+  // Convergence.
+  md += "## Convergence\n\n";
+  std::vector<std::vector<std::string>> stage_rows;
+  std::size_t stage_index = 0;
+  for (const json& s : t["stages"]) {
+    stage_rows.push_back({std::to_string(stage_index++), report_value(s.value("algorithm", json())),
+                          report_value(s.value("first_evaluation", json())), report_value(s.value("evaluations", json())),
+                          report_value(s.value("best_cost", json())), report_value(s.value("nlopt_result", json())),
+                          report_value(s.value("termination", json())), report_value(s.value("constraint_handling", json()))});
+  }
+  md += markdown_table({"stage", "algorithm", "first evaluation", "evaluations", "best cost at its end", "NLopt result",
+                        "termination", "constraints"},
+                       stage_rows);
+  std::string convergence_csv = "evaluation,stage,cost,best_cost\n";
+  for (std::size_t i = 1; i < history.size(); ++i) {
+    const auto& row = history[i];
+    // Every cell parsed (a corrupt history fails here, before anything is written).
+    cell_number(row[c_eval], history_file, i, "evaluation");
+    cell_number(row[c_stage], history_file, i, "stage");
+    cell_number(row[c_cost], history_file, i, "cost");
+    cell_number(row[c_best], history_file, i, "best_cost");
+    convergence_csv += row[c_eval] + "," + row[c_stage] + "," + row[c_cost] + "," + row[c_best] + "\n";
+  }
+  md += "Best cost " + report_value(json(cell_number(history[1][c_best], history_file, 1, "best_cost"))) +
+        " at evaluation 0, " + report_value(json(cell_number(history.back()[c_best], history_file, history.size() - 1, "best_cost"))) +
+        " at the last (history.csv).\n\n![convergence](report/convergence.png)\n\n";
+  out.figures.push_back({"convergence", convergence_script(t["stages"].size()), {{"convergence.csv", convergence_csv}}});
+
+  // Responses of the best, median and worst scenario of the tuning set.
+  const std::string set_name = settings.value("scenario_set", std::string());
+  const ScenarioSet set = resolve_scenario_set(study, set_name);
+  const json& per_scenario = required_field(t["tuning_set"], "per_scenario", file);
+  if (per_scenario.size() != set.scenarios.size())
+    throw StudyError(file.string() + ": tuning_set.per_scenario has " + std::to_string(per_scenario.size()) +
+                     " entries, the study's set '" + set.name + "' " + std::to_string(set.scenarios.size()));
+  const json& terms = required_field(t["tuning_set"], "terms", file);
+  const std::string ranking = terms.empty() ? std::string("settling_time_x1") : terms[0]["objective"].get<std::string>();
+  const auto ranking_index = find_objective(ranking);
+  if (!ranking_index) throw StudyError(file.string() + ": unknown objective '" + ranking + "'");
+  std::vector<std::size_t> order(set.scenarios.size());
+  std::iota(order.begin(), order.end(), 0);
+  const auto value_of = [&](std::size_t i) { return per_scenario[i]["objectives"][ranking].get<double>(); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value_of(a) < value_of(b); });
+  const std::pair<const char*, std::size_t> picks[] = {
+      {"best", order.front()}, {"median", order[(order.size() - 1) / 2]}, {"worst", order.back()}};
+  const ControllerSpec tuned = controller_from_json(study, t["gains"], *law, file);
+  const ControllerSpec baseline = controller_from_json(study, t["baseline_gains"], *law, file);
+
+  md += "## Responses\n\nScenarios of the tuning set `" + set.name + "` ranked by the tuned gains' `" + ranking +
+        "` (the first cost term); re-simulated here from tuned.json's gains (every 10 ms plotted). The re-simulated "
+        "value must equal tuned.json's.\n\n";
+  ReportFigure responses{"responses", responses_script(), {}};
+  std::vector<std::vector<std::string>> pick_rows;
+  for (const auto& [role, index] : picks) {
+    const Scenario& scenario = set.scenarios[index];
+    const SimulationResult rt = rerun(study, tuned, scenario);
+    const SimulationResult rb = rerun(study, baseline, scenario);
+    const auto value = [&](const SimulationResult& r) {
+      const ObjectiveValues v = objective_values(clamp_to_finite(r.metrics));
+      return v[*ranking_index];
+    };
+    pick_rows.push_back({role, std::to_string(scenario.id), report_number(scenario.x0[0] * 57.29577951308232),
+                         scenario.disturbance_name, report_number(value_of(index)),
+                         report_number(value(rt)) + (per_scenario[index].value("failed", false) ? " (failed run)" : ""),
+                         std::string(to_string(rt.status)), report_number(value(rb)), std::string(to_string(rb.status))});
+    responses.data.push_back({std::string("response_") + role + "_tuned.csv", trajectory_csv(rt.trajectory)});
+    responses.data.push_back({std::string("response_") + role + "_baseline.csv", trajectory_csv(rb.trajectory)});
+  }
+  md += markdown_table({"scenario", "id", "x1(0) (deg)", "disturbance", ranking + " tuned (tuned.json)",
+                        ranking + " tuned (re-simulated)", "tuned run", ranking + " baseline (re-simulated)", "baseline run"},
+                       pick_rows);
+  md += "![responses](report/responses.png)\n\n";
+  out.figures.push_back(std::move(responses));
+
+  md += "## Scenarios\n\nThe tuning set `" + set.name + "` as resolved from the study:\n\n" + scenario_table(set);
+  const std::string heldout = settings.value("heldout_set", std::string());
+  if (!heldout.empty() && heldout != set.name) {
+    const ScenarioSet held = resolve_scenario_set(study, heldout);
+    md += "The held-out set `" + held.name + "`:\n\n" + scenario_table(held);
+  }
+  return out;
+}
+
+}  // namespace smctune

@@ -1,0 +1,211 @@
+#include "tune/settling_identification.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <nlopt.hpp>
+
+#include "sim/controller_parameters.hpp"
+
+namespace smctune {
+namespace {
+
+// Coordinates scaled to [0, 1] (log for a log-scaled parameter) and back.
+double to_natural(const IdentifiedParameter& p, double y) {
+  y = std::clamp(y, 0.0, 1.0);
+  return p.log_scale ? std::exp(std::log(p.lower) + y * (std::log(p.upper) - std::log(p.lower)))
+                     : p.lower + y * (p.upper - p.lower);
+}
+std::string result_text(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "MAXTIME_REACHED";
+    case nlopt::ROUNDOFF_LIMITED: return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP: return "FORCED_STOP";
+    default: return "FAILURE";
+  }
+}
+
+struct Search {
+  const std::vector<SettlingCase>& cases;
+  const SettlingIdentificationSettings& settings;
+  std::vector<std::pair<std::vector<double>, double>> evaluated;  // unit coordinates, residual
+
+  std::vector<double> natural(const std::vector<double>& y) const {
+    std::vector<double> x(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) x[i] = to_natural(settings.parameters[i], y[i]);
+    return x;
+  }
+
+  double residual(const std::vector<double>& y) {
+    const std::vector<double> x = natural(y);
+    double sum = 0.0;
+    for (const SettlingCase& c : cases) {
+      const SettlingCaseResult r = simulate_settling_case(c, settings.parameters, x);
+      sum += (r.pendulum - c.pendulum) * (r.pendulum - c.pendulum) + (r.cart - c.cart) * (r.cart - c.cart);
+    }
+    const double rms = std::sqrt(sum / (2.0 * static_cast<double>(cases.size())));
+    std::vector<double> clamped(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) clamped[i] = std::clamp(y[i], 0.0, 1.0);
+    evaluated.emplace_back(clamped, rms);
+    return rms;
+  }
+
+  // LN_NELDERMEAD over the coordinates not in `held` from y (held ones stay).
+  std::pair<std::vector<double>, double> local(std::vector<double> y, const std::vector<bool>& held, int evaluations,
+                                               std::string* termination) {
+    std::vector<std::size_t> free;
+    for (std::size_t i = 0; i < y.size(); ++i)
+      if (!held[i]) free.push_back(i);
+    if (free.empty()) return {y, residual(y)};
+    nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(free.size()));
+    opt.set_lower_bounds(std::vector<double>(free.size(), 0.0));
+    opt.set_upper_bounds(std::vector<double>(free.size(), 1.0));
+    opt.set_initial_step(std::vector<double>(free.size(), 0.1));
+    opt.set_maxeval(evaluations);
+    opt.set_xtol_abs(1e-4);
+    struct Context {
+      Search* search;
+      std::vector<double>* y;
+      const std::vector<std::size_t>* free;
+    } context{this, &y, &free};
+    opt.set_min_objective(
+        [](unsigned n, const double* z, double*, void* data) {
+          auto* c = static_cast<Context*>(data);
+          std::vector<double> point = *c->y;
+          for (unsigned i = 0; i < n; ++i) point[(*c->free)[i]] = z[i];
+          return c->search->residual(point);
+        },
+        &context);
+    std::vector<double> z(free.size());
+    for (std::size_t i = 0; i < free.size(); ++i) z[i] = std::clamp(y[free[i]], 0.0, 1.0);
+    double best = 0.0;
+    nlopt::result r = nlopt::FAILURE;
+    try {
+      r = opt.optimize(z, best);
+    } catch (const std::exception&) {
+      best = residual(y);
+    }
+    if (termination) *termination = result_text(r);
+    for (std::size_t i = 0; i < free.size(); ++i) y[free[i]] = z[i];
+    return {y, best};
+  }
+};
+
+}  // namespace
+
+SettlingCaseResult simulate_settling_case(const SettlingCase& c, const std::vector<IdentifiedParameter>& parameters,
+                                          const std::vector<double>& values) {
+  ClosedLoopSpec spec = c.spec;
+  spec.options.record_every = 0;
+  for (std::size_t i = 0; i < parameters.size(); ++i) controller_parameter(spec.controller, parameters[i].name) = values[i];
+  const SimulationResult r = simulate(spec);
+  SettlingCaseResult out;
+  out.label = c.label;
+  out.status = r.status;
+  const double horizon = spec.options.horizon;
+  const bool ok = r.status == SimulationStatus::completed;
+  out.pendulum = ok && std::isfinite(r.metrics.settling_time_x1) ? r.metrics.settling_time_x1 : horizon;
+  out.cart = ok && std::isfinite(r.metrics.settling_time_x3) ? r.metrics.settling_time_x3 : horizon;
+  out.pendulum_target = c.pendulum;
+  out.cart_target = c.cart;
+  return out;
+}
+
+SettlingIdentification identify_settling_parameters(const std::vector<SettlingCase>& cases,
+                                                    const SettlingIdentificationSettings& s) {
+  if (cases.empty()) throw std::invalid_argument("settling identification: no case");
+  if (s.parameters.empty()) throw std::invalid_argument("settling identification: no parameter");
+  for (const auto& p : s.parameters)
+    if (!(p.lower < p.upper) || (p.log_scale && !(p.lower > 0.0)))
+      throw std::invalid_argument("settling identification: bad range of " + p.name);
+  Search search{cases, s, {}};
+  const std::size_t n = s.parameters.size();
+
+  // Seeded starts, the best refined.
+  std::mt19937_64 rng(s.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::pair<double, std::vector<double>>> starts;
+  for (int i = 0; i < std::max(1, s.starts); ++i) {
+    std::vector<double> y(n);
+    for (auto& v : y) v = unit(rng);
+    starts.emplace_back(search.residual(y), y);
+  }
+  std::stable_sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  SettlingIdentification out;
+  std::vector<double> best_y = starts.front().second;
+  double best = starts.front().first;
+  for (int i = 0; i < std::min<int>(s.local_searches, static_cast<int>(starts.size())); ++i) {
+    std::string termination;
+    auto [y, r] = search.local(starts[static_cast<std::size_t>(i)].second, std::vector<bool>(n, false),
+                               s.local_evaluations, &termination);
+    out.local_terminations.push_back(termination);
+    if (r < best) {
+      best = r;
+      best_y = y;
+    }
+  }
+  // The best over every evaluation (a local search reports its own best, which is one).
+  for (const auto& [y, r] : search.evaluated)
+    if (r < best) {
+      best = r;
+      best_y = y;
+    }
+
+  // Profiles.
+  std::vector<std::vector<SettlingProfilePoint>> profiles(n);
+  if (s.profile_points > 1) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < s.profile_points; ++k) {
+        std::vector<double> y = best_y;
+        y[i] = static_cast<double>(k) / static_cast<double>(s.profile_points - 1);
+        std::vector<bool> held(n, false);
+        held[i] = true;
+        const auto [py, r] = search.local(y, held, s.profile_evaluations, nullptr);
+        profiles[i].push_back({to_natural(s.parameters[i], y[i]), r});
+      }
+    }
+  }
+  for (const auto& [y, r] : search.evaluated)
+    if (r < best) {
+      best = r;
+      best_y = y;
+    }
+
+  // Spread of the consistent points.
+  const std::vector<double> x = search.natural(best_y);
+  out.values.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.values[i].name = s.parameters[i].name;
+    out.values[i].value = x[i];
+    out.values[i].consistent_min = out.values[i].consistent_max = x[i];
+    out.values[i].profile = profiles[i];
+  }
+  for (const auto& [y, r] : search.evaluated) {
+    if (r > best + s.consistent_within) continue;
+    ++out.consistent_points;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = to_natural(s.parameters[i], y[i]);
+      out.values[i].consistent_min = std::min(out.values[i].consistent_min, v);
+      out.values[i].consistent_max = std::max(out.values[i].consistent_max, v);
+    }
+  }
+  out.evaluations = search.evaluated.size();
+  double sum = 0.0;
+  for (const SettlingCase& c : cases) {
+    SettlingCaseResult r = simulate_settling_case(c, s.parameters, x);
+    sum += (r.pendulum - c.pendulum) * (r.pendulum - c.pendulum) + (r.cart - c.cart) * (r.cart - c.cart);
+    out.max_abs_error = std::max({out.max_abs_error, std::abs(r.pendulum - c.pendulum), std::abs(r.cart - c.cart)});
+    out.cases.push_back(r);
+  }
+  out.residual = std::sqrt(sum / (2.0 * static_cast<double>(cases.size())));
+  return out;
+}
+
+}  // namespace smctune
