@@ -23,6 +23,7 @@ void run_reproduce(const ReproduceOptions& o) {
   ReproductionInputs inputs{dir / "paper-reaching.toml", dir / "paper-pendulum.toml", dir / "paper-pendulum-disturbed.toml"};
   inputs.identify = !o.no_identify;
   if (o.quick) {  // a small identification budget (tests)
+    inputs.identification.global_evaluations = 40;
     inputs.identification.starts = 6;
     inputs.identification.local_searches = 1;
     inputs.identification.local_evaluations = 20;

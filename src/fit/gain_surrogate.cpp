@@ -3,6 +3,7 @@
 #include "util/argument_error.hpp"
 
 #include <ceres/ceres.h>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -64,6 +65,40 @@ double r_squared(const std::array<double, 3>& c, const std::vector<GainSample>& 
     ss_tot += (s.t_inf - mean) * (s.t_inf - mean);
   }
   return ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 0.0;
+}
+
+// The exact minimiser of sum ((c . phi_i - t_i) / t_i)^2 subject to c >= 0 (a linear
+// least-squares problem with three non-negative unknowns): the least-squares solution on
+// every support S of {0, 1, 2} (the other weights held at 0), the best one whose weights
+// on S are all >= 0. The non-negative optimum is one of these, so the enumeration finds
+// it; it is Ceres' start point, from which the bounded Levenberg-Marquardt only has to
+// confirm it (it used to stall at the iteration limit with a weight pinned at its bound).
+std::array<double, 3> nonnegative_least_squares(const std::vector<GainSample>& train, SurrogateStructure structure) {
+  const Eigen::Index n = static_cast<Eigen::Index>(train.size());
+  Eigen::MatrixXd a(n, 3);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto phi = surrogate_features(train[static_cast<std::size_t>(i)].gains, structure);
+    for (int j = 0; j < 3; ++j) a(i, j) = phi[static_cast<std::size_t>(j)] / train[static_cast<std::size_t>(i)].t_inf;
+  }
+  std::array<double, 3> best = {0.0, 0.0, 0.0};
+  double best_cost = b.squaredNorm();
+  for (unsigned support = 1; support < 8; ++support) {
+    std::vector<int> columns;
+    for (int j = 0; j < 3; ++j)
+      if (support & (1u << j)) columns.push_back(j);
+    Eigen::MatrixXd sub(n, static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = a.col(columns[k]);
+    const Eigen::VectorXd x = sub.colPivHouseholderQr().solve(b);
+    if (!x.allFinite() || (x.array() < 0.0).any()) continue;
+    const double cost = (sub * x - b).squaredNorm();
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = {0.0, 0.0, 0.0};
+      for (std::size_t k = 0; k < columns.size(); ++k) best[static_cast<std::size_t>(columns[k])] = x(static_cast<Eigen::Index>(k));
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -170,7 +205,8 @@ SurrogateModel fit_surrogate(const std::vector<GainSample>& train, const std::ve
   model.structure = structure;
   model.train_samples = train.size();
   model.holdout_samples = holdout.size();
-  std::array<double, 3> c = {1.0, std::acos(-1.0) / 2.0, 1.0};  // start at the corrected bound
+  // Start at the exact non-negative least-squares solution (nonnegative_least_squares).
+  std::array<double, 3> c = nonnegative_least_squares(train, structure);
   ceres::Problem problem;
   for (const auto& s : train) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SurrogateResidual, 1, 3>(
@@ -184,8 +220,9 @@ SurrogateModel fit_surrogate(const std::vector<GainSample>& train, const std::ve
   options.linear_solver_type = ceres::DENSE_QR;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
-  options.function_tolerance = 1e-15;
-  options.parameter_tolerance = 1e-14;
+  options.max_num_iterations = 200;
+  options.function_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   model.termination = summary.BriefReport();

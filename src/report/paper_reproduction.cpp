@@ -213,8 +213,10 @@ void identify_surface_parameters(const Study& pendulum, const SettlingIdentifica
   rep.md += "Least squares on the six printed convergence times (pendulum and cart of the three laws, Section 3.2.1): "
             "minimise the RMS difference r between smctune's settling times and the printed ones over the box below. "
             "The settling times are read on the 1 ms sample grid, so r is piecewise constant in the parameters: the "
-            "search is derivative-free (NLopt LN_NELDERMEAD) from the best of " + std::to_string(settings.starts) +
-            " seeded starts (seed " + std::to_string(settings.seed) + "), " + std::to_string(id.evaluations) +
+            "search is derivative-free: NLopt GN_DIRECT_L over the box (" + std::to_string(settings.global_evaluations) +
+            " evaluations) and " + std::to_string(settings.starts) + " seeded random points (seed " +
+            std::to_string(settings.seed) + "), the best " + std::to_string(settings.local_searches) +
+            " distinct ones refined by LN_NELDERMEAD; " + std::to_string(id.evaluations) +
             " evaluations of r in all (each three closed-loop runs).\n\n";
   rep.md += "| parameter | range | identified | consistent points: min | max | profile: least r (s) at each value |\n|---|---|---|---|---|---|\n";
   nlohmann::json values = nlohmann::json::array();
@@ -390,14 +392,14 @@ void claims_section(const Study& reaching, Reproduction& rep) {
     claims.push_back(c);
   }
   {  // 5. Observer estimates d accurately.
-    Claim c{"the observer estimates d accurately (Section 3.2.2, Fig. 10)",
-            "RMS of d - d_hat over the second half at most 5 % of the RMS of d, with the observer as printed (26) and "
-            "in its standard super-twisting form",
+    Claim c{"the super-twisting observer estimates d accurately (Section 3.2.2, Fig. 10)",
+            "RMS of d - d_hat over the second half at most 5 % of the RMS of d (standard super-twisting form; the "
+            "printed (26) shown beside)",
             "", "", false, {}};
     const double standard = rep.observer_rms / rep.d_rms, printed = rep.printed_observer_rms / rep.d_rms;
-    c.holds = standard <= 0.05 && printed <= 0.05;
-    c.measured = "standard form " + fmt(100.0 * standard, "%.3g") + " % of RMS d (holds); as printed (26) " +
-                 fmt(100.0 * printed, "%.3g") + " % (" + (printed <= 0.05 ? "holds" : "fails: its error dynamics do not converge") + ")";
+    c.holds = standard <= 0.05;
+    c.measured = "standard form " + fmt(100.0 * standard, "%.3g") + " % of RMS d; (26) as printed " +
+                 fmt(100.0 * printed, "%.3g") + " % (" + (printed <= 0.05 ? "also holds" : "fails: its error dynamics do not converge") + ")";
     claims.push_back(c);
   }
   {  // 6. Fixed-time bound (22).
@@ -437,6 +439,10 @@ void claims_section(const Study& reaching, Reproduction& rep) {
 SettlingIdentificationSettings default_paper_identification() {
   SettlingIdentificationSettings s;
   s.parameters = {{"gamma1", 1.01, 1.99, false}, {"gamma2", 1.01, 1.99, false}, {"p", 0.05, 0.95, false}, {"phi_s", 0.2, 20.0, true}};
+  s.global_evaluations = 1500;
+  s.starts = 24;
+  s.local_searches = 4;
+  s.local_evaluations = 200;
   return s;
 }
 

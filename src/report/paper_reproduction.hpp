@@ -25,8 +25,9 @@
 
 namespace smctune {
 
-/// gamma1, gamma2 in [1.01, 1.99], p in [0.05, 0.95], phi_s in [0.2, 20] (log); 24
-/// starts, 3 local searches of 200 evaluations, profiles of 7 points x 40 evaluations.
+/// gamma1, gamma2 in [1.01, 1.99], p in [0.05, 0.95], phi_s in [0.2, 20] (log); 1500
+/// GN_DIRECT_L evaluations, 24 random points, 4 local searches of 200 evaluations,
+/// profiles of 7 points x 40 evaluations.
 SettlingIdentificationSettings default_paper_identification();
 
 struct ReproductionInputs {

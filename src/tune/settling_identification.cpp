@@ -128,24 +128,56 @@ SettlingIdentification identify_settling_parameters(const std::vector<SettlingCa
   Search search{cases, s, {}};
   const std::size_t n = s.parameters.size();
 
-  // Seeded starts, the best refined.
+  // Global stage: NLopt GN_DIRECT_L (deterministic, derivative-free, divides the box
+  // where r is lowest) over the unit box, then seeded random starts; the best distinct
+  // points of both are refined by local searches.
+  SettlingIdentification out;
+  if (s.global_evaluations > 0) {
+    nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(n));
+    global.set_lower_bounds(std::vector<double>(n, 0.0));
+    global.set_upper_bounds(std::vector<double>(n, 1.0));
+    global.set_maxeval(s.global_evaluations);
+    global.set_min_objective(
+        [](unsigned m, const double* y, double*, void* data) {
+          return static_cast<Search*>(data)->residual(std::vector<double>(y, y + m));
+        },
+        &search);
+    std::vector<double> y(n, 0.5);
+    double r = 0.0;
+    try {
+      out.local_terminations.push_back("global GN_DIRECT_L: " + result_text(global.optimize(y, r)));
+    } catch (const std::exception& e) {
+      out.local_terminations.push_back(std::string("global GN_DIRECT_L: ") + e.what());
+    }
+  }
   std::mt19937_64 rng(s.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<std::pair<double, std::vector<double>>> starts;
-  for (int i = 0; i < std::max(1, s.starts); ++i) {
+  for (int i = 0; i < s.starts; ++i) {
     std::vector<double> y(n);
     for (auto& v : y) v = unit(rng);
-    starts.emplace_back(search.residual(y), y);
+    search.residual(y);
   }
+  if (search.evaluated.empty()) search.residual(std::vector<double>(n, 0.5));  // no global stage, no start
+  std::vector<std::pair<double, std::vector<double>>> starts;
+  for (const auto& [y, r] : search.evaluated) starts.emplace_back(r, y);
   std::stable_sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  SettlingIdentification out;
+  // Distinct starts: at least 0.1 apart (max norm, unit coordinates).
+  std::vector<std::pair<double, std::vector<double>>> distinct;
+  for (const auto& st : starts) {
+    const bool near = std::any_of(distinct.begin(), distinct.end(), [&](const auto& d) {
+      double gap = 0.0;
+      for (std::size_t i = 0; i < n; ++i) gap = std::max(gap, std::abs(d.second[i] - st.second[i]));
+      return gap < 0.1;
+    });
+    if (!near) distinct.push_back(st);
+    if (static_cast<int>(distinct.size()) >= s.local_searches) break;
+  }
   std::vector<double> best_y = starts.front().second;
   double best = starts.front().first;
-  for (int i = 0; i < std::min<int>(s.local_searches, static_cast<int>(starts.size())); ++i) {
+  for (const auto& st : distinct) {
     std::string termination;
-    auto [y, r] = search.local(starts[static_cast<std::size_t>(i)].second, std::vector<bool>(n, false),
-                               s.local_evaluations, &termination);
-    out.local_terminations.push_back(termination);
+    auto [y, r] = search.local(st.second, std::vector<bool>(n, false), s.local_evaluations, &termination);
+    out.local_terminations.push_back("local LN_NELDERMEAD: " + termination);
     if (r < best) {
       best = r;
       best_y = y;

@@ -10,8 +10,10 @@
 // cases), over the box of `parameters`. The settling times are read on the sample grid
 // (a last exit from the band at t_n = n Ts), so r is piecewise constant in theta: no
 // derivative exists and a gradient method would stall. The search is derivative-free and
-// multistart (NLopt LN_NELDERMEAD from the best of `starts` seeded points, in coordinates
-// scaled to [0, 1], log-scaled where asked), deterministic for a given seed.
+// multistart (in coordinates
+// scaled to [0, 1], log-scaled where asked): NLopt GN_DIRECT_L over the box and seeded
+// random points, the best distinct ones refined by LN_NELDERMEAD; deterministic for a
+// given seed.
 //
 // How well each parameter is determined: (a) the spread of every evaluated point whose r
 // is within `consistent_within` s of the best (default 0.05 s: half the 0.1 s the paper
@@ -43,7 +45,9 @@ struct SettlingCase {
 
 struct SettlingIdentificationSettings {
   std::vector<IdentifiedParameter> parameters;
-  int starts = 24;                 // seeded uniform points, the best `local_searches` refined
+  int global_evaluations = 600;    // GN_DIRECT_L over the box (0: none)
+  int starts = 24;                 // seeded uniform points besides
+  // the best `local_searches` distinct points of both are refined:
   int local_searches = 3;
   int local_evaluations = 200;     // per local search
   int profile_points = 7;          // per parameter; 0: no profile
@@ -79,7 +83,7 @@ struct SettlingIdentification {
   std::vector<SettlingCaseResult> cases;
   std::size_t evaluations = 0;                 // residual evaluations (each: every case simulated)
   std::size_t consistent_points = 0;           // evaluated points within consistent_within of the best
-  std::vector<std::string> local_terminations; // NLopt result of each local search
+  std::vector<std::string> local_terminations; // NLopt result of the global stage and of each local search
 };
 
 /// The settling times of `c` with the parameters set to `values`; a failed run counts its
