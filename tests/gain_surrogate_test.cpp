@@ -3,6 +3,8 @@
 // `surrogate_reach_time` entry point for the tuner.
 #include <catch2/catch.hpp>
 
+#include <array>
+
 #include <cmath>
 
 #include "fit/fixed_time_bound.hpp"
@@ -71,6 +73,26 @@ TEST_CASE("surrogate on exact T_inf: outer_exact reaches R^2 >= 0.99 held out, p
                           << printed.r2_holdout << "\nouter_exact: c = " << exact_outer.c[0] << ", " << exact_outer.c[1]
                           << ", " << exact_outer.c[2] << "; R2 held out " << exact_outer.r2_holdout
                           << ", max rel. error " << exact_outer.max_rel_error_holdout);
+  // Both fits terminate by a tolerance, not the iteration limit, at a point that meets the
+  // optimality conditions of the bounded problem (KKT, checked here from the gradient of
+  // sum ((c . phi - t) / t)^2 computed on the training set): a weight > 0 has gradient ~0,
+  // a weight held at 0 a gradient >= 0.
+  for (const SurrogateModel* m : {&exact_outer, &printed}) {
+    INFO(m->termination);
+    CHECK(m->termination.find("Termination: CONVERGENCE") != std::string::npos);
+    std::array<double, 3> gradient{};
+    for (const auto& sample : train) {
+      const auto f = surrogate_features(sample.gains, m->structure);
+      const double r = (m->c[0] * f[0] + m->c[1] * f[1] + m->c[2] * f[2] - sample.t_inf) / sample.t_inf;
+      for (std::size_t i = 0; i < 3; ++i) gradient[i] += 2.0 * r * f[i] / sample.t_inf;
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      INFO("c" << i << " = " << m->c[i] << ", gradient " << gradient[i]);
+      CHECK(m->c[i] >= 0.0);
+      if (m->c[i] > 0.0) CHECK(std::abs(gradient[i]) <= 1e-6 * train.size());
+      else CHECK(gradient[i] >= -1e-6 * train.size());
+    }
+  }
   // The tuner's entry point is the fitted expression.
   const ReachingGains paper;
   const auto phi = surrogate_features(paper, SurrogateStructure::outer_exact);
