@@ -8,7 +8,7 @@ DEFAULT_STUDY ?= studies/paper-pendulum.toml
 # `make run`: tune the PDPRL gains -> results/tune-pendulum/
 TUNE_STUDY ?= studies/tune-pendulum.toml
 
-.PHONY: setup configure build run test bench clean sanitize fuzz fuzz-build fuzz-smoke
+.PHONY: setup configure build run test bench clean sanitize fuzz fuzz-build fuzz-smoke results
 CCACHE_FLAG := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 setup:
@@ -29,6 +29,10 @@ test: build
 
 bench: build
 	$(SMCTUNE) bench
+
+# `make results`: every shipped study's results and reports in results/ (scripts/regenerate-results).
+results: build
+	SMCTUNE=$(SMCTUNE) scripts/regenerate-results
 
 # `make sanitize`: the whole test suite built with AddressSanitizer (+ LeakSanitizer) and
 # UndefinedBehaviorSanitizer (gcc, RelWithDebInfo, frame pointers kept), every report
