@@ -209,3 +209,51 @@ TEST_CASE("evaluate writes a report whose distribution table is evaluate.json's"
   CHECK(checked == doc["evaluations"][0]["aggregated"].size());
   fs::remove_all(dir);
 }
+
+TEST_CASE("pareto writes a report of whatever pareto.json holds", "[cli][report][pareto]") {
+  const std::string dir = smctune::test::temporary_directory("report-pareto");
+  smctune::test::write_text(dir + "/p.toml", R"([study]
+name = "tiny-pareto-report"
+seed = 2
+[initial]
+x1_deg = -30.0
+[simulation]
+horizon = 2.0
+[controller]
+laws = ["pdprl"]
+[scenarios]
+default = "two"
+[scenarios.disturbances]
+none = []
+[[scenarios.sets.two]]
+x1_deg = [-30.0, 20.0]
+[tune]
+[tune.free]
+lambda1 = { lower = 1.0, upper = 10.0, log = true }
+[[tune.stage]]
+algorithm = "LN_BOBYQA"
+max_evaluations = 8
+[pareto]
+weights = [0.0, 1.0]
+)");
+  const auto run = smctune::test::run_cli("pareto '" + dir + "/p.toml' --out '" + dir + "/out' --quiet");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::string md = slurp(dir + "/out/report.md");
+  REQUIRE(!md.empty());
+  auto doc = nlohmann::json::parse(slurp(dir + "/out/pareto.json"));
+  REQUIRE(doc.contains("points"));
+  const auto rows = table_after(md, "### `points`", "point");
+  REQUIRE(rows.size() == doc["points"].size());
+  CHECK(md.find("Hypervolume") == std::string::npos);  // only when pareto.json has one
+  // Fields added to pareto.json appear without a code change; hypervolume and knee get sections.
+  doc["hypervolume"] = {{"value", 0.4375}, {"reference", {3.0, 700.0}}};
+  doc["knee"] = {{"directory", "w_00"}, {"weight", 0.0}};
+  smctune::test::write_text(dir + "/out/pareto.json", doc.dump(2) + "\n");
+  REQUIRE(smctune::test::run_cli("report '" + dir + "/out'").exit_code == 0);
+  const std::string again = slurp(dir + "/out/report.md");
+  CHECK(again.find("Hypervolume: `hypervolume`") != std::string::npos);
+  CHECK(again.find("| value | 0.4375 |") != std::string::npos);
+  CHECK(again.find("Knee: `knee`") != std::string::npos);
+  fs::remove_all(dir);
+}

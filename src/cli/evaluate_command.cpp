@@ -1,5 +1,5 @@
 // smctune evaluate STUDY [--scenarios NAME] [--law L]... [--set name=value]... [--threads N]
-//                        [--json] [--out DIR]
+//                        [--json] [--out DIR] [--no-report]
 // Evaluates every controller variant of the study (its laws with its gains) over a
 // scenario set (default: [scenarios].default) and prints every objective aggregated
 // over the set (mean / max), the cost terms, failures and the weighted cost J. Writes

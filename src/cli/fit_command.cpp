@@ -1,4 +1,4 @@
-// smctune fit STUDY [--set name=value]... [--json] [--out DIR]
+// smctune fit STUDY [--set name=value]... [--json] [--out DIR] [--no-report]
 // Issue 5: exact reaching-time curves, Ceres fits of T(s0) models, analytic bounds, the
 // gain-space surrogate of the PDPRL supremum, and the closed-loop reaching times next to
 // their 1-D predictions. Writes <out>/fit.json (atomically), reaching_time_<law>.csv,

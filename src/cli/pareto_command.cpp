@@ -1,4 +1,4 @@
-// smctune pareto STUDY [--set ...] [--threads N] [--seed S] [--quiet] [--json] [--out DIR]
+// smctune pareto STUDY [--set ...] [--threads N] [--seed S] [--quiet] [--json] [--out DIR] [--no-report]
 // The speed-versus-chattering front: one tune per weight of the study's [pareto] table
 // (src/tune/pareto_sweep.hpp) into <out>/w_<i>/, the front in pareto.json, pareto.csv
 // and pareto.png/.svg.

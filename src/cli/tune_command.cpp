@@ -1,5 +1,5 @@
 // smctune tune STUDY [--resume] [--set name=value]... [--seed S] [--threads N] [--json]
-//                    [--out DIR] [--quiet]
+//                    [--out DIR] [--quiet] [--no-report]
 // Tunes the study's [tune] law (src/tune/tune_study.hpp), prints the comparison of the
 // tuned and the baseline gains on the tuning and held-out sets (or, with --json, the
 // tuned.json document alone), and writes <out>/tuned.json, history.csv, comparison.csv

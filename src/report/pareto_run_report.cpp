@@ -24,23 +24,61 @@ void scalar_cells(const json& j, const std::string& prefix, std::vector<std::pai
   }
 }
 
-std::string objects_table(const json& array) {
-  std::vector<std::string> header;
+// The scalar fields of each object as one table (columns: the union, in order of first
+// appearance; "-" where an object lacks one).
+std::string scalar_table(const std::vector<std::pair<std::string, const json*>>& items) {
+  std::vector<std::string> header = {"point"};
   std::vector<std::vector<std::pair<std::string, std::string>>> cells;
-  for (const json& item : array) {
+  for (const auto& [label, item] : items) {
     std::vector<std::pair<std::string, std::string>> c;
-    scalar_cells(item, "", c);
+    scalar_cells(*item, "", c);
     for (const auto& [name, v] : c)
       if (std::find(header.begin(), header.end(), name) == header.end()) header.push_back(name);
     cells.push_back(std::move(c));
   }
   std::vector<std::vector<std::string>> rows;
-  for (const auto& c : cells) {
+  for (std::size_t i = 0; i < cells.size(); ++i) {
     std::vector<std::string> row(header.size(), "-");
-    for (const auto& [name, v] : c) row[static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin())] = v;
+    row[0] = items[i].first;
+    for (const auto& [name, v] : cells[i]) row[static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin())] = v;
     rows.push_back(std::move(row));
   }
   return markdown_table(header, rows);
+}
+
+// An array of objects: a table of their top-level scalars, then one table per nested
+// object field (e.g. each point's gains), rows labelled by the object's "directory" or
+// its index.
+std::string objects_table(const json& array, const std::string& name) {
+  std::vector<std::pair<std::string, const json*>> top;
+  std::vector<std::string> nested;
+  std::vector<json> flat;
+  flat.reserve(array.size());
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const json& item = array[i];
+    json scalars = json::object();
+    for (const auto& [key, value] : item.items()) {
+      if (value.is_object()) {
+        if (std::find(nested.begin(), nested.end(), key) == nested.end()) nested.push_back(key);
+      } else if (!value.is_array()) {
+        scalars[key] = value;
+      }
+    }
+    flat.push_back(scalars);
+  }
+  const auto label = [&](std::size_t i) {
+    const json& item = array[i];
+    return item.contains("directory") && item["directory"].is_string() ? item["directory"].get<std::string>() : std::to_string(i);
+  };
+  for (std::size_t i = 0; i < array.size(); ++i) top.emplace_back(label(i), &flat[i]);
+  std::string md = scalar_table(top);
+  for (const std::string& key : nested) {
+    std::vector<std::pair<std::string, const json*>> rows;
+    for (std::size_t i = 0; i < array.size(); ++i)
+      if (array[i].contains(key) && array[i][key].is_object()) rows.emplace_back(label(i), &array[i][key]);
+    md += "`" + name + "[]." + key + "`:\n\n" + scalar_table(rows);
+  }
+  return md;
 }
 
 bool mentions(const std::string& key, const char* word) { return key.find(word) != std::string::npos; }
@@ -62,7 +100,7 @@ void render(const json& j, const std::string& path, std::string& md, int depth) 
     if (mentions(key, "hypervolume")) title = "Hypervolume: " + title;
     else if (mentions(key, "knee")) title = "Knee: " + title;
     if (value.is_array() && !value.empty() && value.front().is_object()) {
-      md += hashes + " " + title + "\n\n" + objects_table(value);
+      md += hashes + " " + title + "\n\n" + objects_table(value, name);
     } else if (value.is_object()) {
       md += hashes + " " + title + "\n\n";
       render(value, name, md, depth + 1);
