@@ -39,7 +39,7 @@ TEST_CASE("reproduce regenerates the paper's cases, deterministically", "[cli][r
   const std::string report = slurp(out + "/report.md");
   CHECK(report.find("| pdprl | 50 | 0.5 |") != std::string::npos);
   // The claims: one verdict each, computed from the numbers of the same document.
-  REQUIRE(j["claims"].size() == 7);
+  REQUIRE(j["claims"].size() >= 7);  // 8 with the tuned three-law comparison in results/
   double tv_pdprl = 0, tv_other = 1e300;
   for (const auto& r : j["section_3_2_1"]) {
     const double tv = r["metrics"]["chattering_tv"].get<double>();

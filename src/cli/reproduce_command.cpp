@@ -1,4 +1,4 @@
-// smctune reproduce [--studies DIR] [--out DIR] [--json] [--quick] [--no-identify]
+// smctune reproduce [--studies DIR] [--out DIR] [--json] [--quick] [--no-identify] [--comparison DIR]
 // Regenerates the paper's Fig. 4, Section 3.2.1 and Section 3.2.2 cases from the shipped
 // studies into <out>/report.md with figures (default out: results/reproduce).
 #include <iostream>
@@ -16,12 +16,14 @@ struct ReproduceOptions {
   bool json = false;
   bool quick = false;
   bool no_identify = false;
+  std::string comparison = "results";
 };
 
 void run_reproduce(const ReproduceOptions& o) {
   const std::filesystem::path dir = o.studies;
   ReproductionInputs inputs{dir / "paper-reaching.toml", dir / "paper-pendulum.toml", dir / "paper-pendulum-disturbed.toml"};
   inputs.identify = !o.no_identify;
+  inputs.comparison_results = o.comparison;
   if (o.quick) {  // a small identification budget (tests)
     inputs.identification.global_evaluations = 40;
     inputs.identification.starts = 6;
@@ -44,6 +46,8 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--out", options->out, "output directory (default results/reproduce)");
   cmd->add_flag("--json", options->json, "print the numbers as one JSON document");
   cmd->add_flag("--quick", options->quick, "identify gamma1, gamma2, p, phi_s with a small budget (a check, not the answer)");
+  cmd->add_option("--comparison", options->comparison,
+                  "where compare-laws-<law>/tuned.json are read (the three laws tuned; default results)");
   cmd->add_flag("--no-identify", options->no_identify, "skip the identification of gamma1, gamma2, p, phi_s");
   cmd->callback([options] { run_reproduce(*options); });
 }

@@ -1,6 +1,7 @@
 #include "report/paper_reproduction.hpp"
 
 #include <array>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "fit/fixed_time_bound.hpp"
 #include "study/study.hpp"
 #include "tune/settling_identification.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 namespace {
@@ -104,6 +106,8 @@ struct Reproduction {
   double x1_initial = 0.0;                                  // rad
   double observer_rms = 0.0, printed_observer_rms = 0.0, d_rms = 0.0;  // Section 3.2.2, PDPRL
   std::optional<SettlingIdentification> identification;
+  // The three laws tuned (compare-laws-<law>/tuned.json): law -> held-out cost, feasible.
+  std::map<std::string, std::pair<double, bool>> tuned_laws;
   double sup_pdprl = 0.0, printed_22 = 0.0, corrected_22 = 0.0;
 };
 
@@ -302,6 +306,49 @@ void chattering_section(const Study& pendulum, Reproduction& rep) {
   rep.result["chattering_explanation"] = rows;
 }
 
+// The three laws tuned under the same budget and requirements (studies/compare-laws*.toml),
+// read from <dir>/compare-laws-<law>/tuned.json when all three exist.
+void tuned_comparison_section(const std::filesystem::path& dir, Reproduction& rep) {
+  rep.md += "## The three laws, each tuned under the same budget and requirements\n\n";
+  std::map<std::string, nlohmann::json> tuned;
+  for (const char* law : {"fprl", "dprl", "pdprl"}) {
+    const std::filesystem::path file = dir / (std::string("compare-laws-") + law) / "tuned.json";
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+      rep.md += "Not run: `" + file.string() + "` is missing (`make results` runs `smctune tune "
+                "studies/compare-laws-<law>.toml` for the three laws).\n\n";
+      return;
+    }
+    try {
+      tuned[law] = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw StudyError(file.string() + ": not valid JSON (" + e.what() + ")");
+    }
+  }
+  rep.md += "`studies/compare-laws.toml`: the same 16 tuning scenarios, cost (scales from the paper's PDPRL), absolute "
+            "requirements and evaluation budget for each law, each started from the paper's gains; judged on the "
+            "16 held-out scenarios none was tuned on (means over the set).\n\n";
+  rep.md += "| law | status | evaluations | cost J, tuning | cost J, held out | settling x1 (s) | settling x3 (s) | TV of u | max abs u |\n"
+            "|---|---|---|---|---|---|---|---|---|\n";
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [law, t] : tuned) {
+    const auto mean_of = [&](const char* set, const char* objective, const char* aggregate) {
+      return t.at(set).at("aggregated").at(objective).at(aggregate).get<double>();
+    };
+    const double tuning_cost = t.at("tuning_set").at("cost").get<double>();
+    const double heldout_cost = t.at("heldout_set").at("cost").get<double>();
+    const bool feasible = t.at("status").get<std::string>() != "infeasible";
+    rep.tuned_laws[law] = {heldout_cost, feasible};
+    rep.md += "| " + law + " | " + t.at("status").get<std::string>() + " | " + std::to_string(t.at("evaluations").get<std::size_t>()) +
+              " | " + fmt(tuning_cost) + " | " + fmt(heldout_cost) + " | " + fmt(mean_of("heldout_set", "settling_time_x1", "mean")) +
+              " | " + fmt(mean_of("heldout_set", "settling_time_x3", "mean")) + " | " +
+              fmt(mean_of("heldout_set", "chattering_tv", "mean")) + " | " + fmt(mean_of("heldout_set", "max_abs_u", "max")) + " |\n";
+    rows.push_back({{"law", law}, {"status", t.at("status")}, {"tuning_cost", tuning_cost}, {"heldout_cost", heldout_cost}});
+  }
+  rep.md += "\n";
+  rep.result["tuned_comparison"] = rows;
+}
+
 // The paper's claims, each judged by a rule on the numbers above (docs/reports.md).
 void claims_section(const Study& reaching, Reproduction& rep) {
   const auto law_min = [](const std::map<std::string, double>& by_law) {
@@ -402,6 +449,17 @@ void claims_section(const Study& reaching, Reproduction& rep) {
                  fmt(100.0 * printed, "%.3g") + " % (" + (printed <= 0.05 ? "also holds" : "fails: its error dynamics do not converge") + ")";
     claims.push_back(c);
   }
+  if (rep.tuned_laws.size() == 3) {  // 7. The PDPRL is the better law, once each is tuned.
+    Claim c{"the PDPRL is the better law (its central claim), each law tuned under the same budget and requirements",
+            "the tuned PDPRL meets the requirements and has the least cost J on the held-out set", "", "", false, {}};
+    std::string best;
+    for (const auto& [law, v] : rep.tuned_laws)
+      if (best.empty() || v.first < rep.tuned_laws[best].first) best = law;
+    c.holds = best == "pdprl" && rep.tuned_laws["pdprl"].second;
+    c.measured = "held-out cost: FPRL " + fmt(rep.tuned_laws["fprl"].first) + ", DPRL " + fmt(rep.tuned_laws["dprl"].first) +
+                 ", PDPRL " + fmt(rep.tuned_laws["pdprl"].first) + " (least: " + best + ")";
+    claims.push_back(c);
+  }
   {  // 6. Fixed-time bound (22).
     Claim c{"the reaching time is bounded by (22) whatever s0 (fixed time, Section 2.1.2)",
             "sup over s0 of the PDPRL's exact T(s0) below (22) as printed", "", "", false, {}};
@@ -464,6 +522,7 @@ nlohmann::json write_paper_reproduction(const ReproductionInputs& in, const std:
   reproduce_section_3_2_2(disturbed, r);
   chattering_section(pendulum, r);
   if (in.identify) identify_surface_parameters(pendulum, in.identification, r);
+  if (!in.comparison_results.empty()) tuned_comparison_section(in.comparison_results, r);
   const FixedTimeBound bound = fixed_time_bound(make_piecewise_double_power_law(reaching.controller.gains));
   r.printed_22 = bound.printed_22;
   r.corrected_22 = bound.corrected_22;

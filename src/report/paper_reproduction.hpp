@@ -15,6 +15,8 @@
 //   identification          gamma1, gamma2, p, phi_s by least squares on the six printed
 //                           settling times (tune/settling_identification.hpp), then Section
 //                           3.2.1 again at the identified values
+//   tuned comparison        the three laws each tuned under the same budget and
+//                           requirements (studies/compare-laws*.toml), when their results exist
 //   claims                  each claim of the paper, reproduced or not by a stated rule on
 //                           the numbers above (docs/reports.md), at the top of the report
 #include <filesystem>
@@ -36,6 +38,8 @@ struct ReproductionInputs {
   std::filesystem::path disturbed_study;   // studies/paper-pendulum-disturbed.toml
   bool identify = true;                    // identify gamma1, gamma2, p, phi_s (the slow part)
   SettlingIdentificationSettings identification = default_paper_identification();
+  // Where compare-laws-<law>/tuned.json are read (the three laws tuned; empty: skipped).
+  std::filesystem::path comparison_results = "results";
 };
 
 /// Runs every case, writes report.md, CSVs, gnuplot scripts and figures into out_dir, and

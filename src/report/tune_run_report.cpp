@@ -45,14 +45,14 @@ ControllerSpec controller_from_json(const Study& study, const json& gains, LawKi
 }
 
 // The run of one scenario as the evaluator makes it (true plant of the scenario, the
-// controller on the nominal model, the study's metric settings), every 10 ms recorded.
+// controller on the nominal model, the study's metric settings), every 20 ms recorded.
 SimulationResult rerun(const Study& study, const ControllerSpec& controller, const Scenario& scenario) {
   ClosedLoopSpec spec = study.closed_loop(controller.law);
   spec.controller = controller;
   spec = scenario_closed_loop(spec, scenario);
   spec.model = study.plant;
   spec.options.metrics = study.objective.metrics;
-  spec.options.record_every = std::max(1, static_cast<int>(std::lround(0.01 / scenario.Ts)));
+  spec.options.record_every = std::max(1, static_cast<int>(std::lround(0.02 / scenario.Ts)));
   return simulate(spec);
 }
 
@@ -65,6 +65,17 @@ std::string active_bound(const json& free, double value) {
   if (at(value) - at(lo) <= 1e-3 * span) return "lower";
   if (at(hi) - at(value) <= 1e-3 * span) return "upper";
   return "-";
+}
+
+// The plotted columns t, x1, x3, u, s1 with 6 significant digits (a figure's data, small).
+std::string response_csv(const std::vector<Sample>& trajectory) {
+  std::string out = "t,x1,x3,u,s1\n";
+  char line[160];
+  for (const Sample& s : trajectory) {
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%.6g\n", s.t, s.x[0], s.x[2], s.u, s.s1);
+    out += line;
+  }
+  return out;
 }
 
 std::string verdict_of(double improvement) {
@@ -81,7 +92,7 @@ std::string responses_script() {
     int column;
     double scale;
     const char* label;
-  } rows[] = {{2, 57.29577951308232, "x1 (deg)"}, {4, 1.0, "x3 (m)"}, {6, 1.0, "u"}, {7, 1.0, "s1"}};
+  } rows[] = {{2, 57.29577951308232, "x1 (deg)"}, {3, 1.0, "x3 (m)"}, {4, 1.0, "u"}, {5, 1.0, "s1"}};
   for (const auto& row : rows) {
     for (const char* role : roles) {
       char buf[512];
@@ -257,7 +268,7 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   const ControllerSpec baseline = controller_from_json(study, t["baseline_gains"], *law, file);
 
   md += "## Responses\n\nScenarios of the tuning set `" + set.name + "` ranked by the tuned gains' `" + ranking +
-        "` (the first cost term); re-simulated here from tuned.json's gains (every 10 ms plotted). The re-simulated "
+        "` (the first cost term); re-simulated here from tuned.json's gains (every 20 ms plotted). The re-simulated "
         "value must equal tuned.json's.\n\n";
   ReportFigure responses{"responses", responses_script(), {}};
   std::vector<std::vector<std::string>> pick_rows;
@@ -273,8 +284,8 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
                          scenario.disturbance_name, report_number(value_of(index)),
                          report_number(value(rt)) + (per_scenario[index].value("failed", false) ? " (failed run)" : ""),
                          std::string(to_string(rt.status)), report_number(value(rb)), std::string(to_string(rb.status))});
-    responses.data.push_back({std::string("response_") + role + "_tuned.csv", trajectory_csv(rt.trajectory)});
-    responses.data.push_back({std::string("response_") + role + "_baseline.csv", trajectory_csv(rb.trajectory)});
+    responses.data.push_back({std::string("response_") + role + "_tuned.csv", response_csv(rt.trajectory)});
+    responses.data.push_back({std::string("response_") + role + "_baseline.csv", response_csv(rb.trajectory)});
   }
   md += markdown_table({"scenario", "id", "x1(0) (deg)", "disturbance", ranking + " tuned (tuned.json)",
                         ranking + " tuned (re-simulated)", "tuned run", ranking + " baseline (re-simulated)", "baseline run"},
