@@ -84,11 +84,26 @@ std::string without_provenance(const std::string& path) { return json_without_pr
 
 bool has_provenance(const fs::path& file) {
   const std::string name = file.filename().string();
-  return name == "tuned.json" || name == "evaluate.json" || name == "simulate.json";
+  return name == "tuned.json" || name == "evaluate.json" || name == "simulate.json" || name == "run.json";
 }
 
-// Every file of two output trees equal (JSON results outside "provenance"); returns the
-// number of files compared.
+// The run record, the study copy and the report (report/run_report.hpp) beside a verb's
+// own files: compared too, but not counted.
+bool is_report_file(const std::string& relative) {
+  return relative == "run.json" || relative == "report.md" || relative == "report.html" ||
+         relative.rfind("study/", 0) == 0 || relative.rfind("report/", 0) == 0 ||
+         relative.find("/study/") != std::string::npos || relative.find("/report/") != std::string::npos;
+}
+
+// report.md up to its provenance block, the only part allowed to differ.
+std::string report_without_provenance(const std::string& path) {
+  const std::string text = slurp(path);
+  return text.substr(0, text.find("<!-- provenance"));
+}
+
+// Every file of two output trees equal (JSON results outside "provenance", report.md
+// outside its provenance block; figures and report.html, which embeds them, are
+// gnuplot's bytes and not compared); returns the number of the verb's own files compared.
 std::size_t expect_same_tree(const std::string& a, const std::string& b) {
   std::size_t files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(a)) {
@@ -96,15 +111,19 @@ std::size_t expect_same_tree(const std::string& a, const std::string& b) {
     const std::string relative = fs::relative(entry.path(), a).string();
     INFO(relative);
     REQUIRE(fs::exists(b + "/" + relative));
+    const std::string ext = entry.path().extension().string();
     if (has_provenance(entry.path()))
       CHECK(without_provenance(entry.path().string()) == without_provenance(b + "/" + relative));
-    else
+    else if (entry.path().filename() == "report.md")
+      CHECK(report_without_provenance(entry.path().string()) == report_without_provenance(b + "/" + relative));
+    else if (ext != ".png" && ext != ".svg" && ext != ".html")
       CHECK(slurp(entry.path().string()) == slurp(b + "/" + relative));
-    ++files;
+    if (!is_report_file(relative)) ++files;
   }
-  std::size_t in_b = 0;
+  std::size_t in_a = 0, in_b = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) in_a += entry.is_regular_file() ? 1 : 0;
   for (const auto& entry : fs::recursive_directory_iterator(b)) in_b += entry.is_regular_file() ? 1 : 0;
-  CHECK(in_b == files);
+  CHECK(in_b == in_a);
   return files;
 }
 
