@@ -479,9 +479,14 @@ void claims_section(const Study& reaching, Reproduction& rep) {
   nlohmann::json cj = nlohmann::json::array();
   for (const Claim& c : claims) {
     const std::string verdict = c.holds ? "reproduced" : "not reproduced";
-    md += "| " + c.claim + " | " + c.rule + " | " + c.measured + " | **" + verdict + "** |";
+    // A '|' inside a cell (|x1(0)|) is escaped, or it would split the cell.
+    const auto cell = [](std::string text) {
+      for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2) text.insert(at, "\\");
+      return text;
+    };
+    md += "| " + cell(c.claim) + " | " + cell(c.rule) + " | " + cell(c.measured) + " | **" + verdict + "** |";
     if (identified)
-      md += " " + (c.holds_identified ? c.measured_identified : std::string("(does not depend on them)")) + " | " +
+      md += " " + cell(c.holds_identified ? c.measured_identified : std::string("(does not depend on them)")) + " | " +
             (c.holds_identified ? std::string("**") + (*c.holds_identified ? "reproduced" : "not reproduced") + "**" : std::string("-")) + " |";
     md += "\n";
     nlohmann::json j = {{"claim", c.claim}, {"rule", c.rule}, {"measured", c.measured}, {"reproduced", c.holds}};
