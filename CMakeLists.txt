@@ -63,6 +63,10 @@ message(STATUS "smctune: MPI ranks ${SMCTUNE_MPI_ENABLED}")
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# xsimd (Debian's libxsimd-dev, header-only): its exported CMake target links an `xtl`
+# target Debian does not ship, so only its include directory is used.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
+
 set(SMCTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # ---- modules ----------------------------------------------------------------------
@@ -124,6 +128,18 @@ smctune_module(model DEPENDS util)
 smctune_module(control DEPENDS model)
 smctune_module(objectives DEPENDS util)
 smctune_module(sim DEPENDS control objectives PUBLIC Boost::boost)
+# The batch backend's per-width kernels (docs/batch-backend.md): only these files get
+# wide-vector flags; the binary picks the widest one the CPU runs at run time, so the
+# default build runs on any x86-64. -ffp-contract=off: the compiler fuses no
+# multiply-add, so every width runs the same per-lane arithmetic.
+target_include_directories(smctune_sim PRIVATE ${XSIMD_INCLUDE_DIR})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(src/sim/batch_kernel_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-ffp-contract=off")
+  set_source_files_properties(src/sim/batch_kernel_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  set_source_files_properties(src/sim/batch_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()
 smctune_module(scenario DEPENDS sim)
 smctune_module(evaluate DEPENDS scenario PUBLIC TBB::tbb)
 # One of the two implementations of evaluate/rank_distribution.hpp (docs/cluster.md).

@@ -6,13 +6,17 @@
 
 namespace smctune {
 
-struct Sample {
-  double t;                  // time (s)
-  std::array<double, 4> x;   // plant state [x1, x2, x3, x4]
-  double u;                  // control held over the next sample period
-  double s1, s2, z;          // sliding variables (5), (6) and intermediate signal (7)
-  double d;                  // true lumped disturbance d(t) of (25)
-  double d_hat;              // observer estimate (0 without observer)
+// T = double, or an xsimd batch holding one scenario per lane (the batch backend:
+// every lane shares t, the sample instant).
+template <class T>
+struct BasicSample {
+  double t;             // time (s)
+  std::array<T, 4> x;   // plant state [x1, x2, x3, x4]
+  T u;                  // control held over the next sample period
+  T s1, s2, z;          // sliding variables (5), (6) and intermediate signal (7)
+  T d;                  // true lumped disturbance d(t) of (25)
+  T d_hat;              // observer estimate (0 without observer)
 };
+using Sample = BasicSample<double>;
 
 }  // namespace smctune

@@ -4,16 +4,20 @@
 // and the hand-written loop of tests/bench/tight_loop.cpp on the same model, in the same
 // run, interleaved; reports ns per RK4 step, simulations per second and the ratio
 // library / tight loop (best of repeated runs, so background load inflates neither).
+// Next to them, the batch backend (docs/batch-backend.md): W copies of the same scenario
+// in one batch of the widest width this CPU runs, as simulations per second on one core.
 // Then evaluates studies/robust-pendulum.toml (--robust-study) with the evaluator at 1
 // and 2 threads: simulations per second, the 2-thread speed-up, and the cost of one
 // simulation inside the evaluator relative to simulate() of the same scenarios one by
-// one (same scenarios, same laws, one thread).
+// one (same scenarios, same laws, one thread), all with the scalar backend; and the batch
+// backend's evaluator on one thread.
 // Ranks: built with MPI, a plain `smctune bench` also measures the evaluator over 2 MPI
 // ranks of 1 thread each by running itself as `mpirun -np 2 smctune bench
 // --evaluator-only --threads 1 --json` (mpirun from PATH or $SMCTUNE_MPIRUN; as root
 // with --allow-run-as-root) and reads that child's figure. Run under mpirun itself
 // (`mpirun -np N smctune bench`), it measures the evaluator over those N ranks with
-// --threads threads each (default 1) and skips the in-process thread comparison.
+// --threads threads each (default 1) and skips the in-process thread comparison; the
+// ranks' figures are of the scalar backend, like the 1-rank figure they are compared with.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -33,6 +37,7 @@
 #include "cli/commands.hpp"
 #include "evaluate/evaluator.hpp"
 #include "evaluate/rank_distribution.hpp"
+#include "sim/batch_simulation.hpp"
 #include "sim/paper_scenario.hpp"
 #include "tight_loop.hpp"
 
@@ -81,7 +86,11 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
   if (!std::filesystem::exists(o.robust_study)) return nullptr;
   if (rank_count() > 1) return bench_evaluator_over_ranks(o);
   const Study study = load_study(o.robust_study);
-  const Evaluator evaluator(evaluation_inputs(study));
+  EvaluationInputs inputs = evaluation_inputs(study);
+  inputs.backend = {EvaluatorBackend::scalar, 0};
+  const Evaluator evaluator(inputs);
+  inputs.backend = {EvaluatorBackend::batch, 0};
+  const Evaluator batched(inputs);
   const ScenarioSet& set = evaluator.scenario_set();
   const double sims = static_cast<double>(set.scenarios.size() * study.laws.size());
   volatile double sink = 0.0;
@@ -98,10 +107,13 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
       base.options = evaluator.simulation_options();
       specs.push_back(scenario_closed_loop(std::move(base), s));
     }
+  const auto evaluate_all_batched = [&] {
+    for (LawKind law : study.laws) sink = sink + batched.evaluate(batched.baseline_controller(), law).cost;
+  };
   const auto simulate_all = [&] {
     for (const ClosedLoopSpec& spec : specs) sink = sink + simulate(spec).metrics.settling_time_x1;
   };
-  double one = 1e300, two = 1e300, single = 1e300;
+  double one = 1e300, two = 1e300, single = 1e300, one_batch = 1e300;
   // Four interleaved rounds, best of each: the machine is shared, and a load burst
   // should not land on one contender only.
   for (int round = 0; round < 4; ++round) {
@@ -109,6 +121,7 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
       one = std::min(one, best_seconds(evaluate_all, o.min_time / 4));
       single = std::min(single, best_seconds(simulate_all, o.min_time / 4));
+      one_batch = std::min(one_batch, best_seconds(evaluate_all_batched, o.min_time / 4));
     }
     {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
@@ -129,6 +142,10 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
           {"speedup_2_threads", one / two},
           {"simulate_one_by_one_simulations_per_second", sims / single},
           {"evaluator_cost_per_simulation_relative_to_simulate", one / single},
+          {"batch_backend", std::string(to_string(batched.backend()))},
+          {"batch_width", batched.batch_width()},
+          {"batch_threads_1_simulations_per_second", sims / one_batch},
+          {"batch_speedup_1_thread", one / one_batch},
           {"hardware_threads", std::thread::hardware_concurrency()}};
 }
 
@@ -136,7 +153,9 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
 nlohmann::json bench_evaluator_over_ranks(const BenchOptions& o) {
   const Study study = load_study(o.robust_study);
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
-  const Evaluator evaluator(evaluation_inputs(study));
+  EvaluationInputs inputs = evaluation_inputs(study);
+  inputs.backend = {EvaluatorBackend::scalar, 0};  // compared with the scalar 1-rank figure
+  const Evaluator evaluator(inputs);
   const ScenarioSet& set = evaluator.scenario_set();
   const double sims = static_cast<double>(set.scenarios.size() * study.laws.size());
   volatile double sink = 0.0;
@@ -202,20 +221,48 @@ void run_bench(const BenchOptions& o) {
     const ClosedLoopSpec spec = paper_disturbed_scenario(Ts);
     const bench::TightLoopParams tp = tight_params(spec);
     long steps = 0;
-    // Interleave the two contenders in rounds so drifts in machine load hit both.
-    double lib = 1e300, tight = 1e300;
-    for (int round = 0; round < 3; ++round) {
-      lib = std::min(lib, best_seconds([&] { const auto r = simulate(spec); steps = r.steps; sink = sink + r.final_state[0]; },
-                                       o.min_time / 3));
-      tight = std::min(tight, best_seconds([&] { sink = sink + bench::tight_loop_simulate(tp).x[0]; }, o.min_time / 3));
+    // The batch: W lanes of the same scenario (every lane does the full work).
+    const int width = native_batch_width();
+    std::optional<ScenarioBatch> batch;
+    std::vector<SimulationResult> batch_out(static_cast<std::size_t>(std::max(width, 1)));
+    if (width > 0) {
+      const std::vector<BatchLane> lanes(static_cast<std::size_t>(width), BatchLane{spec.plant, spec.x0, &spec.disturbance});
+      batch.emplace(width, lanes);
     }
+    // Interleave the contenders in rounds so drifts in machine load hit all of them. Each
+    // timed unit is `reps` simulations (the batch's width), so the three contenders' units
+    // last about as long and "best of" favours none of them on a loaded machine.
+    const int reps = std::max(width, 1);
+    double lib = 1e300, tight = 1e300, batched = 1e300;
+    for (int round = 0; round < 3; ++round) {
+      lib = std::min(lib, best_seconds([&] {
+                       for (int k = 0; k < reps; ++k) {
+                         const auto r = simulate(spec);
+                         steps = r.steps;
+                         sink = sink + r.final_state[0];
+                       }
+                     }, o.min_time / 3) / reps);
+      tight = std::min(tight, best_seconds([&] {
+                         for (int k = 0; k < reps; ++k) sink = sink + bench::tight_loop_simulate(tp).x[0];
+                       }, o.min_time / 3) / reps);
+      if (batch)
+        batched = std::min(batched, best_seconds([&] {
+                             simulate_batch(*batch, spec.controller, spec.plant, spec.options, batch_out);
+                             sink = sink + batch_out[0].final_state[0];
+                           }, o.min_time / 3));
+    }
+    const double batch_sims = width > 0 ? width / batched : 0.0;
     const double ns_lib = lib * 1e9 / static_cast<double>(steps);
     const double ns_tight = tight * 1e9 / static_cast<double>(steps);
     rows.push_back({{"scenario", "paper: pdprl + standard observer, d = 0.2 sin t, 10 s"},
                     {"Ts", Ts}, {"substeps", 1}, {"steps", steps}, {"threads", 1},
                     {"ns_per_step", ns_lib}, {"simulations_per_second", 1.0 / lib},
                     {"tight_loop_ns_per_step", ns_tight}, {"tight_loop_simulations_per_second", 1.0 / tight},
-                    {"ratio_to_tight_loop", lib / tight}});
+                    {"ratio_to_tight_loop", lib / tight},
+                    {"batch_width", width},
+                    {"batch_simulations_per_second", batch_sims},
+                    {"batch_speedup_over_scalar", batch_sims * lib},
+                    {"batch_speedup_over_tight_loop", batch_sims * tight}});
   }
   const nlohmann::json evaluation = bench_evaluator(o);
   if (o.json) {
@@ -232,14 +279,18 @@ void run_bench(const BenchOptions& o) {
   }
   if (!o.evaluator_only) {
     std::printf("smctune bench: one simulation, one thread (best of repeated runs)\n");
-    std::printf("%-8s %8s %12s %12s %14s %14s %8s\n", "Ts", "steps", "ns/step", "sims/s", "tight ns/step",
-                "tight sims/s", "ratio");
+    std::printf("%-8s %8s %12s %12s %14s %14s %8s %14s %9s %9s\n", "Ts", "steps", "ns/step", "sims/s", "tight ns/step",
+                "tight sims/s", "ratio", "batch sims/s", "x scalar", "x tight");
     for (const auto& r : rows)
-      std::printf("%-8g %8ld %12.1f %12.1f %14.1f %14.1f %8.3f\n", r["Ts"].get<double>(), r["steps"].get<long>(),
-                  r["ns_per_step"].get<double>(), r["simulations_per_second"].get<double>(),
+      std::printf("%-8g %8ld %12.1f %12.1f %14.1f %14.1f %8.3f %14.1f %9.2f %9.2f\n", r["Ts"].get<double>(),
+                  r["steps"].get<long>(), r["ns_per_step"].get<double>(), r["simulations_per_second"].get<double>(),
                   r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
-                  r["ratio_to_tight_loop"].get<double>());
+                  r["ratio_to_tight_loop"].get<double>(), r["batch_simulations_per_second"].get<double>(),
+                  r["batch_speedup_over_scalar"].get<double>(), r["batch_speedup_over_tight_loop"].get<double>());
     std::printf("ratio = smctune / tight loop (tests/bench/tight_loop.cpp), same model, measured in this run\n");
+    std::printf("batch = %d lanes of the same scenario per batch on one core (0: no batch width on this CPU);\n"
+                "x scalar, x tight = batch simulations per second over the scalar path's and the tight loop's\n",
+                rows.front()["batch_width"].get<int>());
   }
   if (evaluation.is_null()) {
     std::printf("\nevaluator: %s not found (run from the source tree or pass --robust-study)\n", o.robust_study.c_str());
@@ -248,8 +299,8 @@ void run_bench(const BenchOptions& o) {
   std::printf("\nsmctune bench: evaluator, %s set '%s' (%zu scenarios x %zu laws, best of repeated runs)\n",
               evaluation["study"].get<std::string>().c_str(), evaluation["scenario_set"].get<std::string>().c_str(),
               evaluation["scenarios"].get<std::size_t>(), evaluation["laws"].get<std::size_t>());
-  std::printf("  1 thread    %10.1f simulations/s\n", evaluation["threads_1_simulations_per_second"].get<double>());
-  std::printf("  2 threads   %10.1f simulations/s   speed-up %.2fx (%u hardware threads)\n",
+  std::printf("  scalar backend, 1 thread  %10.1f simulations/s\n", evaluation["threads_1_simulations_per_second"].get<double>());
+  std::printf("  scalar backend, 2 threads %10.1f simulations/s   speed-up %.2fx (%u hardware threads)\n",
               evaluation["threads_2_simulations_per_second"].get<double>(),
               evaluation["speedup_2_threads"].get<double>(), evaluation["hardware_threads"].get<unsigned>());
   const nlohmann::json& ranks = evaluation["ranks_2_threads_1"];
@@ -264,6 +315,10 @@ void run_bench(const BenchOptions& o) {
               evaluation["simulate_one_by_one_simulations_per_second"].get<double>());
   std::printf("  cost of one simulation inside the evaluator / one simulate(): %.3f\n",
               evaluation["evaluator_cost_per_simulation_relative_to_simulate"].get<double>());
+  std::printf("  batch backend (%s, %d lanes), 1 thread: %10.1f simulations/s   %.2fx the scalar evaluator\n",
+              evaluation["batch_backend"].get<std::string>().c_str(), evaluation["batch_width"].get<int>(),
+              evaluation["batch_threads_1_simulations_per_second"].get<double>(),
+              evaluation["batch_speedup_1_thread"].get<double>());
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "evaluate/evaluator.hpp"
 #include "study/study.hpp"
 
 namespace smctune::cli {
@@ -35,6 +36,18 @@ Study load_study_with_overrides(const CommonOptions& options);
 /// What makes two tuning runs "the same run" for --resume: the study text, the
 /// overrides, the seed and the program version (not --threads).
 std::string run_fingerprint(const CommonOptions& options, const Study& study);
+
+/// --backend scalar|batch and --batch-width W (docs/batch-backend.md) of a verb that
+/// evaluates; the default "batch" at width 0 (the widest this CPU runs) falls back to
+/// scalar where no SIMD width is available.
+struct BackendChoice {
+  std::string name = "batch";
+  int width = 0;
+};
+void add_backend_option(CLI::App& command, BackendChoice& backend);
+BackendOptions backend_options(const BackendChoice& backend);
+/// The run fingerprint of a verb with --backend: `--resume` must not mix simulators.
+std::string run_fingerprint(const CommonOptions& options, const Study& study, const BackendChoice& backend);
 
 /// Output directory for a study: --out, else results/<study name>.
 std::string output_directory(const CommonOptions& options, const Study& study);

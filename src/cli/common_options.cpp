@@ -41,8 +41,32 @@ std::string run_fingerprint(const CommonOptions& o, const Study& study) {
   return text.str();
 }
 
+std::string run_fingerprint(const CommonOptions& o, const Study& study, const BackendChoice& backend) {
+  return run_fingerprint(o, study) + "backend " + backend.name + " width " + std::to_string(backend.width) + "\n";
+}
+
 std::string output_directory(const CommonOptions& o, const Study& study) {
   return o.out_dir.empty() ? "results/" + study.name : o.out_dir;
+}
+
+void add_backend_option(CLI::App& command, BackendChoice& backend) {
+  command
+      .add_option("--backend", backend.name,
+                  "simulator: batch (SIMD lanes, default; scalar where unavailable) or scalar")
+      ->check(CLI::IsMember({"scalar", "batch"}))
+      ->default_val("batch");
+  command
+      .add_option("--batch-width", backend.width,
+                  "lanes per batch: 0 (default) the widest this CPU runs, or 8 (AVX-512), 4 (AVX2), 2 (SSE2)")
+      ->check(CLI::IsMember({0, 2, 4, 8}))
+      ->default_val(0);
+}
+
+BackendOptions backend_options(const BackendChoice& backend) {
+  BackendOptions o;
+  o.backend = backend.name == "scalar" ? EvaluatorBackend::scalar : EvaluatorBackend::batch;
+  o.batch_width = o.backend == EvaluatorBackend::batch ? backend.width : 0;
+  return o;
 }
 
 }  // namespace smctune::cli

@@ -1,5 +1,5 @@
 // smctune evaluate STUDY [--scenarios NAME] [--law L]... [--set name=value]... [--threads N]
-//                        [--json] [--out DIR]
+//                        [--backend scalar|batch] [--batch-width W] [--json] [--out DIR]
 // Evaluates every controller variant of the study (its laws with its gains) over a
 // scenario set (default: [scenarios].default) and prints every objective aggregated
 // over the set (mean / max), the cost terms, failures and the weighted cost J. Writes
@@ -28,6 +28,7 @@ struct EvaluateOptions {
   CommonOptions common;
   std::string scenario_set;
   std::vector<std::string> laws;
+  BackendChoice backend;
 };
 
 void run_evaluate(const EvaluateOptions& o) {
@@ -41,7 +42,9 @@ void run_evaluate(const EvaluateOptions& o) {
   if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Evaluator evaluator(evaluation_inputs(study, o.scenario_set));  // refuses bad input before anything runs
+  EvaluationInputs inputs = evaluation_inputs(study, o.scenario_set);
+  inputs.backend = backend_options(o.backend);
+  const Evaluator evaluator(inputs);  // refuses bad input before anything runs
   std::vector<Evaluation> evaluations;
   for (LawKind law : study.laws) evaluations.push_back(evaluator.evaluate_baseline(law));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -54,6 +57,8 @@ void run_evaluate(const EvaluateOptions& o) {
                              {"scenarios", evaluator.scenario_set().scenarios.size()},
                              {"evaluations", runs}};
   document["provenance"] = run_provenance(o.common, study);
+  document["provenance"]["backend"] = std::string(to_string(evaluator.backend()));
+  document["provenance"]["batch_width"] = evaluator.batch_width();
   const std::string out = output_directory(o.common, study);
   write_evaluation_files(out, evaluator, evaluations);
   write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");
@@ -71,8 +76,10 @@ void run_evaluate(const EvaluateOptions& o) {
               std::string(to_string(study.controller.zdot)).c_str());
   std::fputs(evaluation_table(evaluations, evaluator).c_str(), stdout);
   const double sims = static_cast<double>(set.scenarios.size() * evaluations.size());
-  std::printf("\n%.0f simulations in %.3f s (%.1f per second)\nwrote %s/scenarios.csv, metrics.csv, evaluate.json\n",
-              sims, seconds, sims / seconds, out.c_str());
+  std::printf("\n%.0f simulations in %.3f s (%.1f per second, %s backend", sims, seconds, sims / seconds,
+              std::string(to_string(evaluator.backend())).c_str());
+  if (evaluator.batch_width() > 0) std::printf(", %d lanes", evaluator.batch_width());
+  std::printf(")\nwrote %s/scenarios.csv, metrics.csv, evaluate.json\n", out.c_str());
 }
 
 }  // namespace
@@ -83,6 +90,7 @@ void add_evaluate_command(CLI::App& app) {
   add_common_options(*cmd, options->common);
   cmd->add_option("--scenarios", options->scenario_set, "scenario set of [scenarios.sets] (default: [scenarios].default)");
   cmd->add_option("--law", options->laws, "restrict to these laws")->check(CLI::IsMember(law_kind_names()));
+  add_backend_option(*cmd, options->backend);
   cmd->callback([options] { run_evaluate(*options); });
 }
 

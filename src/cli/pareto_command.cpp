@@ -1,4 +1,5 @@
 // smctune pareto STUDY [--set ...] [--threads N] [--seed S] [--quiet] [--json] [--out DIR]
+//                      [--backend scalar|batch] [--batch-width W]
 // The speed-versus-chattering front: one tune per weight of the study's [pareto] table
 // (src/tune/pareto_sweep.hpp) into <out>/w_<i>/, the front in pareto.json, pareto.csv
 // and pareto.png/.svg.
@@ -20,13 +21,19 @@
 namespace smctune::cli {
 namespace {
 
-void run_pareto(const CommonOptions& o) {
+struct ParetoOptions {
+  CommonOptions common;
+  BackendChoice backend;
+};
+
+void run_pareto(const ParetoOptions& po) {
+  const CommonOptions& o = po.common;
   const Study study = load_study_with_overrides(o);
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
-  const ParetoProblem problem = pareto_problem(study);
+  const ParetoProblem problem = pareto_problem(study, backend_options(po.backend));
   const std::filesystem::path out_dir = output_directory(o, study);
-  const std::string fingerprint = run_fingerprint(o, study);
+  const std::string fingerprint = run_fingerprint(o, study, po.backend);
   TuneStudyOptions options;
   options.progress = default_progress_mode(o.quiet);
   // Each weight's run: its own checkpoint and tune result in <out>/w_<i>/.
@@ -40,7 +47,10 @@ void run_pareto(const CommonOptions& o) {
     return log.get();
   };
   hooks.point_done = [&](std::size_t, const std::string& dir, const TuneStudyResult& result) {
-    write_tune_result(out_dir / dir, result, gather_provenance(o.threads, false));
+    Provenance provenance = gather_provenance(o.threads, false);
+    provenance.backend = to_string(result.tuning.evaluator->backend());
+    provenance.batch_width = result.tuning.evaluator->batch_width();
+    write_tune_result(out_dir / dir, result, provenance);
   };
   const ParetoResult result = pareto_sweep(problem, options, hooks);
   const nlohmann::json doc = write_pareto_result(out_dir, result);
@@ -63,9 +73,10 @@ void run_pareto(const CommonOptions& o) {
 }  // namespace
 
 void add_pareto_command(CLI::App& app) {
-  auto options = std::make_shared<CommonOptions>();
+  auto options = std::make_shared<ParetoOptions>();
   CLI::App* cmd = app.add_subcommand("pareto", "speed-versus-chattering front: one tune per weight of [pareto]");
-  add_common_options(*cmd, *options);
+  add_common_options(*cmd, options->common);
+  add_backend_option(*cmd, options->backend);
   cmd->callback([options] { run_pareto(*options); });
 }
 

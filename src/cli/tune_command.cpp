@@ -1,5 +1,5 @@
 // smctune tune STUDY [--resume] [--set name=value]... [--seed S] [--threads N] [--json]
-//                    [--out DIR] [--quiet]
+//                    [--out DIR] [--quiet] [--backend scalar|batch] [--batch-width W]
 // Tunes the study's [tune] law (src/tune/tune_study.hpp), prints the comparison of the
 // tuned and the baseline gains on the tuning and held-out sets (or, with --json, the
 // tuned.json document alone), and writes <out>/tuned.json, history.csv, comparison.csv
@@ -46,6 +46,7 @@ extern "C" void on_sigint(int) {
 struct TuneOptions {
   CommonOptions common;
   bool resume = false;
+  BackendChoice backend;
 };
 
 void run_tune(const TuneOptions& o) {
@@ -54,9 +55,10 @@ void run_tune(const TuneOptions& o) {
   if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
 
   // Every input is validated (the problem built) before the checkpoint is opened.
-  const TuneProblem problem = tune_problem(study);
+  const TuneProblem problem = tune_problem(study, backend_options(o.backend));
   const std::filesystem::path out_dir = output_directory(o.common, study);
-  EvaluationLog log(out_dir / "evaluations.log", evaluation_log_fingerprint(run_fingerprint(o.common, study)), problem.space.dimension(),
+  EvaluationLog log(out_dir / "evaluations.log", evaluation_log_fingerprint(run_fingerprint(o.common, study, o.backend)),
+                    problem.space.dimension(),
                     logged_names(problem), o.resume);
   TuneStudyOptions options;
   options.checkpoint = &log;
@@ -85,7 +87,10 @@ void run_tune(const TuneOptions& o) {
   }
   restore();
   const TuneStudyResult& result = *tuned;
-  const nlohmann::json d = write_tune_result(out_dir, result, gather_provenance(o.common.threads, o.resume));
+  Provenance provenance = gather_provenance(o.common.threads, o.resume);
+  provenance.backend = to_string(problem.tuning->backend());
+  provenance.batch_width = problem.tuning->batch_width();
+  const nlohmann::json d = write_tune_result(out_dir, result, provenance);
 
   if (o.common.json) {
     std::cout << d.dump(2) << '\n';
@@ -119,6 +124,7 @@ void add_tune_command(CLI::App& app) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand("tune", "tune the study's [tune] gains with NLopt over its scenario set");
   add_common_options(*cmd, options->common);
+  add_backend_option(*cmd, options->backend);
   cmd->add_flag("--resume", options->resume, "replay <out>/evaluations.log as a cache and continue the run");
   cmd->callback([options] { run_tune(*options); });
 }

@@ -18,14 +18,18 @@
 #include "control/sliding_surfaces.hpp"
 #include "control/zdot_mode.hpp"
 #include "model/affine_plant.hpp"
+#include "util/lane_math.hpp"
 
 namespace smctune {
 
-struct ControlOutput {
-  double u;
-  SurfaceValues surfaces;
-  bool singular;
+/// The control of one sample; T = double, or a batch (one scenario per lane).
+template <class T>
+struct BasicControlOutput {
+  T u;
+  BasicSurfaceValues<T> surfaces;
+  MaskOf<T> singular;  // exact mode: the lane's denominator is ill-posed (u = 0 there)
 };
+using ControlOutput = BasicControlOutput<double>;
 
 template <ReachingLaw Law, ZdotMode Mode>
 struct DecoupledTerminalSmc {
@@ -35,25 +39,24 @@ struct DecoupledTerminalSmc {
   Law law;
   double u_max = std::numeric_limits<double>::infinity();
 
-  ControlOutput compute(const PlantState<double>& x, const AffineTerms<double>& terms, double d_hat) const {
+  /// One copy for double and batches: gains are shared, states and plant terms per lane.
+  template <class T>
+  BasicControlOutput<T> compute(const PlantState<T>& x, const AffineTerms<T>& terms, const T& d_hat) const {
     constexpr bool exact = Mode == ZdotMode::exact;
-    ControlOutput out{};
+    BasicControlOutput<T> out{};
     out.surfaces = evaluate_surfaces<exact>(surfaces, x, terms.f2);
-    const SurfaceValues& v = out.surfaces;
-    double numerator = v.c * x[1] + terms.f1 + d_hat + law.rate(v.s1);
-    double denominator = terms.b1;
+    const BasicSurfaceValues<T>& v = out.surfaces;
+    T numerator = v.c * x[1] + terms.f1 + d_hat + law.rate(v.s1);
+    T denominator = terms.b1;
+    out.singular = MaskOf<T>(false);
     if constexpr (exact) {
-      const double cq = v.c * v.q;
+      const T cq = v.c * v.q;
       numerator -= cq * v.g2;
       denominator -= cq * terms.b2;
       // Well-posed iff denominator / b1 >= tolerance (same sign, away from zero).
-      if (!(denominator * terms.b1 >= singular_tolerance * terms.b1 * terms.b1)) {
-        out.singular = true;
-        out.u = 0.0;
-        return out;
-      }
+      out.singular = !(denominator * terms.b1 >= singular_tolerance * terms.b1 * terms.b1);
     }
-    out.u = std::clamp(-numerator / denominator, -u_max, u_max);
+    out.u = select(out.singular, T(0.0), clamp_like_std(T(-numerator / denominator), -u_max, u_max));
     return out;
   }
 };

@@ -15,9 +15,13 @@ struct DoublePowerLaw {
   double r = 2.0;   // far-field power, r > 1
   double r1 = 0.4;  // near-field power, 0 < r1 < 1
 
+  // k1 |s|^r sgn s + k2 |s|^r1 sgn s: the sign applied once to the sum (the same bits;
+  // a batch computes log |s| once for both powers).
   template <class T>
   T rate(const T& s) const {
-    return k1 * signed_power(s, r) + k2 * signed_power(s, r1);
+    using std::abs;
+    const PowersOf<T> pow(abs(s));
+    return with_sign_of(s, T(k1 * pow(r) + k2 * pow(r1)));
   }
   double small_s_exponent() const { return r1; }
   double large_s_exponent() const { return r; }

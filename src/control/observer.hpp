@@ -22,6 +22,8 @@
 #include <cstddef>
 #include <string_view>
 
+#include "util/lane_math.hpp"
+
 namespace smctune {
 
 enum class ObserverKind { none, standard, printed };
@@ -33,14 +35,18 @@ struct ObserverGains {
   double obs_b = 1.0;  // b: gain of the integral (sign) term (rad/s^3)
 };
 
-inline double sign_of(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+// The estimate and derivative are templates over the lane type T (double, or a batch
+// with one scenario per lane; util/lane_math.hpp); the gains are shared by every lane.
 
 struct NoObserver {
   static constexpr std::size_t dim = 0;
   static constexpr ObserverKind kind = ObserverKind::none;
-  std::array<double, 0> initial_state(double) const { return {}; }
-  double estimate(const std::array<double, 0>&, double) const { return 0.0; }
-  std::array<double, 0> derivative(const std::array<double, 0>&, double, double) const { return {}; }
+  template <class T>
+  std::array<T, 0> initial_state(const T&) const { return {}; }
+  template <class T>
+  T estimate(const std::array<T, 0>&, const T&) const { return T(0.0); }
+  template <class T>
+  std::array<T, 0> derivative(const std::array<T, 0>&, const T&, const T&) const { return {}; }
 };
 
 struct SuperTwistingObserver {
@@ -48,14 +54,23 @@ struct SuperTwistingObserver {
   static constexpr ObserverKind kind = ObserverKind::standard;
   ObserverGains gains;
 
-  std::array<double, 2> initial_state(double x2_0) const { return {x2_0, 0.0}; }
-  double estimate(const std::array<double, 2>& y, double x2) const {
-    const double e = x2 - y[0];
-    return gains.obs_a * std::copysign(std::sqrt(std::abs(e)), e) + y[1];
+  template <class T>
+  std::array<T, 2> initial_state(const T& x2_0) const { return {x2_0, T(0.0)}; }
+  template <class T>
+  T estimate(const std::array<T, 2>& y, const T& x2) const {
+    using std::abs;
+    using std::copysign;
+    using std::sqrt;
+    const T e = x2 - y[0];
+    return gains.obs_a * copysign(sqrt(abs(e)), e) + y[1];
   }
-  std::array<double, 2> derivative(const std::array<double, 2>& y, double x2, double known) const {
-    const double e = x2 - y[0];
-    const double d_hat = gains.obs_a * std::copysign(std::sqrt(std::abs(e)), e) + y[1];
+  template <class T>
+  std::array<T, 2> derivative(const std::array<T, 2>& y, const T& x2, const T& known) const {
+    using std::abs;
+    using std::copysign;
+    using std::sqrt;
+    const T e = x2 - y[0];
+    const T d_hat = gains.obs_a * copysign(sqrt(abs(e)), e) + y[1];
     return {known + d_hat, gains.obs_b * sign_of(e)};
   }
 };
@@ -65,12 +80,17 @@ struct PrintedSuperTwistingObserver {
   static constexpr ObserverKind kind = ObserverKind::printed;
   ObserverGains gains;
 
-  std::array<double, 3> initial_state(double x2_0) const { return {x2_0, 0.0, 0.0}; }
-  double estimate(const std::array<double, 3>& y, double) const { return y[1]; }
-  std::array<double, 3> derivative(const std::array<double, 3>& y, double x2, double known) const {
-    const double e = x2 - y[0];
-    return {known + y[1], gains.obs_a * std::copysign(std::sqrt(std::abs(e)), e) - y[2],
-            -gains.obs_b * sign_of(e)};
+  template <class T>
+  std::array<T, 3> initial_state(const T& x2_0) const { return {x2_0, T(0.0), T(0.0)}; }
+  template <class T>
+  T estimate(const std::array<T, 3>& y, const T&) const { return y[1]; }
+  template <class T>
+  std::array<T, 3> derivative(const std::array<T, 3>& y, const T& x2, const T& known) const {
+    using std::abs;
+    using std::copysign;
+    using std::sqrt;
+    const T e = x2 - y[0];
+    return {known + y[1], gains.obs_a * copysign(sqrt(abs(e)), e) - y[2], -gains.obs_b * sign_of(e)};
   }
 };
 

@@ -34,22 +34,21 @@ struct PiecewiseDoublePowerLaw {
   double beta1 = 1.6;    // beta1 > 1
   double beta2 = 0.4;    // 0 < beta2 < 1
 
+  // One copy for double and batches: a piece is computed only when some lane lies in
+  // it (for a double, exactly the scalar branch), and selected lane by lane.
   template <class T>
   T rate(const T& s) const {
     using std::abs;
-    using std::pow;
     const T a = abs(s);
-    T magnitude;
-    if (a >= 1.0) {
-      magnitude = k1 * pow(a, alpha1) + k2 * pow(a, alpha2) + k * a;
-    } else if (a >= inv_e) {
-      magnitude = eps1 * pow(a, beta1) + eps2 * pow(a, beta2);
-    } else if (a > 0.0) {
-      magnitude = (eps1 + eps2) * pow(a, beta2);
-    } else {
-      return T(0.0);
-    }
-    return s > 0.0 ? magnitude : T(-magnitude);
+    const PowersOf<T> pow(a);  // a^e for the four exponents (one log a in a batch)
+    const auto outer = a >= T(1.0);
+    const auto middle = !outer && a >= T(inv_e);
+    const auto inner = !outer && !middle && a > T(0.0);
+    T magnitude(0.0);
+    if (any(outer)) magnitude = select(outer, T(k1 * pow(alpha1) + k2 * pow(alpha2) + k * a), magnitude);
+    if (any(middle)) magnitude = select(middle, T(eps1 * pow(beta1) + eps2 * pow(beta2)), magnitude);
+    if (any(inner)) magnitude = select(inner, T((eps1 + eps2) * pow(beta2)), magnitude);
+    return select(s > T(0.0), magnitude, select(s < T(0.0), T(-magnitude), T(0.0)));
   }
   double small_s_exponent() const { return beta2; }
   double large_s_exponent() const { return alpha2; }

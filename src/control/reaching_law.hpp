@@ -2,7 +2,8 @@
 // Reaching laws s' = -R(s) of the paper. R is odd, R(0) = 0 and s R(s) > 0 for s != 0,
 // so V = s^2/2 decreases (30)-(32). Concept table (valid expressions, L a law):
 //
-//   law.rate(s)            -> T       R(s) for a scalar T (double or ceres::Jet)
+//   law.rate(s)            -> T       R(s) for T = double or an xsimd batch (one s per
+//                                     lane; util/lane_math.hpp)
 //   law.small_s_exponent() -> double  beta with R(s) ~ C |s|^beta as s -> 0
 //                                     (beta < 1: finite-time reaching)
 //   law.large_s_exponent() -> double  the largest power of |s| in R as s -> inf
@@ -18,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "util/lane_math.hpp"
+
 namespace smctune {
 
 enum class LawKind { fprl, dprl, pdprl };
@@ -31,13 +34,19 @@ std::vector<std::string> law_kind_names();
 /// The admissible names as a rule reads: "one of {fprl, dprl, pdprl}".
 inline constexpr std::string_view law_kind_rule = "one of {fprl, dprl, pdprl}";
 
-/// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0.
+/// magnitude sign(s): magnitude for s > 0, -magnitude for s < 0, 0 at s = 0 and for a
+/// NaN s (for a product k m it is exactly k (m sign s), so laws may sum magnitudes first).
+template <class T>
+T with_sign_of(const T& s, const T& magnitude) {
+  return select(s > T(0.0), magnitude, select(s < T(0.0), T(-magnitude), T(0.0)));
+}
+
+/// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0 (and for
+/// a NaN s).
 template <class T>
 T signed_power(const T& s, double a) {
-  using std::pow;
-  if (s > 0.0) return pow(s, a);
-  if (s < 0.0) return -pow(-s, a);
-  return T(0.0);
+  using std::abs;
+  return with_sign_of(s, PowersOf<T>(abs(s))(a));
 }
 
 template <class L>

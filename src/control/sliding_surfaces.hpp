@@ -14,7 +14,10 @@
 // (g2 only when `with_s2_drift`, since it costs a pow the neglect mode does not need).
 #include <cmath>
 
+#include "util/lane_math.hpp"
+
 #include "model/affine_plant.hpp"
+#include "util/lane_math.hpp"
 
 namespace smctune {
 
@@ -27,37 +30,41 @@ struct SurfaceParams {
   double phi_s = 3.0;    // boundary layer of s2 (units of x4), > 0; not in the paper
 };
 
-struct SurfaceValues {
-  double s1, s2, z;
-  double c;   // lambda1 gamma1 |x1 - z|^(gamma1 - 1)
-  double q;   // dz/ds2
-  double g2;  // drift of s2' (0 unless computed)
+/// The surfaces and factors at one state; T = double, or a batch (one state per lane).
+template <class T>
+struct BasicSurfaceValues {
+  T s1, s2, z;
+  T c;   // lambda1 gamma1 |x1 - z|^(gamma1 - 1)
+  T q;   // dz/ds2
+  T g2;  // drift of s2' (0 unless computed)
 };
+using SurfaceValues = BasicSurfaceValues<double>;
 
 /// Evaluates (5)-(8) and the derivative factors at state x. f2 is the plant's drift of
-/// x4' (used only for g2).
-template <bool with_s2_drift>
-inline SurfaceValues evaluate_surfaces(const SurfaceParams& sp, const PlantState<double>& x, double f2) {
-  SurfaceValues v{};
-  const double ax3 = std::abs(x[2]);
-  const double pow_x3 = ax3 > 0.0 ? std::pow(ax3, sp.gamma2) : 0.0;
-  v.s2 = sp.lambda2 * std::copysign(pow_x3, x[2]) + x[3];
-  const double ratio = v.s2 / sp.phi_s;
-  if (std::abs(ratio) < 1.0) {
-    v.z = sp.p * ratio;
-    v.q = sp.p / sp.phi_s;
-  } else {
-    v.z = std::copysign(sp.p, ratio);
-    v.q = 0.0;
-  }
-  const double e = x[0] - v.z;
-  const double ae = std::abs(e);
+/// x4' (used only for g2). Value branches are selects (util/lane_math.hpp), so a batch
+/// evaluates W states with the same lines.
+template <bool with_s2_drift, class T>
+inline BasicSurfaceValues<T> evaluate_surfaces(const SurfaceParams& sp, const PlantState<T>& x, const T& f2) {
+  using std::abs;
+  using std::copysign;
+  BasicSurfaceValues<T> v{};
+  const T zero(0.0);
+  const T ax3 = abs(x[2]);
+  const T pow_x3 = select(ax3 > zero, T(PowersOf<T>(ax3)(sp.gamma2)), zero);
+  v.s2 = sp.lambda2 * copysign(pow_x3, x[2]) + x[3];
+  const T ratio = v.s2 / sp.phi_s;
+  const auto in_layer = abs(ratio) < T(1.0);
+  v.z = select(in_layer, T(sp.p * ratio), T(copysign(T(sp.p), ratio)));
+  v.q = select(in_layer, T(sp.p / sp.phi_s), zero);
+  const T e = x[0] - v.z;
+  const T ae = abs(e);
   // |e|^gamma1 and |e|^(gamma1-1) from one pow: |e|^(gamma1-1) = |e|^gamma1 / |e|.
-  const double pow_e = ae > 0.0 ? std::pow(ae, sp.gamma1) : 0.0;
-  v.s1 = sp.lambda1 * std::copysign(pow_e, e) + x[1];
-  v.c = ae > 0.0 ? sp.lambda1 * sp.gamma1 * (pow_e / ae) : 0.0;
+  const auto e_nonzero = ae > zero;
+  const T pow_e = select(e_nonzero, T(PowersOf<T>(ae)(sp.gamma1)), zero);
+  v.s1 = sp.lambda1 * copysign(pow_e, e) + x[1];
+  v.c = select(e_nonzero, T(sp.lambda1 * sp.gamma1 * (pow_e / ae)), zero);
   if constexpr (with_s2_drift) {
-    const double pow_x3_m1 = ax3 > 0.0 ? pow_x3 / ax3 : 0.0;
+    const T pow_x3_m1 = select(ax3 > zero, T(pow_x3 / ax3), zero);
     v.g2 = sp.lambda2 * sp.gamma2 * pow_x3_m1 * x[3] + f2;
   }
   return v;

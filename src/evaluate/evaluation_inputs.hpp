@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluate/evaluator_backend.hpp"
 #include "evaluate/objective_spec.hpp"
 #include "scenario/scenario_set.hpp"
 #include "sim/simulation.hpp"
@@ -22,6 +23,7 @@ struct EvaluationInputs {
   SimulationOptions simulation;     // horizon, substeps, fall limit; Ts comes per scenario
   std::vector<LawKind> laws;        // the study's laws: "baseline" scales computed for each
   ObjectiveSpec objective;          // the study's [objective]
+  BackendOptions backend;           // the simulator (not a study key: --backend); every run, the baseline's included
 };
 
 }  // namespace smctune

@@ -5,6 +5,7 @@
 #include <map>
 #include <span>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 
 #include <tbb/blocked_range.h>
@@ -15,6 +16,7 @@
 #include "evaluate/byte_wire.hpp"
 #include "evaluate/rank_distribution.hpp"
 #include "objectives/failure_penalty.hpp"
+#include "sim/batch_simulation.hpp"
 #include "sim/closed_loop.hpp"
 #include "util/study_error.hpp"
 
@@ -29,10 +31,15 @@ constexpr char kReleaseRequest = 'R';   // {id}
 static_assert(std::is_trivially_copyable_v<ScenarioOutcome>);
 static_assert(std::is_trivially_copyable_v<ControllerSpec>);
 static_assert(std::is_trivially_copyable_v<SimulationOptions>);
+static_assert(std::is_trivially_copyable_v<BackendOptions>);
 
 std::uint64_t g_next_rank_id = 1;  // rank 0 only; used under the exchange's serialisation
 
 }  // namespace
+
+std::string_view to_string(EvaluatorBackend backend) {
+  return backend == EvaluatorBackend::batch ? "batch" : "scalar";
+}
 
 struct Evaluator::Impl {
   ScenarioSet set;
@@ -45,6 +52,17 @@ struct Evaluator::Impl {
   std::map<LawKind, std::vector<double>> baseline_aggregates;  // A_j of the study's gains, per law
   std::map<LawKind, Evaluation> baseline_evaluations;          // computed for the scales, kept
   std::uint64_t rank_id = 0;  // rank 0 of several: this evaluator's copy on the workers (0: none)
+  BackendOptions requested_backend;  // as asked for (what the workers are told)
+
+  // Batch backend (docs/batch-backend.md): the scenarios of this process's block
+  // (`batched`: every scenario in one process, block_of(n, rank, ranks) with several
+  // ranks), grouped once into batches of `width` lanes that share Ts and the plant type;
+  // scenarios whose disturbance does not fit a lane run on the scalar path (scalar_only).
+  int width = 0;  // 0: scalar backend
+  ScenarioBlock batched{0, 0};
+  std::vector<ScenarioBatch> batches;
+  std::vector<std::vector<std::size_t>> batch_members;  // scenario ids of batch b's lanes
+  std::vector<std::size_t> scalar_only;
 
   Impl() = default;
   Impl(const Impl&) = delete;
@@ -81,6 +99,10 @@ struct Evaluator::Impl {
           return simulate_closed_loop(plant, model, controller, observer, disturbances[i], scenario.x0, o);
         },
         make_plant(scenario.plant));
+    finish_slot(r, o, slot);
+  }
+
+  static void finish_slot(const SimulationResult& r, const SimulationOptions& o, ScenarioOutcome& slot) {
     slot.status = r.status;
     slot.t_end = r.t_end;
     slot.failed = r.status != SimulationStatus::completed;
@@ -90,26 +112,122 @@ struct Evaluator::Impl {
     slot.values = objective_values(m);
   }
 
-  template <class Law>
-  void dispatch_modes(const ControllerSpec& c, const Law& law, ScenarioBlock block,
-                      std::span<ScenarioOutcome> slots) const {
+  // Calls f(controller, observer) with the static types the runtime choices select.
+  template <class Law, class F>
+  static void with_static_controller(const ControllerSpec& c, const Law& law, F&& f) {
     const auto with_controller = [&](const auto& controller) {
       switch (c.observer) {
-        case ObserverKind::none: run_all(controller, NoObserver{}, block, slots); return;
-        case ObserverKind::printed:
-          run_all(controller, PrintedSuperTwistingObserver{c.observer_gains}, block, slots);
-          return;
+        case ObserverKind::none: f(controller, NoObserver{}); return;
+        case ObserverKind::printed: f(controller, PrintedSuperTwistingObserver{c.observer_gains}); return;
         case ObserverKind::standard: break;
       }
-      run_all(controller, SuperTwistingObserver{c.observer_gains}, block, slots);
+      f(controller, SuperTwistingObserver{c.observer_gains});
     };
     if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max});
     else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max});
   }
 
+  // One batch: its lanes' slots (slots[i - block.begin] for scenario i).
+  void run_batch(const ControllerSpec& c, LawKind law, std::size_t b, ScenarioBlock block,
+                 std::span<ScenarioOutcome> slots) const {
+    const std::vector<std::size_t>& members = batch_members[b];
+    ControllerSpec spec = c;
+    spec.law = law;
+    std::array<SimulationResult, 8> results;  // widest batch; no allocation (no trajectory)
+    const SimulationOptions& o = options[members.front()];  // shared by the batch (same Ts)
+    simulate_batch(batches[b], spec, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
+    for (std::size_t lane = 0; lane < members.size(); ++lane)
+      finish_slot(results[lane], o, slots[members[lane] - block.begin]);
+  }
+
+  // The batch backend over `block` (== batched): one task per batch plus one per
+  // scalar_only scenario, the finest load balance (runs differ in cost: noise terms,
+  // early failures).
+  void run_batches(const ControllerSpec& c, LawKind law, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
+    if (block.begin != batched.begin || block.end != batched.end)
+      throw std::logic_error("evaluator: batches were built for another block of scenarios");
+    const std::size_t tasks = batches.size() + scalar_only.size();
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, tasks, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t k = range.begin(); k != range.end(); ++k) {
+            if (k < batches.size()) {
+              run_batch(c, law, k, block, slots);
+              continue;
+            }
+            const std::size_t i = scalar_only[k - batches.size()];
+            with_reaching_law(law, c.gains, [&](const auto& l) {
+              with_static_controller(c, l, [&](const auto& controller, const auto& observer) {
+                run_one(controller, observer, i, slots[i - block.begin]);
+              });
+            });
+          }
+        },
+        tbb::simple_partitioner());
+  }
+
   // The slots of the scenarios in `block` (slots[i - block.begin]: scenario i).
   void run_block(const ControllerSpec& c, LawKind law, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
-    with_reaching_law(law, c.gains, [&](const auto& l) { dispatch_modes(c, l, block, slots); });
+    if (width > 0) {
+      run_batches(c, law, block, slots);
+      return;
+    }
+    with_reaching_law(law, c.gains, [&](const auto& l) {
+      with_static_controller(c, l, [&](const auto& controller, const auto& observer) {
+        run_all(controller, observer, block, slots);
+      });
+    });
+  }
+
+  // Chooses the width (`requested`: 0 = the widest this CPU runs; none available: the
+  // scalar path) and groups the scenarios of `block` into batches: by (Ts, plant type)
+  // in order of first appearance; inside a group by the disturbance's term counts
+  // (stable: ties keep id order), so a batch's lanes pay for about the same number of
+  // sines; then `width` at a time. A lane's result does not depend on its batch, so
+  // this order is only for speed.
+  void build_batches(const BackendOptions& requested, ScenarioBlock block) {
+    if (requested.backend != EvaluatorBackend::batch) return;
+    const int w = requested.batch_width > 0 ? requested.batch_width : native_batch_width();
+    if (requested.batch_width > 0 && !batch_width_available(w))
+      throw std::invalid_argument("batch width " + std::to_string(w) +
+                                  ": not available on this CPU (available: 8, 4, 2 where supported)");
+    if (w <= 0) return;
+    width = w;
+    batched = block;
+    std::vector<std::size_t> order;
+    std::vector<std::size_t> group_of(set.scenarios.size());
+    std::vector<std::pair<double, PlantKind>> groups;
+    for (std::size_t i = block.begin; i < block.end; ++i) {
+      if (!fits_batch_lane(disturbances[i])) {
+        scalar_only.push_back(i);
+        continue;
+      }
+      const std::pair<double, PlantKind> key{set.scenarios[i].Ts, set.scenarios[i].plant.kind};
+      const auto it = std::find(groups.begin(), groups.end(), key);
+      group_of[i] = static_cast<std::size_t>(it - groups.begin());
+      if (it == groups.end()) groups.push_back(key);
+      order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const auto key = [&](std::size_t i) {
+        return std::tuple(group_of[i], disturbances[i].sines().size(), disturbances[i].steps().size());
+      };
+      return key(a) < key(b);
+    });
+    std::vector<BatchLane> lanes;
+    for (std::size_t start = 0; start < order.size();) {
+      std::size_t end = start;
+      while (end < order.size() && end - start < static_cast<std::size_t>(w) &&
+             group_of[order[end]] == group_of[order[start]])
+        ++end;
+      lanes.clear();
+      std::vector<std::size_t> members(order.begin() + static_cast<std::ptrdiff_t>(start),
+                                       order.begin() + static_cast<std::ptrdiff_t>(end));
+      for (std::size_t i : members) lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i]});
+      batches.emplace_back(w, lanes);
+      batch_members.push_back(std::move(members));
+      start = end;
+    }
   }
 
   // Every scenario's slot, in scenario order. With several ranks each computes its
@@ -154,6 +272,7 @@ struct Evaluator::Impl {
     const std::uint64_t id = g_next_rank_id++;
     w.put(id);
     w.put(nominal);
+    w.put(requested_backend);
     w.put_vector(options);
     w.put<std::uint64_t>(set.scenarios.size());
     for (const Scenario& s : set.scenarios) {
@@ -182,6 +301,7 @@ struct Evaluator::Impl {
     auto m = std::make_unique<Impl>();
     id = r.get<std::uint64_t>();
     m->nominal = r.get<PlantParams>();
+    m->requested_backend = r.get<BackendOptions>();
     m->options = r.get_vector<SimulationOptions>();
     const auto n = r.get<std::uint64_t>();
     if (n != m->options.size()) throw std::runtime_error("rank message: scenario and option counts differ");
@@ -197,6 +317,7 @@ struct Evaluator::Impl {
       m->disturbances.emplace_back(s.disturbance);
     }
     r.finish();
+    m->build_batches(m->requested_backend, block_of(m->set.scenarios.size(), this_rank(), rank_count()));
     return m;
   }
 
@@ -294,7 +415,10 @@ Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Im
                        ", got " + broken->got + " in scenario " + std::to_string(s.id));
     m.options.push_back(o);
   }
+  m.requested_backend = inputs.backend;
   m.share_with_ranks();  // before the baseline runs below, which are distributed too
+  const std::size_t n = m.set.scenarios.size();
+  m.build_batches(inputs.backend, m.rank_id == 0 ? ScenarioBlock{0, n} : block_of(n, 0, rank_count()));
   if (m.needs_baseline()) {
     std::vector<LawKind> laws = inputs.laws;
     if (m.objective.baseline_law) laws.insert(laws.begin(), *m.objective.baseline_law);
@@ -366,5 +490,9 @@ const ScenarioSet& Evaluator::scenario_set() const { return impl_->set; }
 const WeightedCost& Evaluator::cost() const { return impl_->objective.cost; }
 const ControllerSpec& Evaluator::baseline_controller() const { return impl_->baseline; }
 const SimulationOptions& Evaluator::simulation_options() const { return impl_->shared_options; }
+EvaluatorBackend Evaluator::backend() const {
+  return impl_->width > 0 ? EvaluatorBackend::batch : EvaluatorBackend::scalar;
+}
+int Evaluator::batch_width() const { return impl_->width; }
 
 }  // namespace smctune

@@ -85,6 +85,10 @@ class Evaluator {
   const WeightedCost& cost() const;
   const ControllerSpec& baseline_controller() const;
   const SimulationOptions& simulation_options() const;  // shared by every scenario (Ts per scenario)
+  /// The backend in use (batch only when a width is available) and its lanes per batch
+  /// (0 for scalar).
+  EvaluatorBackend backend() const;
+  int batch_width() const;
 
   /// Several MPI ranks (evaluate/rank_distribution.hpp): an Evaluator built on rank 0
   /// gives each worker a copy of its scenarios, and every evaluation (the baseline runs

@@ -14,6 +14,10 @@
 // (u = -F). In that convention the mechanical energy is
 //   E = 1/2 (m1+m2) x4^2 - m1 L cos x1 x2 x4 + 2/3 m1 L^2 x2^2 + m1 g L cos x1,
 // conserved when u = 0, d = 0 (see energy()).
+//
+// The parameter scalar S is double for one plant, or an xsimd batch for a batch of
+// scenarios whose lanes carry their own m1, L, ... (sim/batch_closed_loop.hpp); terms<T>
+// is the same maths for both.
 #include <cmath>
 #include <string_view>
 
@@ -21,29 +25,40 @@
 
 namespace smctune {
 
-struct CartPendulumParams {
-  double g = 9.8;    // gravity (m/s^2)
-  double L = 0.5;    // half-length of the pendulum: pivot to centre of mass (m)
-  double m1 = 0.05;  // pendulum mass (kg)
-  double m2 = 1.0;   // cart mass (kg)
-  bool operator==(const CartPendulumParams&) const = default;
+template <class S>
+struct BasicCartPendulumParams {
+  S g = S(9.8);    // gravity (m/s^2)
+  S L = S(0.5);    // half-length of the pendulum: pivot to centre of mass (m)
+  S m1 = S(0.05);  // pendulum mass (kg)
+  S m2 = S(1.0);   // cart mass (kg)
+  bool operator==(const BasicCartPendulumParams&) const = default;
 };
+using CartPendulumParams = BasicCartPendulumParams<double>;
 
-class CartPendulum {
+template <class S>
+class BasicCartPendulum {
  public:
   static constexpr std::string_view name = "cart_pendulum";
+  using Params = BasicCartPendulumParams<S>;
+  template <class S2>
+  using with_scalar = BasicCartPendulum<S2>;
 
-  explicit CartPendulum(const CartPendulumParams& params = {}) : p_(params) {}
-  const CartPendulumParams& params() const { return p_; }
+  explicit BasicCartPendulum(const Params& params = {}) : p_(params) {}
+  const Params& params() const { return p_; }
 
   template <class T>
   AffineTerms<T> terms(const PlantState<T>& x) const {
     using std::cos;
     using std::sin;
-    const T s = sin(x[0]);
-    const T c = cos(x[0]);
+    return terms_at(x, T(sin(x[0])), T(cos(x[0])));
+  }
+
+  /// terms(x) given s = sin x1 and c = cos x1 (computed once for the plant and the
+  /// controller's model, sim/closed_loop.hpp).
+  template <class T>
+  AffineTerms<T> terms_at(const PlantState<T>& x, const T& s, const T& c) const {
     const T x2sq = x[1] * x[1];
-    const double mt = p_.m1 + p_.m2;
+    const S mt = p_.m1 + p_.m2;
     const T den = (4.0 / 3.0) * mt - p_.m1 * c * c;
     const T inv_den = 1.0 / den;
     const T inv_Lden = inv_den / p_.L;
@@ -61,7 +76,9 @@ class CartPendulum {
   }
 
  private:
-  CartPendulumParams p_;
+  Params p_;
 };
+
+using CartPendulum = BasicCartPendulum<double>;
 
 }  // namespace smctune

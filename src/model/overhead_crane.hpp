@@ -27,27 +27,40 @@
 
 namespace smctune {
 
-struct OverheadCraneParams {
-  double g = 9.8;   // gravity (m/s^2)
-  double L = 1.0;   // rope length (m)
-  double m1 = 1.0;  // payload mass (kg)
-  double m2 = 5.0;  // trolley mass (kg)
-  bool operator==(const OverheadCraneParams&) const = default;
+// The parameter scalar S: double, or an xsimd batch with per-lane parameters (as the
+// cart-pendulum's).
+template <class S>
+struct BasicOverheadCraneParams {
+  S g = S(9.8);   // gravity (m/s^2)
+  S L = S(1.0);   // rope length (m)
+  S m1 = S(1.0);  // payload mass (kg)
+  S m2 = S(5.0);  // trolley mass (kg)
+  bool operator==(const BasicOverheadCraneParams&) const = default;
 };
+using OverheadCraneParams = BasicOverheadCraneParams<double>;
 
-class OverheadCrane {
+template <class S>
+class BasicOverheadCrane {
  public:
   static constexpr std::string_view name = "overhead_crane";
+  using Params = BasicOverheadCraneParams<S>;
+  template <class S2>
+  using with_scalar = BasicOverheadCrane<S2>;
 
-  explicit OverheadCrane(const OverheadCraneParams& params = {}) : p_(params) {}
-  const OverheadCraneParams& params() const { return p_; }
+  explicit BasicOverheadCrane(const Params& params = {}) : p_(params) {}
+  const Params& params() const { return p_; }
 
   template <class T>
   AffineTerms<T> terms(const PlantState<T>& x) const {
     using std::cos;
     using std::sin;
-    const T s = sin(x[0]);
-    const T c = cos(x[0]);
+    return terms_at(x, T(sin(x[0])), T(cos(x[0])));
+  }
+
+  /// terms(x) given s = sin x1 and c = cos x1 (computed once for the plant and the
+  /// controller's model, sim/closed_loop.hpp).
+  template <class T>
+  AffineTerms<T> terms_at(const PlantState<T>& x, const T& s, const T& c) const {
     const T x2sq = x[1] * x[1];
     const T inv_den = 1.0 / (p_.m2 + p_.m1 * s * s);
     const T inv_Lden = inv_den / p_.L;
@@ -65,7 +78,9 @@ class OverheadCrane {
   }
 
  private:
-  OverheadCraneParams p_;
+  Params p_;
 };
+
+using OverheadCrane = BasicOverheadCrane<double>;
 
 }  // namespace smctune

@@ -19,6 +19,8 @@ struct Provenance {
   int threads = 0;                      // --threads (0: all cores)
   int ranks = 1;                        // MPI ranks (mpirun -np; docs/cluster.md)
   bool resumed = false;                 // --resume
+  std::string backend = "scalar";       // --backend as run: scalar | batch (docs/batch-backend.md)
+  int batch_width = 0;                  // lanes per batch (0: scalar)
 };
 
 }  // namespace smctune

@@ -6,6 +6,8 @@ nlohmann::json provenance_json(const Provenance& p) {
   return {{"resumed", p.resumed},
           {"threads", p.threads},
           {"mpi_ranks", p.ranks},
+          {"backend", p.backend},
+          {"batch_width", p.batch_width},
           {"git_commit", p.git_commit},
           {"git_dirty", p.git_dirty},
           {"smctune", p.smctune},

@@ -18,9 +18,16 @@
 //
 // The terms computed at t_n are reused as the first RK4 stage; with model == plant the
 // model terms are not computed twice. Nothing is allocated unless a trajectory is recorded.
+//
+// run_closed_loop is that loop written once for a lane type T: double (one scenario,
+// simulate_closed_loop below) or an xsimd batch (W scenarios in lock-step, one per lane,
+// sim/batch_closed_loop.hpp). The stops are masks: a lane that stops keeps its status,
+// t_end, final state and metrics from that instant, exactly as the scalar run that breaks
+// there, while the other lanes go on; the batch ends when no lane is left running.
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "control/decoupled_terminal_smc.hpp"
 #include "control/observer.hpp"
@@ -29,27 +36,42 @@
 #include "sim/disturbance.hpp"
 #include "sim/rk4.hpp"
 #include "sim/simulation_types.hpp"
+#include "util/lane_math.hpp"
 
 namespace smctune {
 
-// flatten: inline the plant, law, observer and metrics into this one loop (measured with
-// callgrind: the out-of-line plant terms alone cost ~10 % of the instructions).
-template <UnderactuatedPlant Plant, class Controller, class Observer>
-[[gnu::flatten]] SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model,
-                                                       const Controller& controller, const Observer& observer,
-                                                       const Disturbance& disturbance, const PlantState<double>& x0,
-                                                       const SimulationOptions& options) {
-  const bool mismatch = !(plant.params() == model.params());
+/// What run_closed_loop reports per lane (T = double: one run).
+template <class T>
+struct LaneRunResult {
+  T status;                          // static_cast<double>(SimulationStatus), per lane
+  T t_end;                           // s
+  PlantState<T> final_state;
+  BasicClosedLoopMetrics<T> metrics;
+  T steps;                           // RK4 steps taken (a count, exact in a double)
+};
+
+/// The loop of the header comment for lane type T. `plant` is the true plant (its
+/// parameters may be per lane), `model` the controller's; mismatch: whether they may
+/// differ (false: the model's terms are the plant's). `record(n, sample)` is called for
+/// every sample taken while every lane is running (the scalar path's trajectory).
+template <class T, class Plant, class Model, class Controller, class Observer, class Dist, class Record>
+LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mismatch,
+                                                  const Controller& controller, const Observer& observer,
+                                                  const Dist& disturbance, const PlantState<T>& x0,
+                                                  const SimulationOptions& options, Record&& record) {
+  using std::abs;
+  using std::isfinite;
+  using Mask = MaskOf<T>;
   constexpr std::size_t no = Observer::dim;
   constexpr std::size_t n_aug = 4 + no;
-  using Augmented = std::array<double, n_aug>;
+  using Augmented = std::array<T, n_aug>;
+  const auto code = [](SimulationStatus s) { return T(static_cast<double>(s)); };
 
   const long samples = options.sample_count();
   const double Ts = options.Ts;
   const double h = Ts / options.substeps;
-  SimulationResult result;
-  ClosedLoopMetricsAccumulator metrics(x0, Ts, options.horizon, options.observer_window(), options.metrics);
-  if (options.record_every > 0) result.trajectory.reserve(static_cast<std::size_t>(samples / options.record_every + 2));
+  LaneRunResult<T> result{code(SimulationStatus::completed), T(0.0), x0, {}, T(0.0)};
+  BasicClosedLoopMetricsAccumulator<T> metrics(x0, Ts, options.horizon, options.observer_window(), options.metrics);
 
   Augmented y{};
   for (std::size_t i = 0; i < 4; ++i) y[i] = x0[i];
@@ -58,85 +80,129 @@ template <UnderactuatedPlant Plant, class Controller, class Observer>
     for (std::size_t i = 0; i < no; ++i) y[4 + i] = y_obs[i];
   }
   const auto observer_part = [](const Augmented& a) {
-    std::array<double, no> o;
+    std::array<T, no> o;
     for (std::size_t i = 0; i < no; ++i) o[i] = a[4 + i];
     return o;
   };
-  const auto plant_part = [](const Augmented& a) { return PlantState<double>{a[0], a[1], a[2], a[3]}; };
+  const auto plant_part = [](const Augmented& a) { return PlantState<T>{a[0], a[1], a[2], a[3]}; };
 
-  double u = 0.0;
+  // d(t) of the last two instants asked for. Per sample period the loop asks for t_n
+  // (control and k1), t_n + h/2 twice (k2, k3) and t_n + h (k4, and the next t_n when it
+  // is the same double); d is a function of t alone, so a repeat is served from here
+  // (the same bits, half the sines of a noise term).
+  double memo_t[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  T memo_d[2] = {T(0.0), T(0.0)};
+  int memo_next = 0;
+  const auto disturbance_at = [&](double t) -> T {
+    if (t == memo_t[0]) return memo_d[0];
+    if (t == memo_t[1]) return memo_d[1];
+    const T d = disturbance.evaluate(t);
+    memo_t[memo_next] = t;
+    memo_d[memo_next] = d;
+    memo_next ^= 1;
+    return d;
+  };
+
+  T u(0.0);
   // Right-hand side with u held, given the plant terms and d at the stage (the first stage
   // of a sample period reuses the terms and d computed for the control).
-  const auto rhs_with = [&](const Augmented& a, const AffineTerms<double>& tm, const AffineTerms<double>& model_tm,
-                            double d) {
+  const auto rhs_with = [&](const Augmented& a, const AffineTerms<T>& tm, const AffineTerms<T>& model_tm,
+                            const T& d) {
     Augmented dy;
-    const double known = tm.f1 + tm.b1 * u;
+    const T known = tm.f1 + tm.b1 * u;
     dy[0] = a[1];
     dy[1] = known + d;
     dy[2] = a[3];
     dy[3] = tm.f2 + tm.b2 * u;
     if constexpr (no > 0) {
-      const auto dobs = observer.derivative(observer_part(a), a[1], model_tm.f1 + model_tm.b1 * u);
+      const auto dobs = observer.derivative(observer_part(a), a[1], T(model_tm.f1 + model_tm.b1 * u));
       for (std::size_t i = 0; i < no; ++i) dy[4 + i] = dobs[i];
     }
     return dy;
   };
+  // sin x1 and cos x1 once per state, shared by the plant's and the model's terms.
   const auto rhs = [&](double t, const Augmented& a) {
-    const PlantState<double> xa = plant_part(a);
-    const AffineTerms<double> tm = plant.terms(xa);
+    const PlantState<T> xa = plant_part(a);
+    const auto [s, c] = sin_cos(xa[0]);
+    const AffineTerms<T> tm = plant.terms_at(xa, s, c);
     if constexpr (no > 0) {
-      if (mismatch) return rhs_with(a, tm, model.terms(xa), disturbance.evaluate(t));
+      if (mismatch) return rhs_with(a, tm, model.terms_at(xa, s, c), disturbance_at(t));
     }
-    return rhs_with(a, tm, tm, disturbance.evaluate(t));
+    return rhs_with(a, tm, tm, disturbance_at(t));
   };
 
-  long steps = 0;
+  Mask running(true);
   for (long n = 0;; ++n) {
     const double t = static_cast<double>(n) * Ts;
-    const PlantState<double> x = plant_part(y);
-    const AffineTerms<double> terms = plant.terms(x);
-    const AffineTerms<double> model_terms = mismatch ? model.terms(x) : terms;
-    const double d_hat = observer.estimate(observer_part(y), x[1]);
-    const ControlOutput out = controller.compute(x, model_terms, d_hat);
+    const PlantState<T> x = plant_part(y);
+    const auto [sin_x1, cos_x1] = sin_cos(x[0]);
+    const AffineTerms<T> terms = plant.terms_at(x, sin_x1, cos_x1);
+    const AffineTerms<T> model_terms = mismatch ? model.terms_at(x, sin_x1, cos_x1) : terms;
+    const T d_hat = observer.estimate(observer_part(y), x[1]);
+    const auto out = controller.compute(x, model_terms, d_hat);
     u = out.u;
-    result.t_end = t;
-    result.final_state = x;
-    if (out.singular) {
-      result.status = SimulationStatus::singular_control;
-      break;
-    }
-    if (!std::isfinite(u) || !std::isfinite(d_hat)) {
-      result.status = SimulationStatus::non_finite;
-      break;
-    }
-    const double d = disturbance.evaluate(t);
-    const double d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
-    const Sample sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, d_lumped, d_hat};
-    metrics.add(sample, n < samples);  // u_N at the horizon is never applied
-    if (options.record_every > 0 && n % options.record_every == 0) result.trajectory.push_back(sample);
+    assign_where(running, result.t_end, T(t));
+    for (std::size_t i = 0; i < 4; ++i) assign_where(running, result.final_state[i], x[i]);
+    const Mask singular = running && out.singular;
+    assign_where(singular, result.status, code(SimulationStatus::singular_control));
+    running = running && !singular;
+    const Mask control_non_finite = running && !(isfinite(u) && isfinite(d_hat));
+    assign_where(control_non_finite, result.status, code(SimulationStatus::non_finite));
+    running = running && !control_non_finite;
+    if (!any(running)) break;
+    const T d = disturbance_at(t);
+    const T d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
+    const BasicSample<T> sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, d_lumped, d_hat};
+    metrics.add(sample, n < samples, running);  // u_N at the horizon is never applied
+    if (all(running)) record(n, sample);
     if (n == samples) break;
 
     // The first RK4 stage of the sample period reuses `terms`.
-    y = rk4_step_from(rhs, t, y, h, rhs_with(y, terms, model_terms, d));
-    for (int j = 1; j < options.substeps; ++j) y = rk4_step(rhs, t + j * h, y, h);
-    steps += options.substeps;
+    Augmented next = rk4_step_from(rhs, t, y, h, rhs_with(y, terms, model_terms, d));
+    for (int j = 1; j < options.substeps; ++j) next = rk4_step(rhs, t + j * h, next, h);
+    // A stopped lane keeps its state (no NaN or denormal arithmetic on stale lanes).
+    for (std::size_t i = 0; i < n_aug; ++i) assign_where(running, y[i], next[i]);
+    assign_where(running, result.steps, T(result.steps + static_cast<double>(options.substeps)));
 
-    bool finite = true;
-    for (double v : y) finite = finite && std::isfinite(v);
-    if (!finite) {
-      result.status = SimulationStatus::non_finite;
-      result.t_end = t + Ts;
-      break;
-    }
-    if (std::abs(y[0]) >= options.fall_limit) {
-      result.status = SimulationStatus::fell;
-      result.t_end = t + Ts;
-      result.final_state = plant_part(y);
-      break;
-    }
+    Mask finite(true);
+    for (const T& v : y) finite = finite && isfinite(v);
+    const Mask state_non_finite = running && !finite;
+    assign_where(state_non_finite, result.status, code(SimulationStatus::non_finite));
+    assign_where(state_non_finite, result.t_end, T(t + Ts));
+    running = running && !state_non_finite;
+    const Mask fell = running && abs(y[0]) >= T(options.fall_limit);
+    assign_where(fell, result.status, code(SimulationStatus::fell));
+    assign_where(fell, result.t_end, T(t + Ts));
+    for (std::size_t i = 0; i < 4; ++i) assign_where(fell, result.final_state[i], y[i]);
+    running = running && !fell;
+    if (!any(running)) break;
   }
-  result.steps = steps;
   result.metrics = metrics.finish();
+  return result;
+}
+
+// flatten: inline the loop, the plant, law, observer and metrics into this one function
+// (measured with callgrind: the out-of-line plant terms alone cost ~10 % of the
+// instructions). The batch instantiation is not flattened: inlining xsimd's sin, cos and
+// pow at every call site multiplies its compile time for no measured gain.
+template <UnderactuatedPlant Plant, class Controller, class Observer>
+[[gnu::flatten]] SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model, const Controller& controller,
+                                      const Observer& observer, const Disturbance& disturbance,
+                                      const PlantState<double>& x0, const SimulationOptions& options) {
+  SimulationResult result;
+  if (options.record_every > 0)
+    result.trajectory.reserve(static_cast<std::size_t>(options.sample_count() / options.record_every + 2));
+  const auto record = [&](long n, const Sample& sample) {
+    if (options.record_every > 0 && n % options.record_every == 0) result.trajectory.push_back(sample);
+  };
+  const bool mismatch = !(plant.params() == model.params());
+  const LaneRunResult<double> r =
+      run_closed_loop<double>(plant, model, mismatch, controller, observer, disturbance, x0, options, record);
+  result.status = static_cast<SimulationStatus>(static_cast<int>(r.status));
+  result.t_end = r.t_end;
+  result.final_state = r.final_state;
+  result.metrics = r.metrics;
+  result.steps = static_cast<long>(r.steps);
   return result;
 }
 

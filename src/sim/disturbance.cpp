@@ -43,15 +43,15 @@ Disturbance::Disturbance(const std::vector<DisturbanceTerm>& terms) : terms_(ter
   for (const DisturbanceTerm& term : terms) {
     switch (term.kind) {
       case DisturbanceTerm::Kind::constant: constant_ += term.value; break;
-      case DisturbanceTerm::Kind::step: steps_.push_back({term.t_step, term.value}); break;
-      case DisturbanceTerm::Kind::sine: sines_.push_back({term.amplitude, term.omega, term.phase}); break;
+      case DisturbanceTerm::Kind::step: steps_.push_back({term.t_step, term.value, true}); break;
+      case DisturbanceTerm::Kind::sine: sines_.push_back({term.amplitude, term.omega, term.phase, true}); break;
       case DisturbanceTerm::Kind::noise: {
         SplitMix64 rng{term.seed};
         const double amplitude = term.rms * std::sqrt(2.0 / term.components);
         for (int j = 0; j < term.components; ++j) {
           const double omega = term.omega_c * (1.0 - rng.uniform());  // (0, omega_c]
           const double phase = 2.0 * std::numbers::pi * rng.uniform();
-          sines_.push_back({amplitude, omega, phase});
+          sines_.push_back({amplitude, omega, phase, true});
         }
         break;
       }

@@ -12,14 +12,46 @@
 //
 // The paper's case is one sine, amplitude 0.2, omega 1. Built once per scenario; evaluate()
 // allocates nothing.
+//
+// d(t) = constant + sum of the steps reached + sum of the sines, added in that order
+// (the order is part of the definition: the batch backend adds the same terms in the same
+// order lane by lane, through the one template sum_disturbance below).
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "util/rule_violation.hpp"
+#include "util/lane_math.hpp"
 
 namespace smctune {
+
+/// A step and a sine of a disturbance, with lane type T (double, or a batch of one
+/// scenario's term per lane). `present` is false for the padding of a batch whose lanes
+/// have fewer terms than others: an absent term adds nothing, not even a signed zero.
+template <class T>
+struct DisturbanceStepTerm {
+  T t_step;   // s
+  T value;
+  MaskOf<T> present = MaskOf<T>(true);
+};
+template <class T>
+struct DisturbanceSineTerm {
+  T amplitude;
+  T omega;    // rad/s
+  T phase;    // rad
+  MaskOf<T> present = MaskOf<T>(true);
+};
+
+/// d(t) = constant + sum_{steps, t >= t_step} value + sum_{sines} amplitude sin(omega t + phase).
+template <class T, class Steps, class Sines>
+T sum_disturbance(double t, const T& constant, const Steps& steps, const Sines& sines) {
+  using std::sin;
+  T d = constant;
+  for (const DisturbanceStepTerm<T>& s : steps) d = select(s.present && T(t) >= s.t_step, T(d + s.value), d);
+  for (const DisturbanceSineTerm<T>& s : sines) d = select(s.present, T(d + s.amplitude * sin(s.omega * t + s.phase)), d);
+  return d;
+}
 
 struct DisturbanceTerm {
   enum class Kind { constant, step, sine, noise };
@@ -49,22 +81,19 @@ class Disturbance {
   explicit Disturbance(const std::vector<DisturbanceTerm>& terms);
 
   /// d(t); inline because the closed loop calls it at every RK4 stage.
-  double evaluate(double t) const {
-    double d = constant_;
-    for (const Step& s : steps_) d += t >= s.t ? s.value : 0.0;
-    for (const Sine& s : sines_) d += s.amplitude * std::sin(s.omega * t + s.phase);
-    return d;
-  }
+  double evaluate(double t) const { return sum_disturbance(t, constant_, steps_, sines_); }
   bool empty() const { return constant_ == 0.0 && steps_.empty() && sines_.empty(); }
   const std::vector<DisturbanceTerm>& terms() const { return terms_; }
+  /// The resolved sum (noise expanded into its sines), for the batch backend's SoA copy.
+  double constant() const { return constant_; }
+  const std::vector<DisturbanceStepTerm<double>>& steps() const { return steps_; }
+  const std::vector<DisturbanceSineTerm<double>>& sines() const { return sines_; }
 
  private:
-  struct Step { double t, value; };
-  struct Sine { double amplitude, omega, phase; };
   std::vector<DisturbanceTerm> terms_;
   double constant_ = 0.0;
-  std::vector<Step> steps_;
-  std::vector<Sine> sines_;
+  std::vector<DisturbanceStepTerm<double>> steps_;
+  std::vector<DisturbanceSineTerm<double>> sines_;
 };
 
 }  // namespace smctune

@@ -6,17 +6,22 @@
 
 namespace smctune {
 
-TuneProblem tune_problem(const Study& study) {
+TuneProblem tune_problem(const Study& study, const BackendOptions& backend) {
   if (!study.tune)
     throw StudyError(study.origin() + ": key 'tune': rule `smctune tune` needs a [tune] section, got none");
   const TuneSettings& settings = *study.tune;
   std::optional<EvaluationInputs> heldout;
-  if (!settings.heldout_set.empty()) heldout = evaluation_inputs(study, settings.heldout_set);
-  return TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time,
-                            evaluation_inputs(study, settings.scenario_set), heldout, study.requirements);
+  if (!settings.heldout_set.empty()) {
+    heldout = evaluation_inputs(study, settings.heldout_set);
+    heldout->backend = backend;
+  }
+  EvaluationInputs tuning = evaluation_inputs(study, settings.scenario_set);
+  tuning.backend = backend;
+  return TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time, tuning, heldout,
+                            study.requirements);
 }
 
-ParetoProblem pareto_problem(const Study& study) {
+ParetoProblem pareto_problem(const Study& study, const BackendOptions& backend) {
   if (!study.pareto)
     throw StudyError(study.origin() + ": key 'pareto': rule `smctune pareto` needs a [pareto] section, got none");
   if (!study.tune)
@@ -30,7 +35,11 @@ ParetoProblem pareto_problem(const Study& study) {
   p.baseline = study.controller;
   p.study_fixed_time = study.fixed_time;
   p.tuning = evaluation_inputs(study, p.tune.scenario_set);
-  if (!p.tune.heldout_set.empty()) p.heldout = evaluation_inputs(study, p.tune.heldout_set);
+  p.tuning.backend = backend;
+  if (!p.tune.heldout_set.empty()) {
+    p.heldout = evaluation_inputs(study, p.tune.heldout_set);
+    p.heldout->backend = backend;
+  }
   return p;
 }
 

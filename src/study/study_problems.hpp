@@ -13,10 +13,11 @@
 namespace smctune {
 
 /// The [tune] run: its settings, space, tuning and held-out evaluators.
-TuneProblem tune_problem(const Study& study);
+/// `backend`: the simulator of both evaluators (not a study key: `--backend`).
+TuneProblem tune_problem(const Study& study, const BackendOptions& backend = {});
 
 /// The [pareto] sweep over the [tune] search space.
-ParetoProblem pareto_problem(const Study& study);
+ParetoProblem pareto_problem(const Study& study, const BackendOptions& backend = {});
 
 /// The [fit] run: its settings, the study's laws, closed loop and (closed_loop on) set.
 ReachingFitInputs reaching_fit_inputs(const Study& study);

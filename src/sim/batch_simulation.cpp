@@ -1,0 +1,116 @@
+#include "sim/batch_simulation.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace smctune {
+
+// Defined in batch_kernel_*.cpp, each compiled for its instruction set.
+void simulate_batch_avx512(const ScenarioBatch&, const ControllerSpec&, const PlantParams&, const SimulationOptions&,
+                           std::span<SimulationResult>);
+void simulate_batch_avx2(const ScenarioBatch&, const ControllerSpec&, const PlantParams&, const SimulationOptions&,
+                         std::span<SimulationResult>);
+void simulate_batch_sse2(const ScenarioBatch&, const ControllerSpec&, const PlantParams&, const SimulationOptions&,
+                         std::span<SimulationResult>);
+
+namespace {
+
+// GCC's and Clang's cpu-feature test also checks that the OS saves the wide registers
+// (XCR0), which xsimd 8.1's own detection does not.
+bool cpu_runs(int width) {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  switch (width) {
+    case 8:
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
+             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+    case 4: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case 2: return __builtin_cpu_supports("sse2");
+    default: return false;
+  }
+#else
+  (void)width;
+  return false;
+#endif
+}
+
+}  // namespace
+
+std::vector<int> available_batch_widths() {
+  std::vector<int> widths;
+  for (int w : {8, 4, 2})
+    if (cpu_runs(w)) widths.push_back(w);
+  return widths;
+}
+
+int native_batch_width() {
+  static const int width = [] {
+    const std::vector<int> w = available_batch_widths();
+    return w.empty() ? 0 : w.front();
+  }();
+  return width;
+}
+
+bool batch_width_available(int width) { return (width == 8 || width == 4 || width == 2) && cpu_runs(width); }
+
+bool fits_batch_lane(const Disturbance& d) {
+  return d.steps().size() <= max_batch_steps && d.sines().size() <= max_batch_sines;
+}
+
+ScenarioBatch::ScenarioBatch(int w, std::span<const BatchLane> lane_specs) : width(w) {
+  if (!batch_width_available(w)) throw std::invalid_argument("batch width " + std::to_string(w) + " is not available");
+  if (lane_specs.empty() || lane_specs.size() > static_cast<std::size_t>(w))
+    throw std::invalid_argument("batch: expected 1 to " + std::to_string(w) + " lanes, got " +
+                                std::to_string(lane_specs.size()));
+  lanes = static_cast<int>(lane_specs.size());
+  kind = lane_specs.front().plant.kind;
+  const std::size_t W = static_cast<std::size_t>(w);
+  for (const BatchLane& l : lane_specs) {
+    if (l.plant.kind != kind) throw std::invalid_argument("batch: every lane must have the same plant type");
+    if (l.disturbance == nullptr || !fits_batch_lane(*l.disturbance))
+      throw std::invalid_argument("batch: a lane's disturbance has too many terms for the batch path");
+    step_count = std::max(step_count, l.disturbance->steps().size());
+    sine_count = std::max(sine_count, l.disturbance->sines().size());
+  }
+  g.assign(W, 0.0), L.assign(W, 0.0), m1.assign(W, 0.0), m2.assign(W, 0.0), constant.assign(W, 0.0);
+  for (auto& x : x0) x.assign(W, 0.0);
+  step_t.assign(step_count * W, 0.0), step_value.assign(step_count * W, 0.0), step_present.assign(step_count * W, 0.0);
+  sine_amplitude.assign(sine_count * W, 0.0), sine_omega.assign(sine_count * W, 0.0);
+  sine_phase.assign(sine_count * W, 0.0), sine_present.assign(sine_count * W, 0.0);
+  for (std::size_t lane = 0; lane < W; ++lane) {
+    // Padding lanes repeat lane 0: a valid scenario, so they stop no earlier than it.
+    const BatchLane& l = lane_specs[lane < lane_specs.size() ? lane : 0];
+    g[lane] = l.plant.g, L[lane] = l.plant.L, m1[lane] = l.plant.m1, m2[lane] = l.plant.m2;
+    for (std::size_t i = 0; i < 4; ++i) x0[i][lane] = l.x0[i];
+    constant[lane] = l.disturbance->constant();
+    const auto& steps = l.disturbance->steps();
+    for (std::size_t j = 0; j < steps.size(); ++j) {
+      step_t[j * W + lane] = steps[j].t_step;
+      step_value[j * W + lane] = steps[j].value;
+      step_present[j * W + lane] = 1.0;
+    }
+    const auto& sines = l.disturbance->sines();
+    for (std::size_t j = 0; j < sines.size(); ++j) {
+      sine_amplitude[j * W + lane] = sines[j].amplitude;
+      sine_omega[j * W + lane] = sines[j].omega;
+      sine_phase[j * W + lane] = sines[j].phase;
+      sine_present[j * W + lane] = 1.0;
+    }
+  }
+}
+
+void simulate_batch(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
+                    const SimulationOptions& options, std::span<SimulationResult> out) {
+  if (out.size() != static_cast<std::size_t>(batch.lanes))
+    throw std::invalid_argument("simulate_batch: expected one result slot per lane");
+  if (options.record_every != 0) throw std::invalid_argument("simulate_batch: trajectories are not recorded in a batch");
+  if (model.kind != batch.kind) throw std::invalid_argument("model: expected the plant's type, got another plant type");
+  switch (batch.width) {
+    case 8: simulate_batch_avx512(batch, controller, model, options, out); return;
+    case 4: simulate_batch_avx2(batch, controller, model, options, out); return;
+    case 2: simulate_batch_sse2(batch, controller, model, options, out); return;
+    default: throw std::invalid_argument("simulate_batch: unsupported width " + std::to_string(batch.width));
+  }
+}
+
+}  // namespace smctune

@@ -1,0 +1,82 @@
+#pragma once
+// The batch backend (docs/batch-backend.md): W scenarios that share the controller, the
+// controller's model, Ts, horizon and metric settings are simulated in lock-step, one
+// per lane of a SIMD register (W = 8 with AVX-512, 4 with AVX2 + FMA, 2 with SSE2),
+// by the same loop as one scenario (sim/closed_loop.hpp run_closed_loop, instantiated
+// with an xsimd batch). Per lane: the true plant's parameters (g, L, m1, m2), x(0) and
+// the disturbance's terms, in structure-of-arrays form (ScenarioBatch).
+//
+// The vector width is chosen at run time from the CPU (and the OS's saved register
+// state), so one binary runs on any x86-64 and uses AVX-512 where it exists: each width
+// is a translation unit compiled with its own -m flags (batch_kernel_*.cpp).
+//
+// Agreement with the scalar path: xsimd's sin, cos, pow are not bit-identical to libm, so
+// a lane's metrics agree with simulate() of the same scenario to a tolerance (stated in
+// docs/batch-backend.md), its status and failure instant exactly in the tested sets.
+// A lane's result depends only on its own scenario: not on the other lanes, not on the
+// batch's composition or order (elementwise maths, absent disturbance terms skipped by
+// mask), so evaluations are byte-identical at any thread count and any batching of the
+// same width. Stopped lanes (fell, non-finite, singular) are masked, not branched on.
+#include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "model/plant_model.hpp"
+#include "sim/disturbance.hpp"
+#include "sim/simulation.hpp"
+
+namespace smctune {
+
+/// Widths compiled into this binary and runnable on this CPU, widest first (may be empty:
+/// the scalar path is then the only one).
+std::vector<int> available_batch_widths();
+/// The widest available width, or 0 when none is.
+int native_batch_width();
+/// True when `width` is compiled in and this CPU runs it.
+bool batch_width_available(int width);
+
+/// Most disturbance terms a batch lane may have (the batch loop keeps them on the stack:
+/// it allocates nothing); a scenario with more is simulated by the scalar path.
+inline constexpr std::size_t max_batch_steps = 32;
+inline constexpr std::size_t max_batch_sines = 256;
+
+/// One scenario of a batch. The disturbance is copied (its resolved terms).
+struct BatchLane {
+  PlantParams plant;
+  PlantState<double> x0{};
+  const Disturbance* disturbance = nullptr;
+};
+
+/// W lanes in structure-of-arrays form, built once (this allocates), simulated any number
+/// of times without allocating. Lanes past `lanes` repeat lane 0 (their results are
+/// discarded). Arrays are indexed [lane] or [term * width + lane].
+struct ScenarioBatch {
+  /// 1 <= lanes.size() <= width; every lane the same plant kind and at most
+  /// max_batch_steps / max_batch_sines terms; width available. Throws
+  /// std::invalid_argument otherwise.
+  ScenarioBatch(int width, std::span<const BatchLane> lanes);
+
+  int width = 0;
+  int lanes = 0;
+  PlantKind kind = PlantKind::cart_pendulum;
+  std::vector<double> g, L, m1, m2;
+  std::array<std::vector<double>, 4> x0;
+  std::vector<double> constant;
+  std::size_t step_count = 0;   // max over the lanes
+  std::size_t sine_count = 0;   // max over the lanes (noise expanded into its sines)
+  std::vector<double> step_t, step_value, step_present;                   // present: 1 or 0
+  std::vector<double> sine_amplitude, sine_omega, sine_phase, sine_present;
+};
+
+/// True when the scenario's disturbance fits a batch lane (term counts above).
+bool fits_batch_lane(const Disturbance& disturbance);
+
+/// Simulates every lane of `batch`: the controller (its law, gains, modes, observer,
+/// u_max) with the model `model` (what the controller and observer assume) over each
+/// lane's true plant, for `options` (record_every must be 0). out.size() == batch.lanes;
+/// out[i] is lane i's result (trajectory left empty; nothing allocated).
+void simulate_batch(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
+                    const SimulationOptions& options, std::span<SimulationResult> out);
+
+}  // namespace smctune

@@ -1,0 +1,100 @@
+#pragma once
+// Lane maths: what lets the closed loop be written once for a plain `double` and for an
+// xsimd batch of doubles (one scenario per lane, docs/batch-backend.md). Generic code
+// writes value branches as masks and selects, so the same lines read like scalar code:
+//
+//   select(m, a, b)   a where m holds, else b   (double: m ? a : b; batch: lane-wise blend)
+//   any(m), all(m)    some / every lane holds   (double: m itself)
+//   && || !           lane-wise logic on masks (bool and batch_bool alike)
+//   MaskOf<T>         bool for double, xsimd::batch_bool<double, A> for a batch
+//
+// The double overloads live here (namespace smctune, found by ordinary lookup); the batch
+// overloads are xsimd's own (xsimd::select, xsimd::any, xsimd::all, xsimd::sin ...), found
+// by argument-dependent lookup when the templates are instantiated with a batch, so no
+// header above this one includes xsimd. Generic code calls the maths unqualified after
+// `using std::sin;` etc. Every helper keeps the scalar semantics exactly, NaN included:
+// select_max(a, b) is std::max (b only if a < b), clamp_like_std is std::clamp.
+#include <cmath>
+#include <type_traits>
+#include <utility>
+
+namespace smctune {
+
+template <class T>
+using MaskOf = decltype(std::declval<const T&>() < std::declval<const T&>());
+
+template <class T>
+inline constexpr bool is_scalar_lane = std::is_same_v<MaskOf<T>, bool>;
+
+template <class T>
+inline T select(bool mask, const T& if_true, const T& if_false) {
+  return mask ? if_true : if_false;
+}
+inline bool any(bool mask) { return mask; }
+inline bool all(bool mask) { return mask; }
+
+/// std::max(a, b): b where a < b, else a (a NaN a stays NaN).
+template <class T>
+inline T select_max(const T& a, const T& b) {
+  return select(a < b, b, a);
+}
+
+/// std::clamp(v, lo, hi): lo where v < lo, hi where hi < v, else v (NaN stays NaN).
+template <class T>
+inline T clamp_like_std(const T& v, double lo, double hi) {
+  return select(v < T(lo), T(lo), select(T(hi) < v, T(hi), v));
+}
+
+/// sign(v) in {-1, 0, 1}; 0 for v = 0 and for NaN.
+template <class T>
+inline T sign_of(const T& v) {
+  return select(v > T(0.0), T(1.0), select(v < T(0.0), T(-1.0), T(0.0)));
+}
+
+/// {sin x, cos x}. A double: std::sin and std::cos (the scalar path's bits). A batch:
+/// xsimd::sincos, one argument reduction for both (the plant and the controller's model
+/// share it, sim/closed_loop.hpp).
+template <class T>
+inline std::pair<T, T> sin_cos(const T& x) {
+  if constexpr (is_scalar_lane<T>) {
+    using std::cos;
+    using std::sin;
+    return {sin(x), cos(x)};
+  } else {
+    return sincos(x);  // xsimd::sincos, by argument-dependent lookup
+  }
+}
+
+/// Powers a^e of one base a >= 0 (a = 0 gives 0 for e > 0; NaN stays NaN). A double (or
+/// another scalar type, e.g. ceres::Jet in the reaching-time fit): pow(a, e), the scalar
+/// path's bits. A batch: exp(e log a) with log a computed once
+/// for every exponent (the reaching laws raise one |s| to up to four powers): within a
+/// few ulp of pow for the magnitudes a loop sees (relative error about
+/// (|e log a| + 2) * 2^-52; docs/batch-backend.md "Agreement").
+template <class T>
+class PowersOf {
+ public:
+  explicit PowersOf(const T& a) : a_(a) {
+    if constexpr (!is_scalar_lane<T>) log_a_ = log(a);  // xsimd::log, by argument-dependent lookup
+  }
+  T operator()(double e) const {
+    if constexpr (is_scalar_lane<T>) {
+      using std::pow;  // double, or an automatic-differentiation scalar (ceres::pow by lookup)
+      return pow(a_, T(e));
+    } else {
+      return exp(T(e) * log_a_);  // xsimd::exp
+    }
+  }
+
+ private:
+  T a_;
+  T log_a_{};
+};
+
+/// dst = value where mask holds (a finished lane keeps its last value).
+template <class T, class M>
+inline void assign_where(const M& mask, T& dst, const T& value) {
+  dst = select(mask, value, dst);
+}
+
+}  // namespace smctune
