@@ -20,6 +20,8 @@ struct Provenance {
   int ranks = 1;                        // MPI ranks (mpirun -np; docs/cluster.md)
   bool resumed = false;                 // --resume
   std::string host;                     // gethostname(2)
+  std::string backend = "scalar";       // --backend as run: scalar | batch (docs/batch-backend.md)
+  int batch_width = 0;                  // lanes per batch (0: scalar)
 };
 
 }  // namespace smctune
