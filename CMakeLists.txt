@@ -18,7 +18,7 @@ project(smctune VERSION 0.1.0 LANGUAGES CXX)
 #   scenario    scenario-set specs and their resolution
 #   evaluate    the evaluator (TBB), [objective] spec, evaluation inputs
 #   fit         reaching-time models and the gain surrogate (Ceres), [fit] settings
-#   tune        parameter space, NLopt tuner, Pareto sweep, [tune] and [pareto] settings
+#   tune        parameter space, NLopt and pagmo tuner, Pareto fronts, [tune] and [pareto] settings
 #   study       the study file: TOML -> typed settings (toml++ is private to it)
 #   report      JSON, CSV, figures, the evaluation log file, the paper reproduction
 #   cli         the smctune executable, provenance
@@ -50,6 +50,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED)   # header-only: Boost.Math quadrature
 find_package(Catch2 2 REQUIRED)
+find_package(Pagmo REQUIRED)       # multi-objective fronts (NSGA-II, MOEA/D, hypervolume), tune stages
 # MPI ranks (docs/cluster.md): optional, on by default when an MPI is found.
 option(SMCTUNE_WITH_MPI "distribute evaluations over MPI ranks when MPI is found" ON)
 if(SMCTUNE_WITH_MPI)
@@ -136,7 +137,7 @@ else()
 endif()
 set_target_properties(smctune_evaluate PROPERTIES SOURCES "${SMCTUNE_EVALUATE_SOURCES}")
 smctune_module(fit DEPENDS scenario PUBLIC Ceres::ceres)
-smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt)
+smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt Pagmo::pagmo)
 smctune_module(study DEPENDS tune PRIVATE tomlplusplus::tomlplusplus)
 smctune_module(report DEPENDS study PUBLIC nlohmann_json::nlohmann_json)
 

@@ -23,6 +23,7 @@ TEST_CASE("default settings are admissible", "[settings]") {
   CHECK_FALSE(FitSettings{}.Validate());
   ParetoSettings pareto;
   pareto.weights = {0.25, 0.75};
+  pareto.reference = std::array<double, 2>{10.0, 100.0};
   CHECK_FALSE(pareto.Validate());
 }
 

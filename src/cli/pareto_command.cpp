@@ -1,7 +1,10 @@
-// smctune pareto STUDY [--set ...] [--threads N] [--seed S] [--quiet] [--json] [--out DIR]
-// The speed-versus-chattering front: one tune per weight of the study's [pareto] table
-// (src/tune/pareto_sweep.hpp) into <out>/w_<i>/, the front in pareto.json, pareto.csv
-// and pareto.png/.svg.
+// smctune pareto STUDY [--resume] [--set ...] [--threads N] [--seed S] [--quiet] [--json] [--out DIR]
+// The speed-versus-chattering fronts of every law of the study's [pareto] table by every
+// method (src/tune/pareto_study.hpp): pareto.json, pareto.csv, the figures, and one
+// evaluation log per run (<out>/<law>_<method>.log, the checkpoint `--resume` replays).
+// SIGINT: the evaluation in progress finishes, the runs done so far are written, exit 130.
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,61 +14,129 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
-#include "cli/provenance.hpp"
 #include "report/evaluation_log.hpp"
 #include "report/pareto_report.hpp"
-#include "report/tune_report.hpp"
 #include "study/study_problems.hpp"
 
 namespace smctune::cli {
 namespace {
 
-void run_pareto(const CommonOptions& o) {
-  const Study study = load_study_with_overrides(o);
-  std::optional<tbb::global_control> threads;
-  if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
-  const ParetoProblem problem = pareto_problem(study);
-  const std::filesystem::path out_dir = output_directory(o, study);
-  const std::string fingerprint = run_fingerprint(o, study);
-  TuneStudyOptions options;
-  options.progress = default_progress_mode(o.quiet);
-  // Each weight's run: its own checkpoint and tune result in <out>/w_<i>/.
-  std::unique_ptr<EvaluationLog> log;
-  ParetoHooks hooks;
-  hooks.checkpoint = [&](std::size_t, double w, const std::string& dir) -> EvaluationCheckpoint* {
-    const std::size_t dimension = problem.tune.free.size();
-    log = std::make_unique<EvaluationLog>(out_dir / dir / "evaluations.log",
-                                          evaluation_log_fingerprint(fingerprint + "\npareto weight " + std::to_string(w)), dimension,
-                                          logged_objective_names(), false);
-    return log.get();
-  };
-  hooks.point_done = [&](std::size_t, const std::string& dir, const TuneStudyResult& result) {
-    write_tune_result(out_dir / dir, result, gather_provenance(o.threads, false));
-  };
-  const ParetoResult result = pareto_sweep(problem, options, hooks);
-  const nlohmann::json doc = write_pareto_result(out_dir, result);
-  if (o.json) {
-    std::cout << doc.dump(2) << '\n';
-    return;
+std::atomic<bool> g_pareto_interrupted{false};
+
+extern "C" void on_pareto_sigint(int) {
+  if (g_pareto_interrupted.exchange(true)) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
   }
-  std::printf("pareto %s: %s (speed) against %s (chattering), means over the tuning set\n", study.name.c_str(),
-              doc["speed"].get<std::string>().c_str(), doc["chattering"].get<std::string>().c_str());
-  std::printf("%8s %14s %14s %s\n", "weight", "speed", "chattering", "front");
-  std::printf("%8s %14.6g %14.6g %s\n", "paper", doc["baseline"]["speed"].get<double>(),
-              doc["baseline"]["chattering"].get<double>(), "(reference)");
-  for (const auto& p : doc["points"])
-    std::printf("%8.3g %14.6g %14.6g %s\n", p["weight"].get<double>(), p["speed"].get<double>(),
-                p["chattering"].get<double>(), p["non_dominated"].get<bool>() ? "yes" : "dominated");
-  std::printf("wrote %s/pareto.json, pareto.csv, pareto.png/.svg and one tune result per weight\n",
+}
+
+struct ParetoOptions {
+  CommonOptions common;
+  bool resume = false;
+};
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+void print_summary(const nlohmann::json& doc, const std::filesystem::path& out_dir) {
+  std::printf("pareto %s: %s (speed) against %s (chattering), means over the tuning set; reference point (%g, %g)\n",
+              doc["study"].get<std::string>().c_str(), doc["speed"].get<std::string>().c_str(),
+              doc["chattering"].get<std::string>().c_str(), doc["reference"][0].get<double>(),
+              doc["reference"][1].get<double>());
+  std::printf("%-6s %-9s %6s %9s %6s %12s\n", "law", "method", "evals", "feasible", "front", "hypervolume");
+  for (const auto& run : doc["runs"])
+    std::printf("%-6s %-9s %6ld %9ld %6zu %12.5f\n", run["law"].get<std::string>().c_str(),
+                run["method"].get<std::string>().c_str(), run["evaluations"].get<long>(),
+                run["feasible_evaluations"].get<long>(), run["front_size"].get<std::size_t>(),
+                run["hypervolume"].get<double>());
+  std::printf("\n%-6s %6s %12s %22s %22s\n", "law", "front", "hypervolume", "knee (speed, chatt.)", "paper (speed, chatt.)");
+  for (const auto& law : doc["laws"]) {
+    char knee[64] = "-";
+    if (law.contains("knee"))
+      std::snprintf(knee, sizeof knee, "%.4g, %.4g", law["knee"]["speed"].get<double>(), law["knee"]["chattering"].get<double>());
+    char paper[64];
+    std::snprintf(paper, sizeof paper, "%.4g, %.4g%s", law["paper"]["speed"].get<double>(),
+                  law["paper"]["chattering"].get<double>(), law["paper"]["feasible"].get<bool>() ? "" : " (infeasible)");
+    std::printf("%-6s %6zu %12.5f %22s %22s\n", upper(law["law"].get<std::string>()).c_str(),
+                law["front_size"].get<std::size_t>(), law["hypervolume"].get<double>(), knee, paper);
+  }
+  std::printf("\nshare of the row law's front dominated by the column law's front:\n%-6s", "");
+  for (const auto& law : doc["laws"]) std::printf(" %6s", upper(law["law"].get<std::string>()).c_str());
+  std::printf("\n");
+  for (const auto& row : doc["laws"]) {
+    const std::string r = row["law"].get<std::string>();
+    std::printf("%-6s", upper(r).c_str());
+    for (const auto& col : doc["laws"]) {
+      const std::string c = col["law"].get<std::string>();
+      if (c == r) std::printf(" %6s", "-");
+      else std::printf(" %5.0f%%", 100.0 * doc["dominated_share"][r][c].get<double>());
+    }
+    std::printf("\n");
+  }
+  std::printf("\nverdict on \"%s\": %s\n  %s\n", doc["verdict"]["claim"].get<std::string>().c_str(),
+              doc["verdict"]["outcome"].get<std::string>().c_str(), doc["verdict"]["text"].get<std::string>().c_str());
+  std::printf("wrote %s/pareto.json, pareto.csv, pareto_paper.csv, hypervolume.csv, pareto.png/.svg, "
+              "hypervolume.png/.svg and one evaluation log per run\n",
               out_dir.string().c_str());
+}
+
+void run_pareto(const ParetoOptions& o) {
+  const Study study = load_study_with_overrides(o.common);
+  std::optional<tbb::global_control> threads;
+  if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
+  const ParetoProblem problem = pareto_problem(study);
+  const std::filesystem::path out_dir = output_directory(o.common, study);
+  const std::string fingerprint = run_fingerprint(o.common, study);
+  std::vector<std::unique_ptr<EvaluationLog>> logs;
+  ParetoHooks hooks;
+  hooks.checkpoint = [&](LawKind law, ParetoMethod method, std::size_t dimension,
+                         const std::vector<std::string>& names) -> EvaluationCheckpoint* {
+    const std::string run = std::string(to_string(law)) + "_" + std::string(to_string(method));
+    std::filesystem::create_directories(out_dir);
+    logs.push_back(std::make_unique<EvaluationLog>(out_dir / (run + ".log"),
+                                                   evaluation_log_fingerprint(fingerprint + "\npareto run " + run),
+                                                   dimension, names, o.resume));
+    return logs.back().get();
+  };
+  const bool quiet = o.common.quiet || o.common.json;
+  hooks.run_done = [&](const ParetoRun& run) {
+    if (quiet) return;
+    std::fprintf(stderr, "pareto: %s %s: %zu evaluations, %ld feasible, front %zu, hypervolume %.5f\n",
+                 std::string(to_string(run.law)).c_str(), std::string(to_string(run.method)).c_str(), run.samples.size(),
+                 run.feasible, run.front.size(), run.hypervolume);
+  };
+  g_pareto_interrupted = false;
+  struct sigaction action {};
+  action.sa_handler = on_pareto_sigint;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous {};
+  sigaction(SIGINT, &action, &previous);
+  std::optional<ParetoResult> result;
+  try {
+    result = pareto_study(problem, &g_pareto_interrupted, hooks);
+  } catch (...) {
+    sigaction(SIGINT, &previous, nullptr);
+    throw;
+  }
+  sigaction(SIGINT, &previous, nullptr);
+  const nlohmann::json doc = write_pareto_result(out_dir, *result);
+  if (o.common.json) std::cout << doc.dump(2) << '\n';
+  else print_summary(doc, out_dir);
+  std::fflush(stdout);
+  if (result->interrupted) throw Interrupted("partial fronts written to " + out_dir.string() + "; continue with --resume");
 }
 
 }  // namespace
 
 void add_pareto_command(CLI::App& app) {
-  auto options = std::make_shared<CommonOptions>();
-  CLI::App* cmd = app.add_subcommand("pareto", "speed-versus-chattering front: one tune per weight of [pareto]");
-  add_common_options(*cmd, *options);
+  auto options = std::make_shared<ParetoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "pareto", "speed-versus-chattering fronts of each law of [pareto] (NSGA-II, MOEA/D, epsilon constraint, weighted sum)");
+  add_common_options(*cmd, options->common);
+  cmd->add_flag("--resume", options->resume, "replay <out>/<law>_<method>.log as a cache and continue the runs");
   cmd->callback([options] { run_pareto(*options); });
 }
 

@@ -1,75 +1,288 @@
 #include "report/pareto_report.hpp"
 
-#include <algorithm>
 #include <cstdio>
-#include <numeric>
 
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/tune_report.hpp"
+#include "sim/controller_parameters.hpp"
 
 namespace smctune {
 namespace {
 
-std::string pareto_plot_script(const std::string& speed, const std::string& chattering) {
-  std::string body =
-      "set datafile separator ','\nset grid\nset key top right\n"
-      "set xlabel " + gnuplot_quote("mean " + speed + " over the tuning set") + "\nset ylabel " +
-      gnuplot_quote("mean " + chattering + " over the tuning set") + "\n"
-      "set title 'Speed versus chattering: tuned gains for each weight, and the paper''s gains'\n"
-      "plot 'pareto.csv' using 3:4 with points pt 7 ps 1.5 title 'tuned (weighted sum)', "
-      "'' using ($6 > 0 ? $3 : 1/0):4 with lines lw 1.5 title 'non-dominated front', "
-      "'pareto_baseline.csv' using 1:2 with points pt 5 ps 2 title 'paper gains'\n";
-  return png_and_svg_script("pareto", 900, 650, body);
+std::string number(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+nlohmann::json margins_json(const std::vector<std::string>& labels, const std::vector<double>& g) {
+  nlohmann::json m = nlohmann::json::object();
+  for (std::size_t i = 0; i < labels.size() && i < g.size(); ++i) m[labels[i]] = -g[i];
+  return m;
+}
+
+nlohmann::json heldout_json(const ParetoResult& r, const HeldoutValues& h) {
+  return {{"speed", h.objectives[0]},
+          {"chattering", h.objectives[1]},
+          {"feasible", h.feasible()},
+          {"violation", h.violation},
+          {"margins", margins_json(r.limit_labels, h.g)}};
+}
+
+const ParetoSample& sample_of(const ParetoResult& r, const LawFront::Member& m) {
+  return r.runs[m.run].samples[r.runs[m.run].front[m.point].sample];
+}
+
+nlohmann::json run_json(const ParetoResult& r, const ParetoRun& run) {
+  nlohmann::json front = nlohmann::json::array();
+  for (const ParetoFrontPoint& fp : run.front) {
+    const ParetoSample& s = run.samples[fp.sample];
+    nlohmann::json p = {{"evaluation", s.index},         {"speed", s.objectives[0]},
+                        {"chattering", s.objectives[1]}, {"feasible", s.feasible()},
+                        {"violation", s.violation},      {"margins", margins_json(r.limit_labels, s.g)},
+                        {"knee", fp.knee},               {"on_law_front", fp.on_law_front},
+                        {"gains", controller_gains_json(fp.gains)}};
+    if (fp.heldout) p["heldout"] = heldout_json(r, *fp.heldout);
+    front.push_back(p);
+  }
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& c : run.curve) curve.push_back({c.evaluations, c.hypervolume});
+  return {{"law", to_string(run.law)},
+          {"method", to_string(run.method)},
+          {"seed", run.seed},
+          {"parameters", run.parameters},
+          {"evaluations", run.samples.size()},
+          {"feasible_evaluations", run.feasible},
+          {"front_size", run.front.size()},
+          {"hypervolume", run.hypervolume},
+          {"hypervolume_curve", curve},
+          {"front", front}};
+}
+
+nlohmann::json law_json(const ParetoResult& r, const LawFront& lf) {
+  nlohmann::json front = nlohmann::json::array();
+  for (const auto& m : lf.points) {
+    const ParetoSample& s = sample_of(r, m);
+    front.push_back({{"method", to_string(r.runs[m.run].method)},
+                     {"evaluation", s.index},
+                     {"speed", s.objectives[0]},
+                     {"chattering", s.objectives[1]}});
+  }
+  nlohmann::json paper = {{"speed", lf.paper.objectives[0]},
+                          {"chattering", lf.paper.objectives[1]},
+                          {"feasible", lf.paper.violation <= 0.0},
+                          {"violation", lf.paper.violation},
+                          {"margins", margins_json(r.limit_labels, lf.paper.g)},
+                          {"gains", controller_gains_json(lf.paper.gains)}};
+  if (lf.paper.heldout) paper["heldout"] = heldout_json(r, *lf.paper.heldout);
+  nlohmann::json j = {{"law", to_string(lf.law)},
+                      {"hypervolume", lf.hypervolume},
+                      {"front_size", lf.points.size()},
+                      {"front", front},
+                      {"paper", paper}};
+  if (!lf.points.empty()) j["knee"] = front[lf.knee];
+  return j;
+}
+
+std::string gain_header() {
+  std::string h;
+  for (auto name : tunable_controller_parameters()) h += "," + std::string(name);
+  return h;
+}
+
+std::string gain_row(const ControllerSpec& c) {
+  std::string row;
+  for (auto name : tunable_controller_parameters()) row += "," + number(controller_parameter(c, name));
+  return row;
 }
 
 std::string pareto_csv(const ParetoResult& r) {
-  std::string csv = "weight,directory,speed,chattering,heldout_speed,non_dominated\n";
-  // Sorted by speed so that the front draws as a line.
-  std::vector<std::size_t> order(r.points.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r.points[a].speed < r.points[b].speed; });
-  for (std::size_t i : order) {
-    const ParetoPoint& p = r.points[i];
-    char line[256];
-    std::snprintf(line, sizeof line, "%.17g,%s,%.17g,%.17g,%.17g,%d\n", p.weight, p.directory.c_str(), p.speed,
-                  p.chattering, p.heldout_speed.value_or(0.0), p.non_dominated ? 1 : 0);
-    csv += line;
+  std::string csv = "law,method,evaluation,speed,chattering,feasible,violation";
+  for (const auto& l : r.limit_labels) csv += ",margin " + l;
+  csv += ",knee,on_law_front,heldout_speed,heldout_chattering,heldout_feasible,heldout_violation" + gain_header() + "\n";
+  for (const ParetoRun& run : r.runs)
+    for (const ParetoFrontPoint& fp : run.front) {
+      const ParetoSample& s = run.samples[fp.sample];
+      csv += std::string(to_string(run.law)) + "," + std::string(to_string(run.method)) + "," + std::to_string(s.index) +
+             "," + number(s.objectives[0]) + "," + number(s.objectives[1]) + "," + (s.feasible() ? "1" : "0") + "," +
+             number(s.violation);
+      for (double g : s.g) csv += "," + number(-g);
+      csv += std::string(",") + (fp.knee ? "1" : "0") + "," + (fp.on_law_front ? "1" : "0");
+      if (fp.heldout)
+        csv += "," + number(fp.heldout->objectives[0]) + "," + number(fp.heldout->objectives[1]) + "," +
+               (fp.heldout->feasible() ? "1" : "0") + "," + number(fp.heldout->violation);
+      else
+        csv += ",,,,";
+      csv += gain_row(fp.gains) + "\n";
+    }
+  return csv;
+}
+
+std::string paper_csv(const ParetoResult& r) {
+  std::string csv = "law,speed,chattering,feasible,heldout_speed,heldout_chattering,heldout_feasible\n";
+  for (const LawFront& lf : r.laws) {
+    csv += std::string(to_string(lf.law)) + "," + number(lf.paper.objectives[0]) + "," + number(lf.paper.objectives[1]) +
+           "," + (lf.paper.violation <= 0.0 ? "1" : "0");
+    if (lf.paper.heldout)
+      csv += "," + number(lf.paper.heldout->objectives[0]) + "," + number(lf.paper.heldout->objectives[1]) + "," +
+             (lf.paper.heldout->feasible() ? "1" : "0");
+    else
+      csv += ",,,";
+    csv += "\n";
   }
   return csv;
+}
+
+std::string hypervolume_csv(const ParetoResult& r) {
+  std::string csv = "law,method,evaluations,hypervolume\n";
+  for (const ParetoRun& run : r.runs)
+    for (const auto& c : run.curve)
+      csv += std::string(to_string(run.law)) + "," + std::string(to_string(run.method)) + "," +
+             std::to_string(c.evaluations) + "," + number(c.hypervolume) + "\n";
+  return csv;
+}
+
+// Blocks separated by two blank lines (gnuplot `index`): one per law's front; then the
+// paper's points, one block per law.
+std::string fronts_dat(const ParetoResult& r) {
+  std::string dat;
+  for (const LawFront& lf : r.laws) {
+    dat += "# " + std::string(to_string(lf.law)) + " front: speed chattering\n";
+    for (const auto& m : lf.points) {
+      const ParetoSample& s = sample_of(r, m);
+      dat += number(s.objectives[0]) + " " + number(s.objectives[1]) + "\n";
+    }
+    if (lf.points.empty()) dat += "NaN NaN\n";
+    dat += "\n\n";
+  }
+  for (const LawFront& lf : r.laws)
+    dat += "# " + std::string(to_string(lf.law)) + " paper gains\n" + number(lf.paper.objectives[0]) + " " +
+           number(lf.paper.objectives[1]) + "\n\n\n";
+  return dat;
+}
+
+std::string hypervolume_dat(const ParetoResult& r) {
+  std::string dat;
+  for (const ParetoRun& run : r.runs) {
+    dat += "# " + std::string(to_string(run.law)) + " " + std::string(to_string(run.method)) + "\n";
+    for (const auto& c : run.curve) dat += std::to_string(c.evaluations) + " " + number(c.hypervolume) + "\n";
+    dat += "\n\n";
+  }
+  return dat;
+}
+
+const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+std::string fronts_script(const ParetoResult& r) {
+  std::string plot;
+  const std::size_t L = r.laws.size();
+  for (std::size_t i = 0; i < L; ++i) {
+    const std::string law = upper(to_string(r.laws[i].law));
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "%s'pareto_fronts.dat' index %zu using 1:2 with linespoints lw 2 pt 7 ps 0.8 lc rgb '%s' title '%s "
+                  "tuned front (hv %.3f)', '' index %zu using 1:2 with points pt 5 ps 2.2 lc rgb '%s' title '%s paper gains'",
+                  i ? ", " : "", i, kColours[i % 6], law.c_str(), r.laws[i].hypervolume, L + i, kColours[i % 6], law.c_str());
+    plot += b;
+  }
+  const std::string body =
+      "set grid\nset key outside right top\nset logscale y\n"
+      "set xlabel " + gnuplot_quote("mean " + r.settings.speed + " over the tuning set") + "\nset ylabel " +
+      gnuplot_quote("mean " + r.settings.chattering + " over the tuning set (log)") + "\n" +
+      "set title " + gnuplot_quote("Speed versus chattering, feasible non-dominated points of every method, per law") +
+      "\nplot " + plot + "\n";
+  return png_and_svg_script("pareto", 1100, 650, body);
+}
+
+std::string hypervolume_script(const ParetoResult& r) {
+  const std::size_t L = r.laws.size();
+  std::string body = "set grid\nset multiplot layout 1," + std::to_string(L) +
+                     " title 'Hypervolume (reference box normalised) against evaluations'\n"
+                     "set xlabel 'evaluations'\nset ylabel 'hypervolume'\nset key bottom right\nset yrange [0:*]\n";
+  for (std::size_t i = 0; i < L; ++i) {
+    body += "set title '" + upper(to_string(r.laws[i].law)) + "'\nplot ";
+    bool first = true;
+    for (std::size_t k = 0; k < r.runs.size(); ++k) {
+      if (r.runs[k].law != r.laws[i].law) continue;
+      const std::size_t m = static_cast<std::size_t>(r.runs[k].method);
+      body += std::string(first ? "" : ", ") + "'hypervolume.dat' index " + std::to_string(k) +
+              " using 1:2 with lines lw 2 lc rgb '" + kColours[m % 6] + "' title '" + std::string(to_string(r.runs[k].method)) + "'";
+      first = false;
+    }
+    if (first) body += "NaN notitle";
+    body += "\n";
+  }
+  body += "unset multiplot\n";
+  return png_and_svg_script("hypervolume", 1500, 500, body);
 }
 
 }  // namespace
 
 nlohmann::json pareto_json(const ParetoResult& r) {
-  nlohmann::json points = nlohmann::json::array();
-  for (const ParetoPoint& p : r.points) {
-    nlohmann::json j = {{"weight", p.weight},   {"directory", p.directory},
-                        {"speed", p.speed},     {"chattering", p.chattering},
-                        {"gains", controller_gains_json(p.gains)}, {"termination", p.termination.text()},
-                        {"non_dominated", p.non_dominated}};
-    if (p.heldout_speed) {
-      j["heldout_speed"] = *p.heldout_speed;
-      j["heldout_chattering"] = *p.heldout_chattering;
-    }
-    points.push_back(j);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const ParetoRun& run : r.runs) runs.push_back(run_json(r, run));
+  nlohmann::json laws = nlohmann::json::array();
+  for (const LawFront& lf : r.laws) laws.push_back(law_json(r, lf));
+  nlohmann::json limits = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.limits.size(); ++i) {
+    nlohmann::json l = {{"label", r.limit_labels[i]}, {"limit", r.limits[i].limit}};
+    if (i < r.heldout_limits.size()) l["heldout_limit"] = r.heldout_limits[i].limit;
+    limits.push_back(l);
   }
+  nlohmann::json shares = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.laws.size(); ++i) {
+    nlohmann::json row = nlohmann::json::object();
+    for (std::size_t j = 0; j < r.laws.size(); ++j)
+      if (i != j) row[std::string(to_string(r.laws[j].law))] = r.dominated_share[i][j];
+    shares[std::string(to_string(r.laws[i].law))] = row;
+  }
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& s : r.segments)
+    segments.push_back({{"law", to_string(s.law)}, {"speed_from", s.speed_from}, {"speed_to", s.speed_to}, {"points", s.points}});
+  nlohmann::json methods = nlohmann::json::array(), law_names = nlohmann::json::array();
+  for (auto m : r.settings.methods) methods.push_back(to_string(m));
+  for (auto l : r.settings.laws) law_names.push_back(to_string(l));
   return {{"study", r.study},
           {"seed", r.seed},
-          {"speed", r.speed},
-          {"chattering", r.chattering},
-          {"baseline", {{"speed", r.baseline_speed}, {"chattering", r.baseline_chattering}}},
-          {"points", points}};
+          {"speed", r.settings.speed},
+          {"chattering", r.settings.chattering},
+          {"reference", {(*r.settings.reference)[0], (*r.settings.reference)[1]}},
+          {"settings",
+           {{"laws", law_names},
+            {"methods", methods},
+            {"budget", r.settings.budget},
+            {"population", r.settings.population},
+            {"epsilon_points", r.settings.epsilon_points},
+            {"weights", r.settings.weights}}},
+          {"requirements", {{"baseline", "the paper's PDPRL gains on each set"}, {"limits", limits}}},
+          {"interrupted", r.interrupted},
+          {"runs", runs},
+          {"laws", laws},
+          {"dominated_share", shares},
+          {"segments", segments},
+          {"verdict",
+           {{"claim", "the PDPRL beats FPRL and DPRL once each is tuned"},
+            {"outcome", r.verdict.outcome},
+            {"text", r.verdict.text}}}};
 }
 
 nlohmann::json write_pareto_result(const std::filesystem::path& directory, const ParetoResult& r) {
-  char base_line[128];
-  std::snprintf(base_line, sizeof base_line, "speed,chattering\n%.17g,%.17g\n", r.baseline_speed, r.baseline_chattering);
   const nlohmann::json doc = pareto_json(r);
   write_file_atomic(directory / "pareto.csv", pareto_csv(r));
-  write_file_atomic(directory / "pareto_baseline.csv", base_line);
+  write_file_atomic(directory / "pareto_paper.csv", paper_csv(r));
+  write_file_atomic(directory / "hypervolume.csv", hypervolume_csv(r));
+  write_file_atomic(directory / "pareto_fronts.dat", fronts_dat(r));
+  write_file_atomic(directory / "hypervolume.dat", hypervolume_dat(r));
   write_file_atomic(directory / "pareto.json", doc.dump(2) + "\n");
-  render_gnuplot(directory / "pareto.gp", pareto_plot_script(r.speed, r.chattering));
+  render_gnuplot(directory / "pareto.gp", fronts_script(r));
+  render_gnuplot(directory / "hypervolume.gp", hypervolume_script(r));
   return doc;
 }
 

@@ -1,17 +1,22 @@
 #pragma once
-// The outputs of `smctune pareto` (tune/pareto_sweep.hpp), written atomically:
-//   pareto.json            study, seed, speed, chattering, baseline {speed, chattering},
-//                          points [{weight, directory, speed, chattering, heldout_speed,
-//                          heldout_chattering, gains, termination, non_dominated}]
-//   pareto.csv             the points sorted by speed (the front draws as a line)
-//   pareto_baseline.csv    the paper's gains
-//   pareto.gp, pareto.png, pareto.svg   the figure (gnuplot)
-// Each point's own tune result lives in <directory>/w_<i>/ (report/tune_report.hpp).
+// The outputs of `smctune pareto` (tune/pareto_study.hpp; every field in docs/pareto.md),
+// written atomically into the output directory:
+//   pareto.json        settings, limits, every run (law, method, hypervolume and its
+//                      curve, the front with objectives, margins, held-out values and
+//                      all gains), every law's front, the paper's points, dominance
+//                      shares, segments and the verdict
+//   pareto.csv         one row per front point of every run
+//   pareto_paper.csv   the paper's gains of each law (tuning and held-out objectives)
+//   hypervolume.csv    law, method, evaluations, hypervolume (the curves)
+//   pareto_fronts.dat, hypervolume.dat   plot data (one block per law / run)
+//   pareto.gp/.png/.svg       the fronts of the laws with the paper's points
+//   hypervolume.gp/.png/.svg  hypervolume against evaluations, one panel per law
+// Each run's evaluation log (its checkpoint) is <law>_<method>.log beside them (cli/).
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
-#include "tune/pareto_sweep.hpp"
+#include "tune/pareto_study.hpp"
 
 namespace smctune {
 

@@ -31,6 +31,7 @@ ParetoProblem pareto_problem(const Study& study) {
   p.study_fixed_time = study.fixed_time;
   p.tuning = evaluation_inputs(study, p.tune.scenario_set);
   if (!p.tune.heldout_set.empty()) p.heldout = evaluation_inputs(study, p.tune.heldout_set);
+  p.requirements = study.requirements;
   return p;
 }
 

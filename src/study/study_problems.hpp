@@ -7,7 +7,7 @@
 
 #include "fit/reaching_fit_study.hpp"
 #include "study/study.hpp"
-#include "tune/pareto_sweep.hpp"
+#include "tune/pareto_study.hpp"
 #include "tune/tune_study.hpp"
 
 namespace smctune {

@@ -407,6 +407,13 @@ TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const
   if (settings.max_time > 0.0)
     state.run_deadline = state.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings.max_time));
   state.summary.start_decision = space.decision(space.baseline());
+  if (!options.start.empty()) {
+    if (options.start.size() != space.dimension())
+      throw std::invalid_argument("run_tuner: start point of dimension " + std::to_string(options.start.size()) +
+                                  ", space of dimension " + std::to_string(space.dimension()));
+    for (std::size_t i = 0; i < options.start.size(); ++i)
+      state.summary.start_decision[i] = std::clamp(options.start[i], 0.0, 1.0);
+  }
 
   for (std::size_t i = 0; i < settings.stages.size(); ++i) {
     const TuneStage& stage = settings.stages[i];

@@ -3,7 +3,7 @@
 // global search then a local polish) over a ParameterSpace, minimising a TuningCost.
 //
 // - Each stage starts from the best point so far (the first from the baseline gains,
-//   clamped into the box) and stops on its evaluation cap, its time budget, the run's
+//   clamped into the box, or from TuneRunOptions::start when given: a warm start) and stops on its evaluation cap, its time budget, the run's
 //   time budget, its tolerances (ftol_rel, xtol_rel), or an interrupt.
 // - nlopt::srand(stage seed) in this (the optimising) thread before each stage; the
 //   stage seed mixes the run seed and the stage index (splitmix64).
@@ -46,6 +46,7 @@ struct TuneRunOptions {
   EvaluationCheckpoint* log = nullptr;          // null: no checkpoint
   const std::atomic<bool>* interrupt = nullptr;  // null: not interruptible
   ProgressReporter* progress = nullptr;          // null: silent
+  std::vector<double> start;                     // first stage's start (unit box); empty: the baseline
 };
 
 /// Why a stage (or the run) stopped.

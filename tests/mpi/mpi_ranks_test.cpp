@@ -200,11 +200,19 @@ TEST_CASE("mpirun tune: 2 ranks give one process's bytes", "[mpi][tune]") {
 
 TEST_CASE("mpirun pareto: 2 ranks give one process's bytes", "[mpi][pareto]") {
   const std::string dir = test::temporary_directory("mpi-pareto");
-  test::write_text(dir + "/s.toml", kStudy + R"([[tune.stage]]
+  test::write_text(dir + "/s.toml", kStudy + R"([tune.free.r1]
+lower = 0.1
+upper = 0.9
+[[tune.stage]]
 algorithm = "LN_BOBYQA"
 max_evaluations = 12
 [pareto]
-weights = [0.0, 0.5, 1.0]
+laws = ["fprl", "pdprl"]
+budget = 16
+population = 8
+epsilon_points = 2
+weights = [0.0, 1.0]
+reference = [3.0, 100000.0]
 )");
   const auto one = test::run_cli("pareto '" + dir + "/s.toml' --quiet --out '" + dir + "/one'");
   INFO(one.err);
@@ -215,7 +223,7 @@ weights = [0.0, 0.5, 1.0]
   // stdout names the output directory, which differs; the front's rows do not.
   const auto rows = [](const std::string& text) { return text.substr(0, text.find("wrote ")); };
   CHECK(rows(one.out) == rows(two.out));
-  CHECK(expect_same_tree(dir + "/one", dir + "/two") >= 3 + 3 * 4);
+  CHECK(expect_same_tree(dir + "/one", dir + "/two") >= 5 + 8);  // pareto.json, the CSVs, one log per run
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,235 @@
+#include "tune/pareto_methods.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/moead.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include "tune/pagmo_problem.hpp"
+#include "tune/pareto_front.hpp"
+#include "tune/requirement_constraints.hpp"
+#include "tune/tuner.hpp"
+#include "util/seed_mixing.hpp"
+
+namespace smctune {
+namespace {
+
+// The part of a run's log that one NLopt sub-run (an epsilon solve, a weight) owns: its
+// records from `offset` on, re-indexed from 0 (NLopt replays them in order).
+class SliceCheckpoint final : public EvaluationCheckpoint {
+ public:
+  SliceCheckpoint(EvaluationCheckpoint& base, long offset) : base_(base), offset_(offset) {
+    for (std::size_t i = static_cast<std::size_t>(offset); i < base.replay().size(); ++i) {
+      EvaluationRecord r = base.replay()[i];
+      r.index -= offset;
+      replay_.push_back(std::move(r));
+    }
+  }
+  const std::vector<EvaluationRecord>& replay() const override { return replay_; }
+  void append(const EvaluationRecord& record) override {
+    EvaluationRecord r = record;
+    r.index += offset_;
+    base_.append(r);
+  }
+  void sync() override { base_.sync(); }
+
+ private:
+  EvaluationCheckpoint& base_;
+  long offset_;
+  std::vector<EvaluationRecord> replay_;
+};
+
+unsigned pagmo_seed(std::uint64_t seed) { return static_cast<unsigned>(splitmix64(seed) >> 32); }
+
+void run_evolutionary(ParetoMethod method, const ParetoSettings& settings, std::uint64_t seed, ParetoRunLog& run) {
+  const ParetoLawProblem& p = run.problem();
+  const std::size_t n = p.space.dimension();
+  const auto size = static_cast<unsigned>(settings.population);
+  pagmo::problem prob{BiObjectiveUdp{&run, n}};
+  pagmo::population pop{prob, 0u, pagmo_seed(seed)};
+  try {
+    // The paper's gains first, then points drawn from the run's own stream: half in the
+    // cube of half-width 0.15 (unit-box units) around the paper's gains, where the
+    // requirements (limits set by those gains) are met most often, half in the whole box.
+    const std::vector<double> paper = p.space.decision(p.space.baseline());
+    pop.push_back(paper);
+    SplitMix64 draw{stream_seed(seed, 0x706f70, n)};
+    for (unsigned i = 1; i < size; ++i) {
+      pagmo::vector_double y(n);
+      for (std::size_t k = 0; k < n; ++k)
+        y[k] = i % 2 == 1 ? std::clamp(paper[k] + 0.3 * (draw.uniform() - 0.5), 0.0, 1.0) : draw.uniform();
+      pop.push_back(y);
+    }
+    const auto generations = static_cast<unsigned>((run.left() + size - 1) / size);
+    if (method == ParetoMethod::nsga2) {
+      pagmo::algorithm algo{pagmo::nsga2(generations, 0.95, 15.0, 1.0 / static_cast<double>(n), 20.0, pagmo_seed(seed + 1))};
+      pop = algo.evolve(pop);
+    } else {
+      const auto neighbours = static_cast<pagmo::population::size_type>(std::min(20u, size - 1));
+      pagmo::algorithm algo{pagmo::moead(generations, "grid", "tchebycheff", neighbours, 1.0, 0.5, 20.0, 0.9, 2u, true,
+                                         pagmo_seed(seed + 1))};
+      pop = algo.evolve(pop);
+    }
+  } catch (const RunStopped&) {
+    // the budget is spent (or SIGINT): the archive holds every evaluation
+  }
+}
+
+// One NLopt sub-run of `settings` from `start` (empty: the paper's gains), its
+// evaluations added to the archive; returns its best decision (feasibility first).
+std::vector<double> run_nlopt(ParetoRunLog& run, EvaluationCheckpoint* log, const TuneSettings& settings,
+                              const TuningCost& cost, std::uint64_t seed, const std::vector<double>& start) {
+  const ParetoLawProblem& p = run.problem();
+  std::optional<SliceCheckpoint> slice;
+  if (log) slice.emplace(*log, static_cast<long>(run.samples().size()));
+  TuneRunOptions options;
+  options.seed = seed;
+  options.log = slice ? &*slice : nullptr;
+  options.start = start;
+  options.interrupt = run.interrupt_flag();
+  const TuneSummary summary = run_tuner(p.space, cost, settings, options);
+  const std::size_t m = p.limits.size();
+  for (const EvaluationRecord& r : summary.history) {
+    ParetoSample s;
+    s.decision = r.decision;
+    s.objectives = {r.objectives[0], r.objectives[1]};
+    s.g.assign(r.objectives.begin() + 2, r.objectives.begin() + 2 + static_cast<long>(m));
+    for (double g : s.g) s.violation += std::max(0.0, g);
+    run.adopt(std::move(s));
+  }
+  return summary.best_decision;
+}
+
+// The tuning cost of a sub-run: `scalar` of the sample as J, the requirements (and, when
+// eps > 0, the chattering limit (c - eps) / eps; -1 for eps = inf) as constraints.
+TuningCost sub_run_cost(const ParetoLawProblem& p, std::function<double(const ParetoSample&)> scalar,
+                        std::optional<double> eps) {
+  TuningCost cost;
+  cost.objective_names = {"speed", "chattering"};
+  cost.constraint_names = constraint_names(p.limits);
+  if (eps) cost.constraint_names.push_back("g_epsilon");
+  cost.evaluate = [&p, scalar = std::move(scalar), eps](const ControllerSpec& c) {
+    const ParetoSample s = evaluate_point(p, c);
+    CostSample out;
+    out.cost = scalar(s);
+    out.objectives = {s.objectives[0], s.objectives[1]};
+    out.constraints = s.g;
+    if (eps) out.constraints.push_back(std::isfinite(*eps) ? (s.objectives[1] - *eps) / *eps : -1.0);
+    return out;
+  };
+  return cost;
+}
+
+TuneSettings single_stage(const TuneSettings& base, const std::string& algorithm, long cap, double step) {
+  TuneSettings s = base;
+  TuneStage stage;
+  stage.algorithm = algorithm;
+  stage.max_evaluations = std::max(1L, cap);
+  stage.initial_step = step;
+  s.stages = {stage};
+  s.max_time = 0.0;
+  return s;
+}
+
+std::uint64_t solve_seed(std::uint64_t seed, std::size_t solve) { return stream_seed(seed, 0x736f6c7665, solve); }
+
+void run_epsilon(const ParetoSettings& settings, std::uint64_t seed, ParetoRunLog& run, EvaluationCheckpoint* log) {
+  const ParetoLawProblem& p = run.problem();
+  const long shares = 4 + settings.epsilon_points;
+  const long share = std::max(1L, run.left() / shares);
+  const ObjectivePair r = p.reference;
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto speed = [r](const ParetoSample& s) { return s.objectives[0] / r[0]; };
+  const auto calm = [r](const ParetoSample& s) { return s.objectives[1] / r[1]; };
+  std::size_t solve = 0;
+  // Anchors.
+  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(2 * share, run.left()), 0.1),
+            sub_run_cost(p, speed, inf), solve_seed(seed, solve++), {});
+  if (run.left() <= 0 || run.interrupted()) return;
+  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(2 * share, run.left()), 0.1),
+            sub_run_cost(p, calm, inf), solve_seed(seed, solve++), {});
+  // The ends of the front found so far (feasible archive points): the fastest point (of
+  // those, the calmest) and the calmest chattering. No feasible point: the anchors' ends
+  // whatever their violation.
+  std::vector<ObjectivePair> objs;
+  std::vector<std::size_t> where;
+  for (std::size_t i = 0; i < run.samples().size(); ++i)
+    if (run.samples()[i].feasible()) {
+      objs.push_back(run.samples()[i].objectives);
+      where.push_back(i);
+    }
+  if (objs.empty())
+    for (std::size_t i = 0; i < run.samples().size(); ++i) {
+      objs.push_back(run.samples()[i].objectives);
+      where.push_back(i);
+    }
+  const auto front = non_dominated(objs);
+  std::size_t fastest = front.front(), calmest = front.front();
+  for (std::size_t k : front) {
+    if (objs[k] < objs[fastest]) fastest = k;
+    if (objs[k][1] < objs[calmest][1]) calmest = k;
+  }
+  // "Fastest" within 1 % of the front's speed span: a front that turns vertical at its
+  // fast end (speed barely better, chattering much worse) would otherwise spend the
+  // epsilon levels on that wall.
+  const double span = objs[calmest][0] - objs[fastest][0];
+  for (std::size_t k : front)
+    if (objs[k][0] <= objs[fastest][0] + 0.01 * span && objs[k][1] < objs[fastest][1]) fastest = k;
+  const double c_fast = objs[fastest][1];
+  const double c_calm = objs[calmest][1];
+  std::vector<double> start = run.samples()[where[fastest]].decision;
+  // The constrained solves, from the fast end towards the calm end.
+  const int E = settings.epsilon_points;
+  for (int j = 1; j <= E && run.left() > 0 && !run.interrupted(); ++j) {
+    const double eps = c_fast + (c_calm - c_fast) * static_cast<double>(j) / static_cast<double>(E + 1);
+    const long cap = j == E ? run.left() : std::min(share, run.left());
+    start = run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", cap, 0.05),
+                      sub_run_cost(p, speed, std::max(eps, 1e-12)), solve_seed(seed, solve++), start);
+  }
+}
+
+void run_weighted(const ParetoSettings& settings, std::uint64_t seed, ParetoRunLog& run, EvaluationCheckpoint* log) {
+  const ParetoLawProblem& p = run.problem();
+  const ObjectivePair r = p.reference;
+  const long total = run.left();
+  const std::size_t n = settings.weights.size();
+  for (std::size_t i = 0; i < n && run.left() > 0 && !run.interrupted(); ++i) {
+    const double w = settings.weights[i];
+    const long budget = i + 1 == n ? run.left() : std::min(total / static_cast<long>(n), run.left());
+    TuneSettings s = p.settings;
+    s.max_time = 0.0;
+    const long pipeline = std::max(1L, p.settings.total_evaluation_budget());
+    long used = 0;
+    for (std::size_t k = 0; k < s.stages.size(); ++k) {
+      const long cap = k + 1 == s.stages.size() ? budget - used
+                                                : std::max(1L, p.settings.stages[k].max_evaluations * budget / pipeline);
+      s.stages[k].max_evaluations = std::max(1L, cap);
+      used += s.stages[k].max_evaluations;
+    }
+    const auto scalar = [w, r](const ParetoSample& x) { return w * x.objectives[0] / r[0] + (1.0 - w) * x.objectives[1] / r[1]; };
+    run_nlopt(run, log, s, sub_run_cost(p, scalar, std::nullopt), solve_seed(seed, i), {});
+  }
+}
+
+}  // namespace
+
+std::uint64_t pareto_run_seed(std::uint64_t seed, LawKind law, ParetoMethod method) {
+  return stream_seed(seed, static_cast<std::uint64_t>(law) + 1, static_cast<std::uint64_t>(method) + 1);
+}
+
+void run_pareto_method(ParetoMethod method, const ParetoSettings& settings, std::uint64_t seed, ParetoRunLog& run,
+                       EvaluationCheckpoint* log) {
+  switch (method) {
+    case ParetoMethod::nsga2:
+    case ParetoMethod::moead: run_evolutionary(method, settings, seed, run); return;
+    case ParetoMethod::epsilon: run_epsilon(settings, seed, run, log); return;
+    case ParetoMethod::weighted: run_weighted(settings, seed, run, log); return;
+  }
+}
+
+}  // namespace smctune
