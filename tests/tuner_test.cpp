@@ -338,3 +338,61 @@ TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so
     CHECK(s.history.size() == 37);
   }
 }
+
+namespace {
+
+// An in-memory checkpoint: records appended, optionally replayed.
+struct MemoryCheckpoint final : EvaluationCheckpoint {
+  std::vector<EvaluationRecord> records, to_replay;
+  const std::vector<EvaluationRecord>& replay() const override { return to_replay; }
+  void append(const EvaluationRecord& r) override { records.push_back(r); }
+  void sync() override {}
+};
+
+}  // namespace
+
+TEST_CASE("pagmo stages (cmaes, xnes, sade, pso) reach the toy optimum, spend their cap exactly, repeat and replay",
+          "[tune][tuner][pagmo]") {
+  struct Case {
+    std::string algorithm;
+    long evaluations;
+    bool rippled;
+    double tolerance;
+  };
+  const std::vector<Case> cases = {
+      {"cmaes", 600, false, 1e-8},
+      {"xnes", 900, false, 1e-6},
+      {"sade", 2000, true, 1e-3},
+      {"pso", 2000, true, 1e-3},
+  };
+  for (const Case& c : cases) {
+    DYNAMIC_SECTION(c.algorithm) {
+      const Problem p = problem("[tune]\n" + kSpace + stage(c.algorithm, c.evaluations, "initial_step = 0.3\n"));
+      const TuningCost cost = toy_cost(c.rippled ? rippled : bowl);
+      TuneRunOptions options;
+      options.seed = 5;
+      MemoryCheckpoint log;
+      options.log = &log;
+      const TuneSummary s = run_tuner(p.space, cost, p.settings, options);
+      INFO(c.algorithm << ": " << s.history.size() << " evaluations, best " << s.best_cost << ", " << s.termination.text());
+      CHECK(s.best_cost <= c.tolerance);
+      CHECK(static_cast<long>(s.history.size()) == c.evaluations);
+      CHECK(s.history.front().decision == s.start_decision);  // the population holds the start point
+      for (const auto& r : s.history)
+        for (double y : r.decision) CHECK((y >= 0.0 && y <= 1.0));
+      // Same seed: the same path; replaying the first half of the log: the same answer.
+      const TuneSummary again = run_tuner(p.space, cost, p.settings, options);
+      CHECK(again.best_decision == s.best_decision);
+      MemoryCheckpoint half;
+      half.to_replay.assign(log.records.begin(), log.records.begin() + c.evaluations / 2);
+      int calls = 0;
+      TuneRunOptions resumed = options;
+      resumed.log = &half;
+      const TuneSummary r = run_tuner(p.space, toy_cost(c.rippled ? rippled : bowl, &calls), p.settings, resumed);
+      CHECK(r.replayed == c.evaluations / 2);
+      CHECK(calls == c.evaluations - c.evaluations / 2);
+      CHECK(r.best_decision == s.best_decision);
+      CHECK(r.best_cost == s.best_cost);
+    }
+  }
+}

@@ -5,7 +5,7 @@
 namespace smctune {
 namespace {
 
-constexpr std::array<NloptAlgorithmInfo, 11> kAlgorithms = {{
+constexpr std::array<NloptAlgorithmInfo, 15> kAlgorithms = {{
     {"GN_DIRECT_L", nlopt::GN_DIRECT_L, true, false, false},
     {"GN_CRS2_LM", nlopt::GN_CRS2_LM, true, false, false},
     {"GN_ISRES", nlopt::GN_ISRES, true, false, true},
@@ -17,6 +17,10 @@ constexpr std::array<NloptAlgorithmInfo, 11> kAlgorithms = {{
     {"LN_SBPLX", nlopt::LN_SBPLX, false, false, false},
     {"AUGLAG", nlopt::AUGLAG, false, true, true},
     {"AUGLAG_EQ", nlopt::AUGLAG_EQ, false, true, true},
+    {"cmaes", nlopt::GN_CRS2_LM, true, false, false, true},
+    {"xnes", nlopt::GN_CRS2_LM, true, false, false, true},
+    {"sade", nlopt::GN_CRS2_LM, true, false, false, true},
+    {"pso", nlopt::GN_CRS2_LM, true, false, false, true},
 }};
 
 }  // namespace

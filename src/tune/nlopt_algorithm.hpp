@@ -15,6 +15,13 @@
 //   AUGLAG        wrapper yes             yes (penalty around the local solver)
 //   AUGLAG_EQ     wrapper yes             yes (equalities by penalty, the rest by the local)
 //
+// and pagmo2's single-objective algorithms, run by the same tuner (src/tune/tuner.hpp):
+//
+//   cmaes         global  no              no   (CMA-ES, sigma0 = initial_step)
+//   xnes          global  no              no   (exponential natural evolution strategies)
+//   sade          global  no              no   (self-adaptive differential evolution)
+//   pso           global  no              no   (particle swarm)
+//
 // Inequality constraints ([requirements], src/tune/tuner.hpp stage_takes_inequalities):
 // GN_ISRES, LN_COBYLA, AUGLAG, and AUGLAG_EQ with local LN_COBYLA take them; every other
 // stage ranks candidates feasibility-first (src/tune/feasibility_ranking.hpp).
@@ -35,6 +42,7 @@ struct NloptAlgorithmInfo {
   bool global;           // searches the whole box (needs finite bounds), random unless DIRECT
   bool needs_local;      // GN_MLSL_LDS, AUGLAG, AUGLAG_EQ: a subsidiary local optimiser
   bool accepts_equality;
+  bool pagmo = false;    // a pagmo2 algorithm (id unused)
 };
 
 /// Every algorithm offered, in the table's order.

@@ -9,10 +9,18 @@
 #include <sstream>
 
 #include <nlopt.hpp>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/pso.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
 
 #include "tune/constraint_residuals.hpp"
 #include "tune/feasibility_ranking.hpp"
 #include "tune/nlopt_algorithm.hpp"
+#include "tune/pagmo_problem.hpp"
 #include "util/seed_mixing.hpp"
 
 namespace smctune {
@@ -90,7 +98,7 @@ struct RunState {
 
   void stop(TuneTermination reason) {
     if (!stop_reason) stop_reason = reason;
-    active->force_stop();
+    if (active) active->force_stop();
   }
 
   std::string describe_point(const std::vector<double>& y) const {
@@ -343,6 +351,80 @@ void run_stage(RunState& state, nlopt::opt& opt, std::size_t i, const TuneStage&
   ss.best_cost = state.summary.best_cost;
 }
 
+// Thrown out of the pagmo fitness when the run stops (cap, time, SIGINT, an error).
+struct PagmoStageStopped {};
+
+// A pagmo stage (cmaes, xnes, sade, pso): a population of P points (the best point so
+// far, then P - 1 drawn from the stage seed: within +-initial_step of it for cmaes and
+// xnes, anywhere in the box for sade and pso), evolved until the stage's cap (or its
+// tolerances: ftol_rel, xtol_rel as pagmo's ftol, xtol; 0: off). Every fitness call is
+// one evaluate() of the tuner, so caps, log, replay and feasibility-first ranking are the
+// NLopt stages' own. P: `population`, else 4 + 3 ln n for cmaes and xnes, 20 for sade and
+// pso (sade: at least 7).
+void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, StageSummary& ss) {
+  state.active = nullptr;
+  state.stage = static_cast<int>(i);
+  state.stage_evaluations = 0;
+  state.stage_first_index = static_cast<long>(state.summary.history.size());
+  state.stage_cap = stage.max_evaluations;
+  state.nlopt_constraints = false;
+  ss.constraint_handling = state.cost.constraint_names.empty() ? "none" : "feasibility-first ranking";
+  state.stage_deadline = stage.max_time > 0.0
+                             ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stage.max_time))
+                             : Clock::time_point::max();
+  const std::size_t n = state.space.dimension();
+  const std::string& a = stage.algorithm;
+  const bool local_start = a == "cmaes" || a == "xnes";
+  unsigned size = stage.population > 0 ? static_cast<unsigned>(stage.population)
+                  : local_start        ? static_cast<unsigned>(4 + std::floor(3.0 * std::log(static_cast<double>(n))))
+                                       : 20u;
+  if (a == "sade") size = std::max(size, 7u);
+  const auto seed = static_cast<unsigned>(ss.nlopt_seed >> 32);
+  const double step = stage.initial_step > 0.0 ? stage.initial_step : 0.3;
+  const std::function<double(const pagmo::vector_double&)> cost = [&state](const pagmo::vector_double& y) {
+    double value = 0.0;
+    try {
+      value = state.evaluate(std::vector<double>(y.begin(), y.end()));
+    } catch (...) {
+      if (!state.error) {
+        state.error = std::current_exception();
+        state.error_point.assign(y.begin(), y.end());
+        state.stop_reason = TuneTermination::failed;
+      }
+      throw PagmoStageStopped{};
+    }
+    if (state.stop_reason) throw PagmoStageStopped{};
+    return value;
+  };
+  const std::vector<double> start = state.summary.best_index >= 0 ? state.summary.best_decision : state.summary.start_decision;
+  ss.nlopt_result = "pagmo";
+  try {
+    pagmo::problem prob{ScalarUdp{&cost, n}};
+    pagmo::population pop{prob, 0u, seed};
+    pop.push_back(start);
+    SplitMix64 draw{stream_seed(ss.nlopt_seed, 0x7061676d6f, n)};
+    for (unsigned k = 1; k < size; ++k) {
+      pagmo::vector_double y(n);
+      for (std::size_t d = 0; d < n; ++d)
+        y[d] = local_start ? std::clamp(start[d] + step * (2.0 * draw.uniform() - 1.0), 0.0, 1.0) : draw.uniform();
+      pop.push_back(y);
+    }
+    const auto generations = static_cast<unsigned>(std::max(1L, stage.max_evaluations / static_cast<long>(size) + 1));
+    const double ftol = stage.ftol_rel, xtol = stage.xtol_rel;
+    pagmo::algorithm algo;
+    if (a == "cmaes") algo = pagmo::algorithm{pagmo::cmaes(generations, -1, -1, -1, -1, step, ftol, xtol, false, true, seed)};
+    else if (a == "xnes") algo = pagmo::algorithm{pagmo::xnes(generations, -1, -1, -1, step, ftol, xtol, false, true, seed)};
+    else if (a == "sade") algo = pagmo::algorithm{pagmo::sade(generations, 2u, 1u, ftol, xtol, false, seed)};
+    else algo = pagmo::algorithm{pagmo::pso(generations, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed)};
+    algo.evolve(pop);
+    ss.termination = {ftol > 0.0 || xtol > 0.0 ? TuneTermination::converged : TuneTermination::evaluation_budget, {}};
+  } catch (const PagmoStageStopped&) {
+    ss.termination = {state.stop_reason.value_or(TuneTermination::forced_stop), {}};
+  }
+  ss.evaluations = state.stage_evaluations;
+  ss.best_cost = state.summary.best_cost;
+}
+
 // The evaluation that threw, named with its index, stage and point, as TuneEvaluationError.
 [[noreturn]] void rethrow_evaluation_error(const RunState& state) {
   const TuneSettings& settings = state.settings;
@@ -429,6 +511,13 @@ TuneSummary run_tuner(const ParameterSpace& space, const TuningCost& cost, const
       continue;
     }
     ss.nlopt_seed = stage_seed(options.seed, i);
+    if (info.pagmo) {
+      run_pagmo_stage(state, i, stage, ss);
+      state.summary.stages.push_back(ss);
+      if (state.stop_reason == TuneTermination::evaluation_budget) state.stop_reason.reset();
+      if (state.stop_reason == TuneTermination::time_budget && Clock::now() < state.run_deadline) state.stop_reason.reset();
+      continue;
+    }
     nlopt::srand(static_cast<unsigned long>(ss.nlopt_seed));
     nlopt::opt opt(info.id, static_cast<unsigned>(space.dimension()));
     configure_stage(state, opt, stage, info);
