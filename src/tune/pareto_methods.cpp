@@ -140,7 +140,7 @@ std::uint64_t solve_seed(std::uint64_t seed, std::size_t solve) { return stream_
 
 void run_epsilon(const ParetoSettings& settings, std::uint64_t seed, ParetoRunLog& run, EvaluationCheckpoint* log) {
   const ParetoLawProblem& p = run.problem();
-  const long shares = 4 + settings.epsilon_points;
+  const long shares = 8 + settings.epsilon_points;
   const long share = std::max(1L, run.left() / shares);
   const ObjectivePair r = p.reference;
   const double inf = std::numeric_limits<double>::infinity();
@@ -148,10 +148,10 @@ void run_epsilon(const ParetoSettings& settings, std::uint64_t seed, ParetoRunLo
   const auto calm = [r](const ParetoSample& s) { return s.objectives[1] / r[1]; };
   std::size_t solve = 0;
   // Anchors.
-  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(2 * share, run.left()), 0.1),
+  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(4 * share, run.left()), 0.1),
             sub_run_cost(p, speed, inf), solve_seed(seed, solve++), {});
   if (run.left() <= 0 || run.interrupted()) return;
-  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(2 * share, run.left()), 0.1),
+  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(4 * share, run.left()), 0.1),
             sub_run_cost(p, calm, inf), solve_seed(seed, solve++), {});
   // The ends of the front found so far (feasible archive points): the fastest point (of
   // those, the calmest) and the calmest chattering. No feasible point: the anchors' ends

@@ -11,8 +11,8 @@
 //             decomposition, 20 neighbours (at most P - 1).
 //             Both minimise BiObjectiveUdp (feasibility first by constrained dominance).
 //   epsilon   epsilon constraint: two anchors (least speed, least chattering, each subject
-//             to the requirements, LN_COBYLA from the paper's gains, 2 shares of the
-//             budget each); c_fast = the least chattering of the feasible non-dominated
+//             to the requirements, LN_COBYLA from the paper's gains, 4 shares of the
+//             budget each, E + 8 shares in all); c_fast = the least chattering of the feasible non-dominated
 //             archive points within 1 % of the front's speed span of the fastest,
 //             c_calm = the least feasible chattering;
 //             then for eps_j = c_fast + (c_calm - c_fast) j / (E + 1), j = 1..E

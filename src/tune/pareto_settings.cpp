@@ -59,7 +59,7 @@ Validation ParetoSettings::Validate() const {
     if (!(w >= 0.0 && w <= 1.0)) return RuleViolation{"weights", "0 <= weight <= 1", number_text(w)};
   // Each method needs a few evaluations to be itself: 2 NSGA-II/MOEA-D generations, two
   // anchors plus one evaluation per epsilon, one per weight.
-  const long least = std::max<long>({2L * population, 2L * (epsilon_points + 2), static_cast<long>(2 * weights.size())});
+  const long least = std::max<long>({2L * population, 2L * (epsilon_points + 8), static_cast<long>(2 * weights.size())});
   if (!(budget >= least && budget <= 100000000L))
     return RuleViolation{"budget", "an integer in [" + std::to_string(least) +
                                        ", 1e8] (two generations of the population, two evaluations per epsilon "

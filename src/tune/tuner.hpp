@@ -1,6 +1,8 @@
 #pragma once
 // The NLopt driver of `smctune tune`: runs the [[tune.stage]] pipeline (e.g. a
 // global search then a local polish) over a ParameterSpace, minimising a TuningCost.
+// pagmo2 stages (cmaes, xnes, sade, pso; tune/nlopt_algorithm.hpp) run through the same
+// evaluate path (caps, log, replay, feasibility-first ranking; no NLopt constraints).
 //
 // - Each stage starts from the best point so far (the first from the baseline gains,
 //   clamped into the box, or from TuneRunOptions::start when given: a warm start) and stops on its evaluation cap, its time budget, the run's

@@ -208,7 +208,7 @@ algorithm = "LN_BOBYQA"
 max_evaluations = 12
 [pareto]
 laws = ["fprl", "pdprl"]
-budget = 16
+budget = 24
 population = 8
 epsilon_points = 2
 weights = [0.0, 1.0]
