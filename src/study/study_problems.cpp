@@ -40,6 +40,7 @@ ParetoProblem pareto_problem(const Study& study, const BackendOptions& backend) 
     p.heldout = evaluation_inputs(study, p.tune.heldout_set);
     p.heldout->backend = backend;
   }
+  p.requirements = study.requirements;
   return p;
 }
 
