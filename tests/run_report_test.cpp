@@ -234,7 +234,12 @@ lambda1 = { lower = 1.0, upper = 10.0, log = true }
 algorithm = "LN_BOBYQA"
 max_evaluations = 8
 [pareto]
+laws = ["pdprl"]
+methods = ["weighted", "nsga2"]
+budget = 40
+population = 8
 weights = [0.0, 1.0]
+reference = [3.0, 2000.0]
 )");
   const auto run = smctune::test::run_cli("pareto '" + dir + "/p.toml' --out '" + dir + "/out' --quiet");
   INFO(run.err);
@@ -242,10 +247,18 @@ weights = [0.0, 1.0]
   const std::string md = slurp(dir + "/out/report.md");
   REQUIRE(!md.empty());
   auto doc = nlohmann::json::parse(slurp(dir + "/out/pareto.json"));
-  REQUIRE(doc.contains("points"));
-  const auto rows = table_after(md, "### `points`", "point");
-  REQUIRE(rows.size() == doc["points"].size());
-  CHECK(md.find("Hypervolume") == std::string::npos);  // only when pareto.json has one
+  REQUIRE(doc.contains("runs"));
+  const auto rows = table_after(md, "### `runs`", "point");
+  REQUIRE(rows.size() == doc["runs"].size());
+  // The summary table: one row per run, its hypervolume as pareto.json has it.
+  const auto summary = table_after(md, "Hypervolume of each run", "law");
+  REQUIRE(summary.size() == doc["runs"].size());
+  for (std::size_t i = 0; i < summary.size(); ++i) {
+    CHECK(summary[i][0] == doc["runs"][i]["law"].get<std::string>());
+    CHECK(std::stod(summary[i][4]) == Approx(doc["runs"][i]["hypervolume"].get<double>()).epsilon(1e-5));
+  }
+  CHECK(md.find("**Verdict**") != std::string::npos);
+  CHECK(md.find("Hypervolume: `") == std::string::npos);  // a section only for a hypervolume object
   // Fields added to pareto.json appear without a code change; hypervolume and knee get sections.
   doc["hypervolume"] = {{"value", 0.4375}, {"reference", {3.0, 700.0}}};
   doc["knee"] = {{"directory", "w_00"}, {"weight", 0.0}};

@@ -108,6 +108,29 @@ void render(const json& j, const std::string& path, std::string& md, int depth) 
   }
 }
 
+// The verdict and the hypervolume of every run, first, when pareto.json has them (the
+// multi-objective layout: "verdict" {claim, outcome, text}, "runs" [{law, method,
+// evaluations, front_size, hypervolume}]); the generic tables below repeat them in full.
+std::string summary(const json& p) {
+  std::string md;
+  if (p.contains("verdict") && p["verdict"].is_object()) {
+    const json& v = p["verdict"];
+    const auto text = [&](const char* key) { return v.contains(key) ? report_value(v[key]) : std::string("-"); };
+    md += "**Verdict** on \"" + text("claim") + "\": **" + text("outcome") + "**. " + text("text") + "\n\n";
+  }
+  if (p.contains("runs") && p["runs"].is_array() && !p["runs"].empty()) {
+    const std::vector<std::string> columns = {"law", "method", "evaluations", "front_size", "hypervolume"};
+    std::vector<std::vector<std::string>> rows;
+    for (const json& run : p["runs"]) {
+      std::vector<std::string> row;
+      for (const std::string& c : columns) row.push_back(run.is_object() && run.contains(c) ? report_value(run[c]) : "-");
+      rows.push_back(std::move(row));
+    }
+    md += "Hypervolume of each run (normalised by the reference box):\n\n" + markdown_table(columns, rows);
+  }
+  return md;
+}
+
 }  // namespace
 
 ReportSection pareto_report_section(const LoadedRun& run, const fs::path& dir) {
@@ -121,6 +144,8 @@ ReportSection pareto_report_section(const LoadedRun& run, const fs::path& dir) {
   md += p.contains("provenance") ? " but its provenance (at the end)" : "";
   md += ", as written.\n\n";
   if (fs::exists(dir / "pareto.png")) md += "![pareto front](pareto.png)\n\n";
+  if (fs::exists(dir / "hypervolume.png")) md += "![hypervolume against evaluations](hypervolume.png)\n\n";
+  md += summary(p);
   json shown = p;
   shown.erase("provenance");
   render(shown, "", md, 3);
