@@ -51,6 +51,28 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED)   # header-only: Boost.Math quadrature
 find_package(Catch2 2 REQUIRED)
 find_package(Pagmo REQUIRED)       # multi-objective fronts (NSGA-II, MOEA/D, hypervolume), tune stages
+# pagmo's shared library initialises ~16 MB of benchmark-problem tables (CEC 2013/2014)
+# at load time: about 60 ms of page faults and copies before main(), on every smctune
+# command, which dominates a short `evaluate`. Its static archive (Debian ships
+# libpagmo.a, position-independent) pulls in only the algorithms smctune uses. The
+# installed package still names Pagmo::pagmo.
+option(SMCTUNE_STATIC_PAGMO "link pagmo's static archive when it is available" ON)
+set(SMCTUNE_PAGMO Pagmo::pagmo)
+if(SMCTUNE_STATIC_PAGMO)
+  get_target_property(_pagmo_includes Pagmo::pagmo INTERFACE_INCLUDE_DIRECTORIES)
+  find_library(SMCTUNE_PAGMO_ARCHIVE NAMES libpagmo.a HINTS ${_pagmo_includes}/../lib)
+  if(SMCTUNE_PAGMO_ARCHIVE)
+    find_package(Boost 1.71 REQUIRED COMPONENTS serialization)
+    add_library(smctune_pagmo_static STATIC IMPORTED)
+    set_target_properties(smctune_pagmo_static PROPERTIES
+      IMPORTED_LOCATION ${SMCTUNE_PAGMO_ARCHIVE}
+      INTERFACE_INCLUDE_DIRECTORIES "${_pagmo_includes}"
+      INTERFACE_COMPILE_FEATURES cxx_std_17
+      INTERFACE_LINK_LIBRARIES "Threads::Threads;Boost::boost;Boost::serialization;Eigen3::Eigen;TBB::tbb")
+    set(SMCTUNE_PAGMO $<BUILD_INTERFACE:smctune_pagmo_static> $<INSTALL_INTERFACE:Pagmo::pagmo>)
+  endif()
+endif()
+message(STATUS "smctune: pagmo ${SMCTUNE_PAGMO_ARCHIVE}")
 # MPI ranks (docs/cluster.md): optional, on by default when an MPI is found.
 option(SMCTUNE_WITH_MPI "distribute evaluations over MPI ranks when MPI is found" ON)
 if(SMCTUNE_WITH_MPI)
@@ -153,7 +175,7 @@ else()
 endif()
 set_target_properties(smctune_evaluate PROPERTIES SOURCES "${SMCTUNE_EVALUATE_SOURCES}")
 smctune_module(fit DEPENDS scenario PUBLIC Ceres::ceres)
-smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt Pagmo::pagmo)
+smctune_module(tune DEPENDS evaluate fit PUBLIC NLopt::nlopt ${SMCTUNE_PAGMO})
 smctune_module(study DEPENDS tune PRIVATE tomlplusplus::tomlplusplus)
 # report.html: Markdown rendered by cmark-gfm (Debian libcmark-gfm-dev, GitHub tables).
 find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
@@ -192,6 +214,16 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${SMCTUNE_CLI_ROOT}/cli SYM
 file(GLOB_RECURSE SMCTUNE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(smctune ${SMCTUNE_CLI_SOURCES})
 target_include_directories(smctune PRIVATE ${SMCTUNE_CLI_ROOT})
+# The git commit the binary is built from, for the provenance of every run (cli/provenance.cpp).
+set(SMCTUNE_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(smctune_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${SMCTUNE_GENERATED_DIR}/smctune_git_revision.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${SMCTUNE_GENERATED_DIR}/smctune_git_revision.hpp
+  COMMENT "git revision of the source tree")
+add_dependencies(smctune smctune_git_revision)
+target_include_directories(smctune PRIVATE ${SMCTUNE_GENERATED_DIR})
 target_compile_options(smctune PRIVATE ${SMCTUNE_WARNINGS})
 target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
 install(TARGETS smctune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -231,5 +263,6 @@ endif()
 add_test(NAME installed_package_example
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_BINARY_DIR}/installed-package-example -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_example.cmake)
 set_tests_properties(installed_package_example PROPERTIES TIMEOUT 900)

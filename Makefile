@@ -40,7 +40,11 @@ results: build
 # OpenMPI's own start-up allocations are reported by LeakSanitizer as leaks, and the rank
 # layer is exercised by the MPI tests of `make test`.
 SANITIZE_DIR   ?= build-sanitize
-SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# EIGEN_MALLOC_ALREADY_ALIGNED=1: under AddressSanitizer Eigen otherwise switches to its
+# own over-aligned malloc, while prebuilt libraries (pagmo's cmaes, Ceres) allocate Eigen
+# vectors with plain malloc; freeing those in our code would then be a mismatch. ASan's
+# malloc returns 16-byte aligned blocks, which is all Eigen's default alignment needs.
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -DEIGEN_MALLOC_ALREADY_ALIGNED=1
 export ASAN_OPTIONS  ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1
 

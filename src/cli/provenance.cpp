@@ -1,6 +1,5 @@
 #include "cli/provenance.hpp"
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -12,21 +11,11 @@
 #include <tbb/version.h>
 
 #include "evaluate/rank_distribution.hpp"
+#include "smctune_git_revision.hpp"  // generated at build time (cmake/git_revision.cmake)
 #include "study/study_problems.hpp"
 
 namespace smctune::cli {
 namespace {
-
-std::string command_output(const char* command) {
-  std::string out;
-  if (FILE* p = ::popen(command, "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    ::pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
 
 std::vector<std::string>& remembered_arguments() {
   static std::vector<std::string> arguments;
@@ -57,10 +46,8 @@ Provenance gather_provenance(int threads, bool resumed) {
   Provenance p;
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
-  const std::string commit = command_output("git rev-parse HEAD 2>/dev/null");
-  const std::string dirty = command_output("git status --porcelain --untracked-files=no 2>/dev/null | head -1");
-  p.git_commit = commit.empty() ? "unknown" : commit;
-  p.git_dirty = !dirty.empty();
+  p.git_commit = SMCTUNE_GIT_COMMIT;
+  p.git_dirty = SMCTUNE_GIT_DIRTY;
   p.smctune = SMCTUNE_VERSION;
   p.nlopt = std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix);
   p.tbb = std::to_string(TBB_VERSION_MAJOR) + "." + std::to_string(TBB_VERSION_MINOR);

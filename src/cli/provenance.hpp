@@ -1,8 +1,9 @@
 #pragma once
-// Provenance of a run, gathered once per command: the git commit of the working
-// directory and whether tracked files are modified (`git rev-parse`, `git status`;
-// "unknown" and false outside a checkout or without git), the versions of smctune and
-// of the libraries it was built with, the compiler, --threads and --resume.
+// Provenance of a run, gathered once per command: the git commit the executable was
+// built from and whether tracked files were modified at that build (recorded by
+// cmake/git_revision.cmake at every build; "unknown" and false when built outside a
+// checkout or without git), the versions of smctune and of the libraries it was built
+// with, the compiler, --threads and --resume. No subprocess is started.
 #include <string>
 
 #include "report/provenance.hpp"

@@ -1,7 +1,9 @@
 # ctest `installed_package_example` (CMakeLists.txt): installs smctune into a fresh
 # prefix, configures and builds examples/ against it with find_package(smctune) alone,
 # and runs the program on a shipped study. Arguments (-D): BUILD_DIR, SOURCE_DIR,
-# WORK_DIR, and optionally LAUNCHER (a compiler launcher such as ccache).
+# WORK_DIR, and optionally LAUNCHER (a compiler launcher such as ccache), CXX_FLAGS and
+# LINKER_FLAGS (the build's own, so that a sanitized build's example links the sanitizer
+# runtimes its static libraries call).
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "install_example.cmake: -D${var}=... is required")
@@ -30,6 +32,12 @@ set(configure_args -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/build" -DCMAKE_BU
                    "-DCMAKE_PREFIX_PATH=${prefix}")
 if(LAUNCHER)
   list(APPEND configure_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
+endif()
+if(CXX_FLAGS)
+  list(APPEND configure_args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
+endif()
+if(LINKER_FLAGS)
+  list(APPEND configure_args "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
 endif()
 run_step("configure examples/" "${CMAKE_COMMAND}" ${configure_args})
 run_step("build examples/" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
