@@ -73,6 +73,7 @@ void add_fit_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_pareto_command(CLI::App& app);
+void add_cost_command(CLI::App& app);
 
 /// Thrown by `tune` after writing a result that meets not every requirement: main exits 3.
 struct Infeasible : std::runtime_error {

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   smctune::cli::add_reproduce_command(app);
   smctune::cli::add_pareto_command(app);
   smctune::cli::add_report_command(app);
+  smctune::cli::add_cost_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

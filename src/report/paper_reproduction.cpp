@@ -331,8 +331,9 @@ void tuned_comparison_section(const std::filesystem::path& dir, Reproduction& re
   rep.md += "| law | status | evaluations | cost J, tuning | cost J, held out | settling x1 (s) | settling x3 (s) | TV of u | max abs u |\n"
             "|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& [law, t] : tuned) {
-    const auto mean_of = [&](const char* set, const char* objective, const char* aggregate) {
+  for (const auto& [law, tuned_law] : tuned) {
+    const nlohmann::json& t = tuned_law;  // a structured binding cannot be captured before C++20 in clang 14
+    const auto mean_of = [&t](const char* set, const char* objective, const char* aggregate) {
       return t.at(set).at("aggregated").at(objective).at(aggregate).get<double>();
     };
     const double tuning_cost = t.at("tuning_set").at("cost").get<double>();

@@ -260,6 +260,7 @@ nlohmann::json pareto_json(const ParetoResult& r) {
             {"budget", r.settings.budget},
             {"population", r.settings.population},
             {"epsilon_points", r.settings.epsilon_points},
+            {"epsilon_margin", r.settings.epsilon_margin},
             {"weights", r.settings.weights}}},
           {"requirements", {{"baseline", "the paper's PDPRL gains on each set"}, {"limits", limits}}},
           {"interrupted", r.interrupted},

@@ -51,6 +51,8 @@ ParetoSettings parse_pareto_section(const toml::table& section, const std::strin
       const std::int64_t n = require_integer(v, origin, full);
       if (n < 0 || n > 1000000) refuse(at, full, "an integer in [0, 1e6]", node_text(v));
       (key == "population" ? s.population : s.epsilon_points) = static_cast<int>(n);
+    } else if (key == "epsilon_margin") {
+      s.epsilon_margin = require_number(v, origin, full);
     } else if (key == "reference") {
       const toml::array& list = require_array(v, at, full, "[speed, chattering]: two numbers > 0 (objective units)");
       if (list.size() != 2) refuse(at, full, "[speed, chattering]: two numbers > 0 (objective units)", node_text(v));
@@ -58,7 +60,7 @@ ParetoSettings parse_pareto_section(const toml::table& section, const std::strin
     } else {
       refuse(at, full,
              "unknown key in [pareto] (known: speed, chattering, laws, methods, budget, population, epsilon_points, "
-             "weights, reference)",
+             "epsilon_margin, weights, reference)",
              node_text(v));
     }
   }

@@ -53,16 +53,18 @@ void run_evolutionary(ParetoMethod method, const ParetoSettings& settings, std::
   pagmo::problem prob{BiObjectiveUdp{&run, n}};
   pagmo::population pop{prob, 0u, pagmo_seed(seed)};
   try {
-    // The paper's gains first, then points drawn from the run's own stream: half in the
-    // cube of half-width 0.15 (unit-box units) around the paper's gains, where the
-    // requirements (limits set by those gains) are met most often, half in the whole box.
+    // The paper's gains first, then points drawn from the run's own stream in the cube of
+    // half-width 0.15 (unit-box units) around them: the requirements' limits are set by
+    // those gains, so the feasible set is a thin region about them, and points drawn
+    // anywhere in the box are nearly all infeasible (measured: more feasible points and a
+    // larger hypervolume than half of the population drawn in the whole box).
     const std::vector<double> paper = p.space.decision(p.space.baseline());
     pop.push_back(paper);
     SplitMix64 draw{stream_seed(seed, 0x706f70, n)};
     for (unsigned i = 1; i < size; ++i) {
       pagmo::vector_double y(n);
       for (std::size_t k = 0; k < n; ++k)
-        y[k] = i % 2 == 1 ? std::clamp(paper[k] + 0.3 * (draw.uniform() - 0.5), 0.0, 1.0) : draw.uniform();
+        y[k] = std::clamp(paper[k] + 0.3 * (draw.uniform() - 0.5), 0.0, 1.0);
       pop.push_back(y);
     }
     const auto generations = static_cast<unsigned>((run.left() + size - 1) / size);
@@ -106,33 +108,50 @@ std::vector<double> run_nlopt(ParetoRunLog& run, EvaluationCheckpoint* log, cons
 }
 
 // The tuning cost of a sub-run: `scalar` of the sample as J, the requirements (and, when
-// eps > 0, the chattering limit (c - eps) / eps; -1 for eps = inf) as constraints.
+// eps > 0, the chattering limit (c - eps) / eps; -1 for eps = inf) as constraints. With
+// margin m > 0 the optimiser sees g_i + m <= 0 for each requirement (scaled by its limit,
+// so m = 0.01 asks for 1 % inside every limit): COBYLA approaches a constraint boundary
+// from both sides and, with the limits set by the paper's gains, would otherwise end its
+// solves a hair outside them. The unshifted g_i are logged as extra objectives, and the
+// archive judges feasibility by them.
 TuningCost sub_run_cost(const ParetoLawProblem& p, std::function<double(const ParetoSample&)> scalar,
-                        std::optional<double> eps) {
+                        std::optional<double> eps, double margin = 0.0) {
   TuningCost cost;
   cost.objective_names = {"speed", "chattering"};
   cost.constraint_names = constraint_names(p.limits);
+  if (margin > 0.0)  // the unshifted requirement values first (what the archive judges)
+    for (const std::string& name : cost.constraint_names) cost.objective_names.push_back(name);
+  for (std::string& name : cost.constraint_names) name += margin > 0.0 ? "_with_margin" : "";
   if (eps) cost.constraint_names.push_back("g_epsilon");
-  cost.evaluate = [&p, scalar = std::move(scalar), eps](const ControllerSpec& c) {
+  cost.evaluate = [&p, scalar = std::move(scalar), eps, margin](const ControllerSpec& c) {
     const ParetoSample s = evaluate_point(p, c);
     CostSample out;
     out.cost = scalar(s);
     out.objectives = {s.objectives[0], s.objectives[1]};
     out.constraints = s.g;
+    if (margin > 0.0) {
+      out.objectives.insert(out.objectives.end(), s.g.begin(), s.g.end());
+      for (double& g : out.constraints) g += margin;
+    }
     if (eps) out.constraints.push_back(std::isfinite(*eps) ? (s.objectives[1] - *eps) / *eps : -1.0);
     return out;
   };
   return cost;
 }
 
-TuneSettings single_stage(const TuneSettings& base, const std::string& algorithm, long cap, double step) {
+// The study's [tune] pipeline with its stage caps scaled to `budget` evaluations in
+// total (each stage keeps its share of the pipeline, at least 1; the last takes the rest).
+TuneSettings scaled_pipeline(const TuneSettings& base, long budget) {
   TuneSettings s = base;
-  TuneStage stage;
-  stage.algorithm = algorithm;
-  stage.max_evaluations = std::max(1L, cap);
-  stage.initial_step = step;
-  s.stages = {stage};
   s.max_time = 0.0;
+  const long pipeline = std::max(1L, base.total_evaluation_budget());
+  long used = 0;
+  for (std::size_t k = 0; k < s.stages.size(); ++k) {
+    const long cap = k + 1 == s.stages.size() ? budget - used
+                                              : std::max(1L, base.stages[k].max_evaluations * budget / pipeline);
+    s.stages[k].max_evaluations = std::max(1L, cap);
+    used += s.stages[k].max_evaluations;
+  }
   return s;
 }
 
@@ -146,13 +165,14 @@ void run_epsilon(const ParetoSettings& settings, std::uint64_t seed, ParetoRunLo
   const double inf = std::numeric_limits<double>::infinity();
   const auto speed = [r](const ParetoSample& s) { return s.objectives[0] / r[0]; };
   const auto calm = [r](const ParetoSample& s) { return s.objectives[1] / r[1]; };
+  const double margin = settings.epsilon_margin;
   std::size_t solve = 0;
   // Anchors.
-  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(4 * share, run.left()), 0.1),
-            sub_run_cost(p, speed, inf), solve_seed(seed, solve++), {});
+  run_nlopt(run, log, scaled_pipeline(p.settings, std::min(4 * share, run.left())),
+            sub_run_cost(p, speed, inf, margin), solve_seed(seed, solve++), {});
   if (run.left() <= 0 || run.interrupted()) return;
-  run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", std::min(4 * share, run.left()), 0.1),
-            sub_run_cost(p, calm, inf), solve_seed(seed, solve++), {});
+  run_nlopt(run, log, scaled_pipeline(p.settings, std::min(4 * share, run.left())),
+            sub_run_cost(p, calm, inf, margin), solve_seed(seed, solve++), {});
   // The ends of the front found so far (feasible archive points): the fastest point (of
   // those, the calmest) and the calmest chattering. No feasible point: the anchors' ends
   // whatever their violation.
@@ -181,15 +201,26 @@ void run_epsilon(const ParetoSettings& settings, std::uint64_t seed, ParetoRunLo
   for (std::size_t k : front)
     if (objs[k][0] <= objs[fastest][0] + 0.01 * span && objs[k][1] < objs[fastest][1]) fastest = k;
   const double c_fast = objs[fastest][1];
-  const double c_calm = objs[calmest][1];
+  double c_calm = objs[calmest][1];
+  // A degenerate range (no feasible point calmer than the fastest, e.g. the calm anchor
+  // met the requirements nowhere): the levels reach down to the calmest point evaluated,
+  // feasible or not, and each solve works towards feasibility at its level.
+  if (!(c_calm < 0.99 * c_fast))
+    for (const ParetoSample& s : run.samples()) c_calm = std::min(c_calm, s.objectives[1]);
   std::vector<double> start = run.samples()[where[fastest]].decision;
-  // The constrained solves, from the fast end towards the calm end.
+  // The constrained solves, from the fast end towards the calm end, each from the best
+  // point known for its level: the fastest feasible archive point with chattering
+  // <= eps_j (none: the previous solve's best point).
   const int E = settings.epsilon_points;
   for (int j = 1; j <= E && run.left() > 0 && !run.interrupted(); ++j) {
     const double eps = c_fast + (c_calm - c_fast) * static_cast<double>(j) / static_cast<double>(E + 1);
     const long cap = j == E ? run.left() : std::min(share, run.left());
-    start = run_nlopt(run, log, single_stage(p.settings, "LN_COBYLA", cap, 0.05),
-                      sub_run_cost(p, speed, std::max(eps, 1e-12)), solve_seed(seed, solve++), start);
+    const ParetoSample* best = nullptr;
+    for (const ParetoSample& s : run.samples())
+      if (s.feasible() && s.objectives[1] <= eps && (!best || s.objectives[0] < best->objectives[0])) best = &s;
+    if (best) start = best->decision;
+    start = run_nlopt(run, log, scaled_pipeline(p.settings, cap),
+                      sub_run_cost(p, speed, std::max(eps, 1e-12), margin), solve_seed(seed, solve++), start);
   }
 }
 
@@ -201,16 +232,7 @@ void run_weighted(const ParetoSettings& settings, std::uint64_t seed, ParetoRunL
   for (std::size_t i = 0; i < n && run.left() > 0 && !run.interrupted(); ++i) {
     const double w = settings.weights[i];
     const long budget = i + 1 == n ? run.left() : std::min(total / static_cast<long>(n), run.left());
-    TuneSettings s = p.settings;
-    s.max_time = 0.0;
-    const long pipeline = std::max(1L, p.settings.total_evaluation_budget());
-    long used = 0;
-    for (std::size_t k = 0; k < s.stages.size(); ++k) {
-      const long cap = k + 1 == s.stages.size() ? budget - used
-                                                : std::max(1L, p.settings.stages[k].max_evaluations * budget / pipeline);
-      s.stages[k].max_evaluations = std::max(1L, cap);
-      used += s.stages[k].max_evaluations;
-    }
+    const TuneSettings s = scaled_pipeline(p.settings, budget);
     const auto scalar = [w, r](const ParetoSample& x) { return w * x.objectives[0] / r[0] + (1.0 - w) * x.objectives[1] / r[1]; };
     run_nlopt(run, log, s, sub_run_cost(p, scalar, std::nullopt), solve_seed(seed, i), {});
   }

@@ -52,6 +52,9 @@ Validation ParetoSettings::Validate() const {
     return RuleViolation{"population", "a multiple of 4 in [8, 10000] (NSGA-II's rule)", std::to_string(population)};
   if (!(epsilon_points >= 2 && epsilon_points <= 10000))
     return RuleViolation{"epsilon_points", "an integer in [2, 10000]", std::to_string(epsilon_points)};
+  if (!(epsilon_margin >= 0.0 && epsilon_margin <= 0.5))
+    return RuleViolation{"epsilon_margin", "a number in [0, 0.5] (a share of each requirement's limit)",
+                         number_text(epsilon_margin)};
   const bool uses_weights = std::find(methods.begin(), methods.end(), ParetoMethod::weighted) != methods.end();
   if (uses_weights && weights.size() < 2)
     return RuleViolation{"weights", "an array of at least 2 numbers in [0, 1]", std::to_string(weights.size()) + " weight"};

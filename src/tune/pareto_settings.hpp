@@ -10,6 +10,8 @@
 //   budget = 600                      # evaluations of the tuning set per law and method
 //   population = 24                   # NSGA-II (multiple of 4) and MOEA/D population
 //   epsilon_points = 12               # epsilon-constraint solves between the two anchors
+//   epsilon_margin = 0.01             # the epsilon solves ask g_i <= -margin of every
+//                                     #   requirement (scaled units, docs/pareto.md)
 //   weights = [0.1, 0.3, 0.5, 0.7, 0.9]   # weighted sum: one tune per weight, each in [0, 1]
 //   reference = [10.0, 200.0]         # hypervolume reference point (speed, chattering),
 //                                     #   objective units, common to every law and method
@@ -38,11 +40,12 @@ struct ParetoSettings {
   long budget = 600;
   int population = 24;
   int epsilon_points = 12;
+  double epsilon_margin = 0.01;
   std::vector<double> weights = {0.1, 0.3, 0.5, 0.7, 0.9};
   std::optional<std::array<double, 2>> reference;  // required (Validate)
 
   /// Keys: speed, chattering, laws, methods, budget, population, epsilon_points,
-  /// weights, reference.
+  /// epsilon_margin, weights, reference.
   Validation Validate() const;
 };
 

@@ -147,7 +147,13 @@ ParetoResult pareto_study(const ParetoProblem& problem, const std::atomic<bool>*
       run.seed = pareto_run_seed(problem.seed, lp.law, method);
       for (const auto& c : lp.space.coordinates()) run.parameters.push_back(c.name);
       std::vector<std::string> names = logged;
-      if (method == ParetoMethod::epsilon) names.push_back("g_epsilon");
+      if (method == ParetoMethod::epsilon) {
+        // With a margin the solves log the unshifted g_i (the columns above, as for every
+        // method), then the shifted constraints the optimiser saw (tune/pareto_methods.hpp).
+        if (settings.epsilon_margin > 0.0)
+          for (const std::string& n : constraint_names(result.limits)) names.push_back(n + "_with_margin");
+        names.push_back("g_epsilon");
+      }
       EvaluationCheckpoint* log = hooks.checkpoint ? hooks.checkpoint(lp.law, method, lp.space.dimension(), names) : nullptr;
       const bool evolutionary = method == ParetoMethod::nsga2 || method == ParetoMethod::moead;
       ParetoRunLog archive(lp, evolutionary ? log : nullptr, settings.budget, interrupt);

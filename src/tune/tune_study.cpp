@@ -16,23 +16,6 @@ CostSample cost_sample(const Evaluation& e) {
   return s;
 }
 
-// The cost the tuner minimises: the weighted cost over the tuning set, plus the
-// reach-time penalty when [tune] sets reach_time_max; the requirements' g_i (limits
-// resolved on the tuning set) as its constraints.
-TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLimit>& limits) {
-  TuningCost cost;
-  cost.objective_names = logged_objective_names();
-  cost.constraint_names = constraint_names(limits);
-  cost.evaluate = [&problem, &limits](const ControllerSpec& c) {
-    const Evaluation e = problem.tuning->evaluate(c, problem.settings.law);
-    CostSample sample = cost_sample(e);
-    sample.constraints = constraint_values(limits, e);
-    if (problem.reach_limit) sample.cost += problem.reach_limit->penalty(c.gains);
-    return sample;
-  };
-  return cost;
-}
-
 TuneSummary run_search(const TuneProblem& problem, const TuningCost& cost, const TuneStudyOptions& options) {
   ProgressReporter progress(options.progress);
   TuneRunOptions run;
@@ -74,6 +57,27 @@ TuneProblem TuneProblem::build(std::string study, std::uint64_t seed, const Tune
   if (heldout) p.heldout = std::make_shared<const Evaluator>(*heldout);
   p.reach_limit = ReachTimeConstraint::from_settings(settings, p.space.fixed_time(), seed);
   return p;
+}
+
+TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLimit>& limits) {
+  TuningCost cost;
+  cost.objective_names = logged_objective_names();
+  cost.constraint_names = constraint_names(limits);
+  cost.evaluate = [&problem, &limits](const ControllerSpec& c) {
+    const Evaluation e = problem.tuning->evaluate(c, problem.settings.law);
+    CostSample sample = cost_sample(e);
+    sample.constraints = constraint_values(limits, e);
+    if (problem.reach_limit) sample.cost += problem.reach_limit->penalty(c.gains);
+    return sample;
+  };
+  return cost;
+}
+
+std::vector<ResolvedLimit> tuning_limits(const TuneProblem& problem) {
+  if (problem.requirements.empty()) return {};
+  const ControllerSpec baseline = problem.space.controller(problem.space.decision(problem.space.baseline()));
+  const Evaluation e = problem.tuning->evaluate(baseline, problem.settings.law);
+  return resolve_requirements(problem.requirements, &e);
 }
 
 std::vector<std::string> logged_objective_names() {

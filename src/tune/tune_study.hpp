@@ -30,6 +30,7 @@
 #include "tune/reach_time_constraint.hpp"
 #include "tune/tune_settings.hpp"
 #include "tune/tuner.hpp"
+#include "tune/tuning_cost.hpp"
 
 namespace smctune {
 
@@ -115,5 +116,14 @@ std::vector<ComparedMetric> compared_metrics(const Evaluation& baseline, const E
 double relative_improvement(double baseline, double tuned);
 
 TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& options);
+
+/// The requirement limits of `problem` resolved against its baseline (the study's gains)
+/// on the tuning set, as tune_study resolves them.
+std::vector<ResolvedLimit> tuning_limits(const TuneProblem& problem);
+
+/// What tune_study minimises: the weighted cost over the tuning set (plus the reach-time
+/// penalty when [tune] sets reach_time_max), the requirements' g_i as constraints.
+/// `problem` and `limits` must outlive the returned cost.
+TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLimit>& limits);
 
 }  // namespace smctune

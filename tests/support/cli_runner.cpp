@@ -32,11 +32,13 @@ void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
-CliRun run_cli(const std::string& arguments) {
+CliRun run_cli(const std::string& arguments) { return run_cli_with_input(arguments, "/dev/null"); }
+
+CliRun run_cli_with_input(const std::string& arguments, const std::string& input_path) {
   const std::string dir = temporary_directory("cli");
   const std::string out = dir + "/stdout", err = dir + "/stderr";
   const std::string command = std::string("cd '") + SMCTUNE_SOURCE_DIR + "' && '" + SMCTUNE_CLI_PATH + "' " + arguments +
-                              " > '" + out + "' 2> '" + err + "' < /dev/null";
+                              " > '" + out + "' 2> '" + err + "' < '" + input_path + "'";
   const int status = std::system(command.c_str());
   CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   std::filesystem::remove_all(dir);

@@ -14,6 +14,9 @@ struct CliRun {
 /// Runs `smctune <arguments>` from the source directory (so studies/... paths work).
 CliRun run_cli(const std::string& arguments);
 
+/// The same with stdin read from `input_path` (run_cli: /dev/null).
+CliRun run_cli_with_input(const std::string& arguments, const std::string& input_path);
+
 /// A fresh empty temporary directory (removed by the caller or left in /tmp).
 std::string temporary_directory(const std::string& tag);
 

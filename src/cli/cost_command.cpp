@@ -1,0 +1,132 @@
+// smctune cost STUDY [--set name=value]... [--seed S] [--threads N] [--backend scalar|batch]
+//                    [--batch-width W]
+// The study's tuning problem as a black box for an external optimiser (Optuna, pyswarms,
+// a script of one's own), evaluated exactly as `smctune tune` evaluates it
+// (src/tune/tune_study.hpp: the [tune] law over the [tune].scenario_set, the weighted
+// cost, the [requirements] limits resolved against the study's gains).
+//
+// stdout, line 1: one JSON object describing the problem:
+//   {"dimension": n, "coordinates": [{"name", "lower", "upper", "log"}...],
+//    "baseline": [n numbers: the study's gains in the unit box], "law", "scenario_set",
+//    "scenarios", "constraints": [names]}
+// then, for every line of stdin holding n numbers y_1..y_n in [0, 1] (the decision in the
+// unit box of [tune]'s search space, continuity eliminated as in `tune`), one JSON line:
+//   {"cost": J, "violation": v, "feasible": v == 0, "phi": phi, "constraints": [g_i]}
+// with v = sum max(0, g_i) and phi the feasibility-first scalar of the NLopt stages
+// without constraint support (J / (1 + J) when feasible, 1 + v otherwise;
+// src/tune/feasibility_ranking.hpp), which one minimises for the same ranking as `tune`.
+// Empty lines and lines starting with '#' are skipped. stdout is flushed after every
+// line, so a driver can hold the process open and ask point by point.
+//
+// Refused (exit 2, nothing more printed): a line with another count of numbers, a token
+// that is not a number, a number outside [0, 1] or not finite: "stdin:<line>: ...".
+// A study whose [tune] keeps the continuity constraint as an equality (constraint =
+// "equality") is refused: the black box has no equality constraint to hand back.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include "cli/commands.hpp"
+#include "study/study_error.hpp"
+#include "study/study_problems.hpp"
+#include "tune/feasibility_ranking.hpp"
+#include "tune/tune_study.hpp"
+
+namespace smctune::cli {
+namespace {
+
+struct CostOptions {
+  CommonOptions common;
+  BackendChoice backend;
+};
+
+nlohmann::json problem_header(const TuneProblem& problem, const TuningCost& cost) {
+  nlohmann::json coordinates = nlohmann::json::array();
+  for (const SpaceCoordinate& c : problem.space.coordinates())
+    coordinates.push_back({{"name", c.name}, {"lower", c.lower}, {"upper", c.upper}, {"log", c.log_scale}});
+  return {{"dimension", problem.space.dimension()},
+          {"coordinates", coordinates},
+          {"baseline", problem.space.decision(problem.space.baseline())},
+          {"law", std::string(to_string(problem.settings.law))},
+          {"scenario_set", problem.tuning->scenario_set().name},
+          {"scenarios", problem.tuning->scenario_set().scenarios.size()},
+          {"constraints", cost.constraint_names}};
+}
+
+// The decision on one stdin line; refuses with "stdin:<line>: <what>".
+std::vector<double> parse_decision(const std::string& text, long line, std::size_t n) {
+  std::istringstream in(text);
+  std::vector<double> y;
+  std::string token;
+  while (in >> token) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != token.size())
+      throw StudyError("stdin:" + std::to_string(line) + ": '" + token + "' is not a number");
+    if (!(std::isfinite(v) && v >= 0.0 && v <= 1.0))
+      throw StudyError("stdin:" + std::to_string(line) + ": " + token +
+                       " is outside the unit box [0, 1] of the search space");
+    y.push_back(v);
+  }
+  if (y.size() != n)
+    throw StudyError("stdin:" + std::to_string(line) + ": " + std::to_string(y.size()) + " numbers, expected " +
+                     std::to_string(n) + " (the dimension of the search space)");
+  return y;
+}
+
+void run_cost(const CostOptions& o) {
+  const Study study = load_study_with_overrides(o.common);
+  std::optional<tbb::global_control> threads;
+  if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
+  const TuneProblem problem = tune_problem(study, backend_options(o.backend));
+  if (problem.space.has_equality_constraint())
+    throw StudyError("[tune] constraint = \"equality\": `smctune cost` needs the continuity constraint eliminated "
+                     "(constraint = \"eliminate\")");
+  const std::vector<ResolvedLimit> limits = tuning_limits(problem);
+  const TuningCost cost = tuning_cost(problem, limits);
+  std::cout << problem_header(problem, cost).dump() << std::endl;
+  std::string text;
+  long line = 0;
+  while (std::getline(std::cin, text)) {
+    ++line;
+    const std::size_t first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos || text[first] == '#') continue;
+    const std::vector<double> y = parse_decision(text, line, problem.space.dimension());
+    const CostSample s = cost.evaluate(problem.space.controller(y));
+    double violation = 0.0;
+    for (double g : s.constraints) violation += std::max(0.0, g);
+    const double J = std::isfinite(s.cost) ? s.cost : problem.settings.nonfinite_cost;
+    nlohmann::json out = {{"cost", J},
+                          {"violation", violation},
+                          {"feasible", violation <= 0.0},
+                          {"phi", limits.empty() ? J : feasibility_first_value({J, violation})},
+                          {"constraints", s.constraints}};
+    std::cout << out.dump() << std::endl;
+  }
+}
+
+}  // namespace
+
+void add_cost_command(CLI::App& app) {
+  auto options = std::make_shared<CostOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "cost", "the study's tuning cost as a black box: unit-box decisions on stdin, one JSON line per point on stdout");
+  add_common_options(*cmd, options->common);
+  add_backend_option(*cmd, options->backend);
+  cmd->callback([options] { run_cost(*options); });
+}
+
+}  // namespace smctune::cli
