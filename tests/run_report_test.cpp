@@ -207,6 +207,15 @@ TEST_CASE("evaluate writes a report whose distribution table is evaluate.json's"
     ++checked;
   }
   CHECK(checked == doc["evaluations"][0]["aggregated"].size());
+  // run.json names the simulator the run used, as evaluate.json does.
+  const auto record = nlohmann::json::parse(slurp(dir + "/e/run.json"));
+  CHECK(record["provenance"]["backend"] == doc["provenance"]["backend"]);
+  CHECK(record["provenance"]["batch_width"] == doc["provenance"]["batch_width"]);
+  const auto scalar = smctune::test::run_cli("evaluate '" + dir + "/study.toml' --backend scalar --no-report --out '" + dir + "/s'");
+  REQUIRE(scalar.exit_code == 0);
+  const auto scalar_record = nlohmann::json::parse(slurp(dir + "/s/run.json"));
+  CHECK(scalar_record["provenance"]["backend"] == "scalar");
+  CHECK(scalar_record["provenance"]["batch_width"] == 0);
   fs::remove_all(dir);
 }
 

@@ -60,9 +60,17 @@ void add_report_option(CLI::App& command, CommonOptions& options);
 /// The end of a tune, pareto, fit or evaluate run: copies the study and writes run.json
 /// into `out_dir` (report/run_record.hpp), then, unless --no-report, the report
 /// (report.md, report.html, report/). `options`: the verb's own choices; `wall_time_s`
-/// goes into the provenance.
+/// goes into the provenance, and so does `simulator` ({"backend", "batch_width"} as the
+/// run's evaluator ran them; null for a verb without an evaluator: both keys left out).
 void finish_run_folder(const std::string& verb, const CommonOptions& common, const Study& study,
-                       const std::string& out_dir, const nlohmann::json& options, double wall_time_s);
+                       const std::string& out_dir, const nlohmann::json& options, double wall_time_s,
+                       const nlohmann::json& simulator = nullptr);
+
+/// {"backend", "batch_width"} of an evaluator built with `backend`: batch at the width it
+/// resolves to on this CPU (0 = the widest), or scalar where no width is available.
+nlohmann::json simulator_json(const BackendOptions& backend);
+/// The same of a built evaluator.
+nlohmann::json simulator_json(const Evaluator& evaluator);
 
 void add_report_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);

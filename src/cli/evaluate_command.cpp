@@ -63,7 +63,7 @@ void run_evaluate(const EvaluateOptions& o) {
   write_evaluation_files(out, evaluator, evaluations);
   write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");
   finish_run_folder("evaluate", o.common, study, out,
-                    {{"scenario_set", o.scenario_set}, {"laws", o.laws}}, seconds);
+                    {{"scenario_set", o.scenario_set}, {"laws", o.laws}}, seconds, simulator_json(evaluator));
 
   if (o.common.json) {
     std::cout << document.dump(2) << '\n';

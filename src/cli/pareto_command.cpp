@@ -129,7 +129,8 @@ void run_pareto(const ParetoOptions& o) {
   const nlohmann::json doc = write_pareto_result(out_dir, *result);
   if (!result->interrupted)
     finish_run_folder("pareto", o.common, study, out_dir.string(), nlohmann::json::object(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                      simulator_json(backend_options(o.backend)));
   if (o.common.json) std::cout << doc.dump(2) << '\n';
   else print_summary(doc, out_dir);
   std::fflush(stdout);

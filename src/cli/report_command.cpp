@@ -12,20 +12,38 @@
 #include "report/run_record.hpp"
 #include "report/run_report.hpp"
 
+#include "sim/batch_simulation.hpp"
+
 namespace smctune::cli {
 
 void add_report_option(CLI::App& command, CommonOptions& options) {
   command.add_flag("--no-report", options.no_report, "do not write report.md, report.html and report/ at the end");
 }
 
+nlohmann::json simulator_json(const BackendOptions& backend) {
+  const int width = backend.backend == EvaluatorBackend::batch
+                        ? (backend.batch_width > 0 ? backend.batch_width : native_batch_width())
+                        : 0;
+  return {{"backend", width > 0 ? "batch" : "scalar"}, {"batch_width", width}};
+}
+
+nlohmann::json simulator_json(const Evaluator& evaluator) {
+  return {{"backend", std::string(to_string(evaluator.backend()))}, {"batch_width", evaluator.batch_width()}};
+}
+
 void finish_run_folder(const std::string& verb, const CommonOptions& common, const Study& study,
-                       const std::string& out_dir, const nlohmann::json& options, double wall_time_s) {
+                       const std::string& out_dir, const nlohmann::json& options, double wall_time_s,
+                       const nlohmann::json& simulator) {
   RunRecord record;
   record.verb = verb;
   record.overrides = common.overrides;
   record.options = options;
   nlohmann::json provenance = provenance_json(gather_provenance(common.threads, false));
   provenance.erase("resumed");
+  provenance.erase("backend");
+  provenance.erase("batch_width");
+  if (simulator.is_object())
+    for (const auto& [key, value] : simulator.items()) provenance[key] = value;
   provenance["command_line"] = command_line();
   provenance["wall_time_s"] = wall_time_s;
   record.provenance = provenance;

@@ -92,7 +92,8 @@ void run_tune(const TuneOptions& o) {
   provenance.batch_width = problem.tuning->batch_width();
   const nlohmann::json d = write_tune_result(out_dir, result, provenance);
   if (!result.summary.interrupted)
-    finish_run_folder("tune", o.common, study, out_dir.string(), nlohmann::json::object(), result.summary.wall_time);
+    finish_run_folder("tune", o.common, study, out_dir.string(), nlohmann::json::object(), result.summary.wall_time,
+                      simulator_json(*problem.tuning));
 
   if (o.common.json) {
     std::cout << d.dump(2) << '\n';
