@@ -22,6 +22,7 @@
 // that is not a number, a number outside [0, 1] or not finite: "stdin:<line>: ...".
 // A study whose [tune] keeps the continuity constraint as an equality (constraint =
 // "equality") is refused: the black box has no equality constraint to hand back.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -105,10 +106,15 @@ void run_cost(const CostOptions& o) {
     const std::size_t first = text.find_first_not_of(" \t\r");
     if (first == std::string::npos || text[first] == '#') continue;
     const std::vector<double> y = parse_decision(text, line, problem.space.dimension());
-    const CostSample s = cost.evaluate(problem.space.controller(y));
-    double violation = 0.0;
-    for (double g : s.constraints) violation += std::max(0.0, g);
+    CostSample s = cost.evaluate(problem.space.controller(y));
+    // Non-finite values become [tune].nonfinite_cost, as the tuner records them (a NaN
+    // constraint would otherwise count as met).
     const double J = std::isfinite(s.cost) ? s.cost : problem.settings.nonfinite_cost;
+    double violation = 0.0;
+    for (double& g : s.constraints) {
+      if (!std::isfinite(g)) g = problem.settings.nonfinite_cost;
+      violation += std::max(0.0, g);
+    }
     nlohmann::json out = {{"cost", J},
                           {"violation", violation},
                           {"feasible", violation <= 0.0},

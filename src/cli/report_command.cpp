@@ -21,9 +21,7 @@ void add_report_option(CLI::App& command, CommonOptions& options) {
 }
 
 nlohmann::json simulator_json(const BackendOptions& backend) {
-  const int width = backend.backend == EvaluatorBackend::batch
-                        ? (backend.batch_width > 0 ? backend.batch_width : native_batch_width())
-                        : 0;
+  const int width = backend.backend == EvaluatorBackend::batch ? resolved_batch_width(backend.batch_width) : 0;
   return {{"backend", width > 0 ? "batch" : "scalar"}, {"batch_width", width}};
 }
 

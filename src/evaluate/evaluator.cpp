@@ -187,10 +187,7 @@ struct Evaluator::Impl {
   // this order is only for speed.
   void build_batches(const BackendOptions& requested, ScenarioBlock block) {
     if (requested.backend != EvaluatorBackend::batch) return;
-    const int w = requested.batch_width > 0 ? requested.batch_width : native_batch_width();
-    if (requested.batch_width > 0 && !batch_width_available(w))
-      throw std::invalid_argument("batch width " + std::to_string(w) +
-                                  ": not available on this CPU (available: 8, 4, 2 where supported)");
+    const int w = resolved_batch_width(requested.batch_width);
     if (w <= 0) return;
     width = w;
     batched = block;

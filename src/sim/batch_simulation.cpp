@@ -53,6 +53,14 @@ int native_batch_width() {
 
 bool batch_width_available(int width) { return (width == 8 || width == 4 || width == 2) && cpu_runs(width); }
 
+int resolved_batch_width(int requested) {
+  if (requested <= 0) return native_batch_width();
+  if (!batch_width_available(requested))
+    throw std::invalid_argument("batch width " + std::to_string(requested) +
+                                ": not available on this CPU (available: 8, 4, 2 where supported)");
+  return requested;
+}
+
 bool fits_batch_lane(const Disturbance& d) {
   return d.steps().size() <= max_batch_steps && d.sines().size() <= max_batch_sines;
 }

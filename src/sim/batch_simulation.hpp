@@ -35,6 +35,10 @@ std::vector<int> available_batch_widths();
 int native_batch_width();
 /// True when `width` is compiled in and this CPU runs it.
 bool batch_width_available(int width);
+/// The width a batch run asked for `requested` lanes uses: `requested` itself when it is
+/// available, the native width for 0 (0 again when this CPU has none: the scalar path).
+/// Throws std::invalid_argument for a requested width this CPU does not run.
+int resolved_batch_width(int requested);
 
 /// Most disturbance terms a batch lane may have (the batch loop keeps them on the stack:
 /// it allocates nothing); a scenario with more is simulated by the scalar path.
