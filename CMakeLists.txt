@@ -162,6 +162,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/sim/batch_kernel_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
   set_source_files_properties(src/sim/batch_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  # glibc's libmvec (part of libc6-dev): the kernels' sin, cos, exp, log
+  # (util/vector_math.hpp; without it, xsimd's own).
+  find_library(SMCTUNE_LIBMVEC NAMES mvec)
+  if(SMCTUNE_LIBMVEC)
+    target_compile_definitions(smctune_sim PUBLIC SMCTUNE_WITH_LIBMVEC=1)
+    target_link_libraries(smctune_sim PRIVATE ${SMCTUNE_LIBMVEC})
+  endif()
 endif()
 smctune_module(scenario DEPENDS sim)
 smctune_module(evaluate DEPENDS scenario PUBLIC TBB::tbb)
@@ -234,7 +241,7 @@ include(Catch)
 file(GLOB_RECURSE SMCTUNE_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp tests/support/*.cpp)
 list(FILTER SMCTUNE_TEST_SOURCES EXCLUDE REGEX "/tests/mpi/")
 add_executable(smctune_tests tests/catch_main.cpp ${SMCTUNE_TEST_SOURCES})
-target_include_directories(smctune_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_include_directories(smctune_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${XSIMD_INCLUDE_DIR})
 target_link_libraries(smctune_tests PRIVATE smctune_lib smctune_tight_loop Catch2::Catch2)
 target_compile_definitions(smctune_tests PRIVATE
   SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -223,7 +223,7 @@ TEST_CASE("a lane's result does not depend on its batch companions or its positi
   }
 }
 
-TEST_CASE("lanes that stop early get the scalar status, instant and penalty; the others are unchanged",
+TEST_CASE("lanes that stop early get the scalar status, instant and penalty, the others are unchanged",
           "[batch][failure]") {
   const ClosedLoopSpec paper = paper_disturbed_scenario(1e-3);
   SimulationOptions options = paper.options;
@@ -322,7 +322,7 @@ TEST_CASE("exact z' mode: a lane whose control is singular stops as singular_con
   }
 }
 
-TEST_CASE("the scalar backend has no width; an unavailable width is refused", "[batch][evaluator]") {
+TEST_CASE("the scalar backend has no width, an unavailable width is refused", "[batch][evaluator]") {
   const Study study = robust_study(0.5);
   const Evaluator scalar = make_evaluator(study, {EvaluatorBackend::scalar, 0});
   CHECK(scalar.batch_width() == 0);

@@ -4,6 +4,9 @@
 #include <vector>
 
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <gnu/libc-version.h>
+#endif
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -56,6 +59,13 @@ Provenance gather_provenance(int threads, bool resumed) {
   p.tomlplusplus = toml_library_version();
   p.nlohmann_json = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) +
                     "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
+  // The C library at run time: libm's bits are the scalar path's, libmvec's the batch
+  // path's (docs/batch-backend.md), so a result regenerates bit for bit with the same one.
+#if defined(__GLIBC__)
+  p.glibc = gnu_get_libc_version();
+#else
+  p.glibc = "none";
+#endif
   p.compiler = __VERSION__;
   p.threads = threads;
   p.ranks = rank_count();

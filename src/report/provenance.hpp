@@ -15,6 +15,7 @@ struct Provenance {
   std::string eigen;
   std::string tomlplusplus;
   std::string nlohmann_json;
+  std::string glibc;                    // C library: libm and libmvec, whose bits the results carry
   std::string compiler;
   int threads = 0;                      // --threads (0: all cores)
   int ranks = 1;                        // MPI ranks (mpirun -np; docs/cluster.md)

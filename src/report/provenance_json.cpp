@@ -16,6 +16,7 @@ nlohmann::json provenance_json(const Provenance& p) {
           {"eigen", p.eigen},
           {"tomlplusplus", p.tomlplusplus},
           {"nlohmann_json", p.nlohmann_json},
+          {"glibc", p.glibc},
           {"compiler", p.compiler},
           {"host", p.host}};
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The fields of a Provenance (report/provenance.hpp) as they appear in every
 // "provenance" object of the outputs: git_commit, git_dirty, the versions (smctune,
-// nlopt, tbb, eigen, tomlplusplus, nlohmann_json), compiler, threads, mpi_ranks, resumed. A result
+// nlopt, tbb, eigen, tomlplusplus, nlohmann_json, glibc), compiler, threads, mpi_ranks, resumed. A result
 // adds its own fields (tune: wall time, replayed evaluations; simulate and evaluate: the
 // study files, overrides and seed).
 #include <nlohmann/json.hpp>

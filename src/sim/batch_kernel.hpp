@@ -19,6 +19,7 @@
 #include "control/reaching_gains.hpp"
 #include "sim/batch_simulation.hpp"
 #include "sim/closed_loop.hpp"
+#include "util/vector_math.hpp"
 
 namespace smctune::batch_detail {
 

@@ -46,10 +46,9 @@ struct DisturbanceSineTerm {
 /// d(t) = constant + sum_{steps, t >= t_step} value + sum_{sines} amplitude sin(omega t + phase).
 template <class T, class Steps, class Sines>
 T sum_disturbance(double t, const T& constant, const Steps& steps, const Sines& sines) {
-  using std::sin;
   T d = constant;
   for (const DisturbanceStepTerm<T>& s : steps) d = select(s.present && T(t) >= s.t_step, T(d + s.value), d);
-  for (const DisturbanceSineTerm<T>& s : sines) d = select(s.present, T(d + s.amplitude * sin(s.omega * t + s.phase)), d);
+  for (const DisturbanceSineTerm<T>& s : sines) d = select(s.present, T(d + s.amplitude * sin_of(T(s.omega * t + s.phase))), d);
   return d;
 }
 

@@ -9,16 +9,25 @@
 //   MaskOf<T>         bool for double, xsimd::batch_bool<double, A> for a batch
 //
 // The double overloads live here (namespace smctune, found by ordinary lookup); the batch
-// overloads are xsimd's own (xsimd::select, xsimd::any, xsimd::all, xsimd::sin ...), found
+// overloads are xsimd's own (xsimd::select, xsimd::any, xsimd::all, xsimd::sqrt ...), found
 // by argument-dependent lookup when the templates are instantiated with a batch, so no
-// header above this one includes xsimd. Generic code calls the maths unqualified after
-// `using std::sin;` etc. Every helper keeps the scalar semantics exactly, NaN included:
-// select_max(a, b) is std::max (b only if a < b), clamp_like_std is std::clamp.
+// header above this one includes xsimd. Generic code calls the elementary maths
+// unqualified after `using std::abs;` etc. The transcendental functions go through
+// sin_of, sin_cos and PowersOf below: std::sin, std::cos, std::pow for a double, and for
+// a batch VectorMath<T> (util/vector_math.hpp: glibc's libmvec). Every helper keeps the
+// scalar semantics exactly, NaN included: select_max(a, b) is std::max (b only if a < b),
+// clamp_like_std is std::clamp.
 #include <cmath>
 #include <type_traits>
 #include <utility>
 
 namespace smctune {
+
+/// sin, cos, exp and log of a batch lane type T (static members), defined for xsimd
+/// batches by util/vector_math.hpp, which only the batch kernels include. A class
+/// template, so its specialisation is found where a kernel instantiates the loop.
+template <class T>
+struct VectorMath;
 
 template <class T>
 using MaskOf = decltype(std::declval<const T&>() < std::declval<const T&>());
@@ -51,9 +60,20 @@ inline T sign_of(const T& v) {
   return select(v > T(0.0), T(1.0), select(v < T(0.0), T(-1.0), T(0.0)));
 }
 
-/// {sin x, cos x}. A double: std::sin and std::cos (the scalar path's bits). A batch:
-/// xsimd::sincos, one argument reduction for both (the plant and the controller's model
-/// share it, sim/closed_loop.hpp).
+/// sin x. A double: std::sin (the scalar path's bits). A batch: VectorMath<T>::sin.
+template <class T>
+inline T sin_of(const T& x) {
+  if constexpr (is_scalar_lane<T>) {
+    using std::sin;
+    return sin(x);
+  } else {
+    return VectorMath<T>::sin(x);
+  }
+}
+
+/// {sin x, cos x}, computed once per state and shared by the plant's and the controller's
+/// model terms (sim/closed_loop.hpp). A double: std::sin and std::cos (the scalar path's
+/// bits). A batch: VectorMath<T>::sin and ::cos.
 template <class T>
 inline std::pair<T, T> sin_cos(const T& x) {
   if constexpr (is_scalar_lane<T>) {
@@ -61,13 +81,13 @@ inline std::pair<T, T> sin_cos(const T& x) {
     using std::sin;
     return {sin(x), cos(x)};
   } else {
-    return sincos(x);  // xsimd::sincos, by argument-dependent lookup
+    return {VectorMath<T>::sin(x), VectorMath<T>::cos(x)};
   }
 }
 
 /// Powers a^e of one base a >= 0 (a = 0 gives 0 for e > 0; NaN stays NaN). A double (or
 /// another scalar type, e.g. ceres::Jet in the reaching-time fit): pow(a, e), the scalar
-/// path's bits. A batch: exp(e log a) with log a computed once
+/// path's bits. A batch: exp(e log a) (VectorMath<T>) with log a computed once
 /// for every exponent (the reaching laws raise one |s| to up to four powers): within a
 /// few ulp of pow for the magnitudes a loop sees (relative error about
 /// (|e log a| + 2) * 2^-52; docs/batch-backend.md "Agreement").
@@ -75,14 +95,14 @@ template <class T>
 class PowersOf {
  public:
   explicit PowersOf(const T& a) : a_(a) {
-    if constexpr (!is_scalar_lane<T>) log_a_ = log(a);  // xsimd::log, by argument-dependent lookup
+    if constexpr (!is_scalar_lane<T>) log_a_ = VectorMath<T>::log(a);
   }
   T operator()(double e) const {
     if constexpr (is_scalar_lane<T>) {
       using std::pow;  // double, or an automatic-differentiation scalar (ceres::pow by lookup)
       return pow(a_, T(e));
     } else {
-      return exp(T(e) * log_a_);  // xsimd::exp
+      return VectorMath<T>::exp(T(e) * log_a_);
     }
   }
 

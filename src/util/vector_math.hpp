@@ -1,0 +1,91 @@
+#pragma once
+// VectorMath<xsimd::batch<double, A>> (declared in util/lane_math.hpp): the sin, cos, exp
+// and log of the batch backend, W lanes per call. Included only by the batch kernels
+// (sim/batch_kernel.hpp), each compiled for its own instruction set.
+//
+// On x86-64 with glibc they are glibc's libmvec, the vector variants of libm that the
+// x86-64 vector function ABI names _ZGV<isa>N<W>v_<name>:
+//
+//   width 8, AVX-512  _ZGVeN8v_sin ...    width 4, AVX2  _ZGVdN4v_sin ...
+//   width 2, SSE2     _ZGVbN2v_sin ...
+//
+// (glibc's own headers declare them only under -ffast-math, which this project never
+// uses, so they are declared here). glibc documents them to within 4 ulp of the correctly
+// rounded result (docs/batch-backend.md "Agreement"); special values as libm: log(0) =
+// -inf, exp(-inf) = 0, NaN in gives NaN out, so the loop's non-finite checks see them.
+// Measured on the development machine, per element at 8 lanes: sin 0.48 ns (xsimd 8.1:
+// 0.97-1.12 ns), log 0.68 ns (0.85), exp 0.57 ns (0.54); scalar libm sin + cos 10.9 ns.
+// Without libmvec (CMake defines SMCTUNE_WITH_LIBMVEC when it finds it; another
+// architecture or C library) xsimd's own functions.
+#include <xsimd/xsimd.hpp>
+
+#include <utility>
+
+#include "util/lane_math.hpp"
+
+#if defined(SMCTUNE_WITH_LIBMVEC) && defined(__x86_64__)
+#define SMCTUNE_HAVE_LIBMVEC 1
+#include <immintrin.h>
+
+extern "C" {
+__m128d _ZGVbN2v_sin(__m128d);
+__m128d _ZGVbN2v_cos(__m128d);
+__m128d _ZGVbN2v_exp(__m128d);
+__m128d _ZGVbN2v_log(__m128d);
+#if defined(__AVX2__)
+__m256d _ZGVdN4v_sin(__m256d);
+__m256d _ZGVdN4v_cos(__m256d);
+__m256d _ZGVdN4v_exp(__m256d);
+__m256d _ZGVdN4v_log(__m256d);
+#endif
+#if defined(__AVX512F__)
+__m512d _ZGVeN8v_sin(__m512d);
+__m512d _ZGVeN8v_cos(__m512d);
+__m512d _ZGVeN8v_exp(__m512d);
+__m512d _ZGVeN8v_log(__m512d);
+#endif
+}
+
+namespace smctune::vector_math_detail {
+// One overload per register type: a batch's register type picks its ISA's variant. Static
+// (internal linkage): each kernel, compiled with its own -m flags, keeps its own copies,
+// so the linker can never hand the SSE2 kernel a wrapper compiled with AVX-512 encodings.
+static inline __m128d sin(__m128d x) { return _ZGVbN2v_sin(x); }
+static inline __m128d cos(__m128d x) { return _ZGVbN2v_cos(x); }
+static inline __m128d exp(__m128d x) { return _ZGVbN2v_exp(x); }
+static inline __m128d log(__m128d x) { return _ZGVbN2v_log(x); }
+#if defined(__AVX2__)
+static inline __m256d sin(__m256d x) { return _ZGVdN4v_sin(x); }
+static inline __m256d cos(__m256d x) { return _ZGVdN4v_cos(x); }
+static inline __m256d exp(__m256d x) { return _ZGVdN4v_exp(x); }
+static inline __m256d log(__m256d x) { return _ZGVdN4v_log(x); }
+#endif
+#if defined(__AVX512F__)
+static inline __m512d sin(__m512d x) { return _ZGVeN8v_sin(x); }
+static inline __m512d cos(__m512d x) { return _ZGVeN8v_cos(x); }
+static inline __m512d exp(__m512d x) { return _ZGVeN8v_exp(x); }
+static inline __m512d log(__m512d x) { return _ZGVeN8v_log(x); }
+#endif
+}  // namespace smctune::vector_math_detail
+#endif
+
+namespace smctune {
+
+template <class A>
+struct VectorMath<xsimd::batch<double, A>> {
+  using T = xsimd::batch<double, A>;
+#if defined(SMCTUNE_HAVE_LIBMVEC)
+  using Register = typename T::register_type;
+  static T sin(const T& x) { return vector_math_detail::sin(static_cast<Register>(x)); }
+  static T cos(const T& x) { return vector_math_detail::cos(static_cast<Register>(x)); }
+  static T exp(const T& x) { return vector_math_detail::exp(static_cast<Register>(x)); }
+  static T log(const T& x) { return vector_math_detail::log(static_cast<Register>(x)); }
+#else
+  static T sin(const T& x) { return xsimd::sin(x); }
+  static T cos(const T& x) { return xsimd::cos(x); }
+  static T exp(const T& x) { return xsimd::exp(x); }
+  static T log(const T& x) { return xsimd::log(x); }
+#endif
+};
+
+}  // namespace smctune
