@@ -28,6 +28,12 @@ project(smctune VERSION 0.1.0 LANGUAGES CXX)
 # upward include ("study/..." from sim/) is a compile error, not a convention.
 
 set(CMAKE_CXX_STANDARD 20)
+# No run path in the binaries: every shared library they need is in the system's library
+# directories (this project builds only static ones). CMake would otherwise add Open MPI's
+# private lib directory with an empty entry after it ("openmpi/lib:"), i.e. the current
+# directory, searched for every library at every start (a library planted in the working
+# directory would be loaded) and some 300 failed opens per start.
+set(CMAKE_SKIP_BUILD_RPATH ON)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)

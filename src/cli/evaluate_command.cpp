@@ -60,10 +60,15 @@ void run_evaluate(const EvaluateOptions& o) {
   document["provenance"]["backend"] = std::string(to_string(evaluator.backend()));
   document["provenance"]["batch_width"] = evaluator.batch_width();
   const std::string out = output_directory(o.common, study);
+  const auto t_outputs = std::chrono::steady_clock::now();
   write_evaluation_files(out, evaluator, evaluations);
   write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");
   finish_run_folder("evaluate", o.common, study, out,
                     {{"scenario_set", o.scenario_set}, {"laws", o.laws}}, seconds, simulator_json(evaluator));
+  // Writing the files and the report (its gnuplot figure) takes the same time with either
+  // backend; printed apart from the simulations so that a comparison of backends can
+  // read the part the backend changes.
+  const double writing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_outputs).count();
 
   if (o.common.json) {
     std::cout << document.dump(2) << '\n';
@@ -81,7 +86,8 @@ void run_evaluate(const EvaluateOptions& o) {
   std::printf("\n%.0f simulations in %.3f s (%.1f per second, %s backend", sims, seconds, sims / seconds,
               std::string(to_string(evaluator.backend())).c_str());
   if (evaluator.batch_width() > 0) std::printf(", %d lanes", evaluator.batch_width());
-  std::printf(")\nwrote %s/scenarios.csv, metrics.csv, evaluate.json\n", out.c_str());
+  std::printf(")\nwrote %s/scenarios.csv, metrics.csv, evaluate.json%s in %.3f s\n", out.c_str(),
+              o.common.no_report ? "" : ", report.md, report.html (figure by gnuplot)", writing_seconds);
 }
 
 }  // namespace

@@ -43,7 +43,14 @@ class BasicCartPendulum {
   template <class S2>
   using with_scalar = BasicCartPendulum<S2>;
 
-  explicit BasicCartPendulum(const Params& params = {}) : p_(params) {}
+  explicit BasicCartPendulum(const Params& params = {})
+      : p_(params),
+        mt_(p_.m1 + p_.m2),
+        four_thirds_mt_((4.0 / 3.0) * mt_),
+        mt_g_(mt_ * p_.g),
+        m1_L_(p_.m1 * p_.L),
+        m1_g_(p_.m1 * p_.g),
+        minus_four_thirds_m1_L_(-(4.0 / 3.0) * p_.m1 * p_.L) {}
   const Params& params() const { return p_; }
 
   template <class T>
@@ -55,16 +62,17 @@ class BasicCartPendulum {
 
   /// terms(x) given s = sin x1 and c = cos x1 (computed once for the plant and the
   /// controller's model, sim/closed_loop.hpp).
+  /// The parameter products are the constructor's (the same roundings as forming them
+  /// here, left to right: the bits do not depend on where they are formed).
   template <class T>
   AffineTerms<T> terms_at(const PlantState<T>& x, const T& s, const T& c) const {
     const T x2sq = x[1] * x[1];
-    const S mt = p_.m1 + p_.m2;
-    const T den = (4.0 / 3.0) * mt - p_.m1 * c * c;
+    const T den = four_thirds_mt_ - p_.m1 * c * c;
     const T inv_den = 1.0 / den;
     const T inv_Lden = inv_den / p_.L;
-    return {(mt * p_.g * s - p_.m1 * p_.L * s * c * x2sq) * inv_Lden,
+    return {(mt_g_ * s - m1_L_ * s * c * x2sq) * inv_Lden,
             c * inv_Lden,
-            (-(4.0 / 3.0) * p_.m1 * p_.L * x2sq * s + p_.m1 * p_.g * s * c) * inv_den,
+            (minus_four_thirds_m1_L_ * x2sq * s + m1_g_ * s * c) * inv_den,
             (4.0 / 3.0) * inv_den};
   }
 
@@ -77,6 +85,9 @@ class BasicCartPendulum {
 
  private:
   Params p_;
+  // Products of the parameters used by terms_at: mt = m1 + m2, (4/3) mt, mt g, m1 L, m1 g,
+  // -(4/3) m1 L.
+  S mt_, four_thirds_mt_, mt_g_, m1_L_, m1_g_, minus_four_thirds_m1_L_;
 };
 
 using CartPendulum = BasicCartPendulum<double>;

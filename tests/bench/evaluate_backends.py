@@ -4,8 +4,9 @@
 The two commands alternate, `--repeats` times each (the machine is shared: one run's
 ratios, interleaved, not two runs far apart). Per command it reports the in-process
 time the command prints ("N simulations in X s": the evaluator's construction with its
-baseline runs and the evaluation) and the wall time of the whole process (start-up,
-study parsing, outputs and, unless --no-report, the report with its gnuplot figure),
+baseline runs and the evaluation), the time it prints for writing its files and, unless
+--no-report, its report with the gnuplot figure ("wrote ... in X s"; the same work for
+either backend), and the wall time of the whole process (start-up included),
 medians over the repeats, and the scalar/batch ratios of both. It also checks that both
 backends give every scenario the same status (metrics.csv, column `status`).
 
@@ -25,6 +26,7 @@ import time
 from pathlib import Path
 
 SIMULATIONS = re.compile(r"(\d+) simulations in ([0-9.]+) s")
+WRITING = re.compile(r"^wrote .* in ([0-9.]+) s$", re.MULTILINE)
 
 
 def run(smctune, study, backend, out, no_report):
@@ -37,9 +39,10 @@ def run(smctune, study, backend, out, no_report):
     if done.returncode != 0:
         sys.exit(f"{' '.join(cmd)}: exit {done.returncode}\n{done.stderr}")
     match = SIMULATIONS.search(done.stdout)
-    if not match:
-        sys.exit(f"{' '.join(cmd)}: no 'N simulations in X s' line in its output")
-    return int(match.group(1)), float(match.group(2)), wall
+    writing = WRITING.search(done.stdout)
+    if not match or not writing:
+        sys.exit(f"{' '.join(cmd)}: no 'N simulations in X s' or 'wrote ... in X s' line in its output")
+    return int(match.group(1)), float(match.group(2)), wall, float(writing.group(1))
 
 
 def statuses(out):
@@ -62,15 +65,20 @@ def main():
                 times[backend].append(run(args.smctune, args.study, backend, outs[backend], args.no_report))
         same = statuses(outs["scalar"]) == statuses(outs["batch"])
         count = len(statuses(outs["batch"]))
-    med = {b: (statistics.median(t[1] for t in v), statistics.median(t[2] for t in v)) for b, v in times.items()}
+    med = {b: (statistics.median(t[1] for t in v), statistics.median(t[2] for t in v),
+               statistics.median(t[3] for t in v)) for b, v in times.items()}
     print(f"{args.study}, --threads 1, {args.repeats} alternating runs each"
           f"{' (--no-report)' if args.no_report else ''}; medians")
-    print(f"{'backend':8s} {'in-process s':>13s} {'process wall s':>15s}   every run (in-process / wall)")
-    for b, (inproc, wall) in med.items():
+    print(f"{'backend':8s} {'in-process s':>13s} {'outputs s':>10s} {'process wall s':>15s}"
+          "   every run (in-process / wall)")
+    for b, (inproc, wall, writing) in med.items():
         runs = ", ".join(f"{t[1]:.3f}/{t[2]:.3f}" for t in times[b])
-        print(f"{b:8s} {inproc:13.3f} {wall:15.3f}   {runs}")
+        print(f"{b:8s} {inproc:13.3f} {writing:10.3f} {wall:15.3f}   {runs}")
+    less = {b: statistics.median(t[2] - t[3] for t in v) for b, v in times.items()}
     print(f"ratio scalar/batch: in-process {med['scalar'][0] / med['batch'][0]:.2f}x, "
-          f"process wall {med['scalar'][1] / med['batch'][1]:.2f}x")
+          f"process wall {med['scalar'][1] / med['batch'][1]:.2f}x, "
+          f"process wall less outputs {less['scalar'] / less['batch']:.2f}x "
+          f"({less['scalar']:.3f} / {less['batch']:.3f} s)")
     print(f"status of every run ({count} rows of metrics.csv): {'identical' if same else 'DIFFERENT'}")
     return 0 if same else 1
 
