@@ -57,8 +57,7 @@ void run_evaluate(const EvaluateOptions& o) {
                              {"scenarios", evaluator.scenario_set().scenarios.size()},
                              {"evaluations", runs}};
   document["provenance"] = run_provenance(o.common, study);
-  document["provenance"]["backend"] = std::string(to_string(evaluator.backend()));
-  document["provenance"]["batch_width"] = evaluator.batch_width();
+  document["provenance"].update(simulator_json(evaluator));
   const std::string out = output_directory(o.common, study);
   const auto t_outputs = std::chrono::steady_clock::now();
   write_evaluation_files(out, evaluator, evaluations);

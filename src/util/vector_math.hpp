@@ -19,54 +19,37 @@
 // architecture or C library) xsimd's own functions.
 #include <xsimd/xsimd.hpp>
 
-#include <utility>
-
 #include "util/lane_math.hpp"
 
 #if defined(SMCTUNE_WITH_LIBMVEC) && defined(__x86_64__)
 #define SMCTUNE_HAVE_LIBMVEC 1
 #include <immintrin.h>
 
-extern "C" {
-__m128d _ZGVbN2v_sin(__m128d);
-__m128d _ZGVbN2v_cos(__m128d);
-__m128d _ZGVbN2v_exp(__m128d);
-__m128d _ZGVbN2v_log(__m128d);
-#if defined(__AVX2__)
-__m256d _ZGVdN4v_sin(__m256d);
-__m256d _ZGVdN4v_cos(__m256d);
-__m256d _ZGVdN4v_exp(__m256d);
-__m256d _ZGVdN4v_log(__m256d);
-#endif
-#if defined(__AVX512F__)
-__m512d _ZGVeN8v_sin(__m512d);
-__m512d _ZGVeN8v_cos(__m512d);
-__m512d _ZGVeN8v_exp(__m512d);
-__m512d _ZGVeN8v_log(__m512d);
-#endif
-}
+// Declares libmvec's sin, cos, exp, log for register type REG under the ABI prefix PREFIX
+// and wraps them as smctune::vector_math_detail::sin(REG) etc.: one overload per register
+// type, so a batch's register type picks its ISA's variant. Static (internal linkage):
+// each kernel, compiled with its own -m flags, keeps its own copies, so the linker can
+// never hand the SSE2 kernel a wrapper compiled with AVX-512 encodings.
+#define SMCTUNE_LIBMVEC_FUNCTION(REG, PREFIX, NAME)                  \
+  extern "C" REG PREFIX##NAME(REG);                                  \
+  namespace smctune::vector_math_detail {                            \
+  static inline REG NAME(REG x) { return PREFIX##NAME(x); }          \
+  }
+#define SMCTUNE_LIBMVEC_WIDTH(REG, PREFIX)        \
+  SMCTUNE_LIBMVEC_FUNCTION(REG, PREFIX, sin)      \
+  SMCTUNE_LIBMVEC_FUNCTION(REG, PREFIX, cos)      \
+  SMCTUNE_LIBMVEC_FUNCTION(REG, PREFIX, exp)      \
+  SMCTUNE_LIBMVEC_FUNCTION(REG, PREFIX, log)
 
-namespace smctune::vector_math_detail {
-// One overload per register type: a batch's register type picks its ISA's variant. Static
-// (internal linkage): each kernel, compiled with its own -m flags, keeps its own copies,
-// so the linker can never hand the SSE2 kernel a wrapper compiled with AVX-512 encodings.
-static inline __m128d sin(__m128d x) { return _ZGVbN2v_sin(x); }
-static inline __m128d cos(__m128d x) { return _ZGVbN2v_cos(x); }
-static inline __m128d exp(__m128d x) { return _ZGVbN2v_exp(x); }
-static inline __m128d log(__m128d x) { return _ZGVbN2v_log(x); }
+SMCTUNE_LIBMVEC_WIDTH(__m128d, _ZGVbN2v_)  // SSE2, 2 lanes: every x86-64
 #if defined(__AVX2__)
-static inline __m256d sin(__m256d x) { return _ZGVdN4v_sin(x); }
-static inline __m256d cos(__m256d x) { return _ZGVdN4v_cos(x); }
-static inline __m256d exp(__m256d x) { return _ZGVdN4v_exp(x); }
-static inline __m256d log(__m256d x) { return _ZGVdN4v_log(x); }
+SMCTUNE_LIBMVEC_WIDTH(__m256d, _ZGVdN4v_)  // AVX2, 4 lanes
 #endif
 #if defined(__AVX512F__)
-static inline __m512d sin(__m512d x) { return _ZGVeN8v_sin(x); }
-static inline __m512d cos(__m512d x) { return _ZGVeN8v_cos(x); }
-static inline __m512d exp(__m512d x) { return _ZGVeN8v_exp(x); }
-static inline __m512d log(__m512d x) { return _ZGVeN8v_log(x); }
+SMCTUNE_LIBMVEC_WIDTH(__m512d, _ZGVeN8v_)  // AVX-512, 8 lanes
 #endif
-}  // namespace smctune::vector_math_detail
+#undef SMCTUNE_LIBMVEC_WIDTH
+#undef SMCTUNE_LIBMVEC_FUNCTION
 #endif
 
 namespace smctune {
