@@ -162,6 +162,14 @@ smctune_module(sim DEPENDS control objectives PUBLIC Boost::boost)
 # default build runs on any x86-64. -ffp-contract=off: the compiler fuses no
 # multiply-add, so every width runs the same per-lane arithmetic.
 target_include_directories(smctune_sim PRIVATE ${XSIMD_INCLUDE_DIR})
+# The batch widths compiled in (default all three; `make sanitize` builds one, SSE2's,
+# since each kernel takes minutes under AddressSanitizer and the kernels share one source).
+set(SMCTUNE_BATCH_WIDTHS "8;4;2" CACHE STRING "batch kernel widths to compile (subset of 8;4;2)")
+foreach(width 8 4 2)
+  if(NOT width IN_LIST SMCTUNE_BATCH_WIDTHS)
+    target_compile_definitions(smctune_sim PRIVATE SMCTUNE_WITHOUT_WIDTH_${width}=1)
+  endif()
+endforeach()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/sim/batch_kernel_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-ffp-contract=off")

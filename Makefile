@@ -38,7 +38,9 @@ results: build
 # UndefinedBehaviorSanitizer (gcc, RelWithDebInfo, frame pointers kept), every report
 # fatal, run by ctest. Build dir build-sanitize/. See docs/fuzzing.md. Built without MPI:
 # OpenMPI's own start-up allocations are reported by LeakSanitizer as leaks, and the rank
-# layer is exercised by the MPI tests of `make test`.
+# layer is exercised by the MPI tests of `make test`. One batch width (SSE2, every x86-64
+# has it): the three kernels are one template, and each takes minutes under ASan; `make
+# test` covers every width the CPU runs.
 SANITIZE_DIR   ?= build-sanitize
 # EIGEN_MALLOC_ALREADY_ALIGNED=1: under AddressSanitizer Eigen otherwise switches to its
 # own over-aligned malloc, while prebuilt libraries (pagmo's cmaes, Ceres) allocate Eigen
@@ -49,7 +51,7 @@ export ASAN_OPTIONS  ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1:d
 export UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1
 
 sanitize: setup
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMCTUNE_WITH_MPI=OFF $(CCACHE_FLAG) \
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMCTUNE_WITH_MPI=OFF -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -42,6 +42,11 @@
 //   steady_state_error_x1/x3  sqrt(mean x_i^2) over t_n >= T - steady_window (rad, m);
 //                       0 if no sample falls in the window (a run that stops early is
 //                       a failure and penalised instead, objectives/failure_penalty.hpp).
+//   chattering_energy_applied, chattering_tv_applied, max_abs_u_applied: the same
+//                       figures of the force the actuator applies at the sample instants
+//                       (u_applied of objectives/sample.hpp: after computation delay, rate
+//                       limit, dead zone and lag of a rig; friction not included); equal
+//                       to the commanded ones in the ideal loop.
 //   failed              (1) 0 for a run the accumulator sees; penalise_failure sets 1, so
 //                       its mean over a set is the failure fraction.
 //
@@ -97,6 +102,9 @@ struct BasicClosedLoopMetrics {
   T steady_state_error_x1 = T(0.0);
   T steady_state_error_x3 = T(0.0);
   T failed = T(0.0);
+  T chattering_energy_applied = T(0.0);
+  T chattering_tv_applied = T(0.0);
+  T max_abs_u_applied = T(0.0);
 
   /// Calls f(a.field, b.field) for every field of two metric sets, in declaration order
   /// (the batch backend copies lane i of a batch's metrics with it).
@@ -132,6 +140,9 @@ struct BasicClosedLoopMetrics {
     f(a.steady_state_error_x1, b.steady_state_error_x1);
     f(a.steady_state_error_x3, b.steady_state_error_x3);
     f(a.failed, b.failed);
+    f(a.chattering_energy_applied, b.chattering_energy_applied);
+    f(a.chattering_tv_applied, b.chattering_tv_applied);
+    f(a.max_abs_u_applied, b.max_abs_u_applied);
   }
 };
 using ClosedLoopMetrics = BasicClosedLoopMetrics<double>;
@@ -200,6 +211,9 @@ class BasicClosedLoopMetricsAccumulator {
       if (control_applied) {
         assign_where(active, m_.chattering_tv, T(m_.chattering_tv + abs_of(du)));
         assign_where(active, du_sq_, T(du_sq_ + du * du));
+        const T dua = s.u_applied - previous_u_applied_;
+        assign_where(active, m_.chattering_tv_applied, T(m_.chattering_tv_applied + abs_of(dua)));
+        assign_where(active, dua_sq_, T(dua_sq_ + dua * dua));
       }
     } else {
       highpass_.reset(s.u);
@@ -210,6 +224,8 @@ class BasicClosedLoopMetricsAccumulator {
       assign_where(active, u_sq_, T(u_sq_ + s.u * s.u));
       assign_where(active, m_.max_abs_u, select_max(m_.max_abs_u, abs_of(s.u)));
       assign_where(active, previous_u_, s.u);
+      assign_where(active, m_.max_abs_u_applied, select_max(m_.max_abs_u_applied, abs_of(s.u_applied)));
+      assign_where(active, previous_u_applied_, s.u_applied);
     }
     previous_t_ = s.t;
     assign_where(active, previous_e1_, e1);
@@ -246,6 +262,7 @@ class BasicClosedLoopMetricsAccumulator {
     m.rise_time_x1 = select(abs_x1_0_ == zero, zero,
                             select(rise_start_ >= zero && rise_end_ >= zero, T(rise_end_ - rise_start_), never));
     m.chattering_energy = du_sq_ / Ts_;
+    m.chattering_energy_applied = dua_sq_ / Ts_;
     m.effort = u_sq_ * Ts_;
     m.chattering_hf_energy = hf_sq_ * Ts_;
     m.sustained_reaching_time_s1 = select(reached_s1_ >= zero, reached_s1_, never);
@@ -288,6 +305,8 @@ class BasicClosedLoopMetricsAccumulator {
   T previous_e1_ = T(0.0);
   T previous_e3_ = T(0.0);
   T du_sq_ = T(0.0);
+  T previous_u_applied_ = T(0.0);
+  T dua_sq_ = T(0.0);
   T hf_sq_ = T(0.0);
   T u_sq_ = T(0.0);
   T reached_s1_ = T(-1.0);

@@ -40,6 +40,9 @@ constexpr std::array<ObjectiveInfo, objective_count> kCatalog = {{
     {"steady_state_error_x1", "rad", &M::steady_state_error_x1, R::fall_limit_bound, lower, false, 1.0, 1, 0},
     {"steady_state_error_x3", "m", &M::steady_state_error_x3, R::doubled, lower, false},
     {"failed", "1", &M::failed, R::failure_indicator, lower, false},
+    {"chattering_energy_applied", "u^2/s", &M::chattering_energy_applied, R::extrapolated, lower, true},
+    {"chattering_tv_applied", "u", &M::chattering_tv_applied, R::extrapolated, lower, true},
+    {"max_abs_u_applied", "u", &M::max_abs_u_applied, R::doubled, lower, false},
 }};
 
 // Every field of ClosedLoopMetrics is listed exactly once.

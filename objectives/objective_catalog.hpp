@@ -46,7 +46,7 @@ struct ObjectiveInfo {
   int horizon_power = 0;
 };
 
-inline constexpr std::size_t objective_count = 30;
+inline constexpr std::size_t objective_count = 33;
 using ObjectiveValues = std::array<double, objective_count>;
 
 /// All objectives, in catalogue order.

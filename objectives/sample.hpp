@@ -16,6 +16,7 @@ struct BasicSample {
   T s1, s2, z;          // sliding variables (5), (6) and intermediate signal (7)
   T d;                  // true lumped disturbance d(t) of (25)
   T d_hat;              // observer estimate (0 without observer)
+  T u_applied;          // force the actuator applies at t (a rig's chain; u in the ideal loop)
 };
 using Sample = BasicSample<double>;
 

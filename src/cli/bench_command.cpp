@@ -213,6 +213,40 @@ nlohmann::json bench_two_ranks_in_child(const BenchOptions& o) {
   return figures;
 }
 
+// The cost of the reference rig (docs/model.md §8: 4096-count encoder, 0.05 mm cart,
+// filtered difference with tau = 5 ms) on the paper scenario at Ts = 1 ms: simulations per
+// second without and with it, scalar and batch, interleaved in rounds, best of each.
+nlohmann::json rig_cost(const BenchOptions& o) {
+  volatile double sink = 0.0;
+  ClosedLoopSpec ideal = paper_disturbed_scenario(1e-3);
+  ClosedLoopSpec rig = ideal;
+  rig.options.rig.measurement.x1.resolution = 2.0 * 3.141592653589793 / 4096.0;
+  rig.options.rig.measurement.x3.resolution = 5e-5;
+  rig.controller.velocity.kind = VelocityEstimate::filtered_difference;
+  const int width = native_batch_width();
+  nlohmann::json out = {{"scenario", "paper: pdprl + standard observer, d = 0.2 sin t, 10 s, Ts = 1e-3"},
+                        {"batch_width", width}};
+  for (const auto& [name, spec] : {std::pair<const char*, const ClosedLoopSpec*>{"ideal", &ideal}, {"rig", &rig}}) {
+    double scalar = 1e300, batched = 1e300;
+    std::optional<ScenarioBatch> batch;
+    std::vector<SimulationResult> batch_out(static_cast<std::size_t>(std::max(width, 1)));
+    if (width > 0)
+      batch.emplace(width, std::vector<BatchLane>(static_cast<std::size_t>(width),
+                                                  BatchLane{spec->plant, spec->x0, &spec->disturbance}));
+    for (int round = 0; round < 3; ++round) {
+      scalar = std::min(scalar, best_seconds([&] { sink = sink + simulate(*spec).final_state[0]; }, o.min_time / 6));
+      if (batch)
+        batched = std::min(batched, best_seconds([&] {
+                             simulate_batch(*batch, spec->controller, spec->plant, spec->options, batch_out);
+                             sink = sink + batch_out[0].final_state[0];
+                           }, o.min_time / 6));
+    }
+    out[name] = {{"scalar_simulations_per_second", 1.0 / scalar},
+                 {"batch_simulations_per_second", width > 0 ? width / batched : 0.0}};
+  }
+  return out;
+}
+
 void run_bench(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   volatile double sink = 0.0;
@@ -264,9 +298,10 @@ void run_bench(const BenchOptions& o) {
                     {"batch_speedup_over_scalar", batch_sims * lib},
                     {"batch_speedup_over_tight_loop", batch_sims * tight}});
   }
+  const nlohmann::json rig = o.evaluator_only ? nlohmann::json(nullptr) : rig_cost(o);
   const nlohmann::json evaluation = bench_evaluator(o);
   if (o.json) {
-    std::cout << nlohmann::json{{"simulation", rows}, {"evaluation", evaluation}}.dump(2) << '\n';
+    std::cout << nlohmann::json{{"simulation", rows}, {"rig", rig}, {"evaluation", evaluation}}.dump(2) << '\n';
     return;
   }
   if (evaluation.is_object() && evaluation.contains("ranks")) {
@@ -291,6 +326,19 @@ void run_bench(const BenchOptions& o) {
     std::printf("batch = %d lanes of the same scenario per batch on one core (0: no batch width on this CPU);\n"
                 "x scalar, x tight = batch simulations per second over the scalar path's and the tight loop's\n",
                 rows.front()["batch_width"].get<int>());
+  }
+  if (rig.is_object()) {
+    std::printf("\nreference rig in the loop (4096-count encoder, 0.05 mm cart, filtered difference; Ts = 1e-3), "
+                "simulations/s on one core:\n");
+    std::printf("  %-6s %12s %12s\n", "loop", "scalar", "batch");
+    for (const char* name : {"ideal", "rig"})
+      std::printf("  %-6s %12.1f %12.1f\n", name, rig[name]["scalar_simulations_per_second"].get<double>(),
+                  rig[name]["batch_simulations_per_second"].get<double>());
+    std::printf("  rig / ideal: scalar %.2f, batch %.2f\n",
+                rig["rig"]["scalar_simulations_per_second"].get<double>() / rig["ideal"]["scalar_simulations_per_second"].get<double>(),
+                rig["batch_width"].get<int>() > 0 ? rig["rig"]["batch_simulations_per_second"].get<double>() /
+                                                        rig["ideal"]["batch_simulations_per_second"].get<double>()
+                                                  : 0.0);
   }
   if (evaluation.is_null()) {
     std::printf("\nevaluator: %s not found (run from the source tree or pass --robust-study)\n", o.robust_study.c_str());

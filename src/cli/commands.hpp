@@ -4,6 +4,7 @@
 // library. Exit codes: 0 success, 1 runtime failure, 2 refused input (bad study file
 // or flag), 3 `tune` found no point meeting every [requirements] limit on the tuning set
 // (results written, least-violating point; docs/requirements.md), 130 interrupted.
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -82,6 +83,14 @@ void add_tune_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_pareto_command(CLI::App& app);
 void add_cost_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
+
+/// `smctune validate` of a study whose tuned gains are in `tuned_file` (the study's own
+/// when it does not exist): writes out/validate.json and validate.md, prints the table
+/// (unless quiet or json; with json the document). True when a worst case of the tuned
+/// gains violates a per-scenario requirement. Throws StudyError for bad input.
+bool validate_into(const Study& study, const std::string& out, const std::filesystem::path& tuned_file,
+                   const CommonOptions& common, const BackendChoice& backend);
 
 /// Thrown by `tune` after writing a result that meets not every requirement: main exits 3.
 struct Infeasible : std::runtime_error {

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   smctune::cli::add_pareto_command(app);
   smctune::cli::add_report_command(app);
   smctune::cli::add_cost_command(app);
+  smctune::cli::add_validate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

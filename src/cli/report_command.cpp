@@ -43,6 +43,7 @@ void finish_run_folder(const std::string& verb, const CommonOptions& common, con
   if (simulator.is_object())
     for (const auto& [key, value] : simulator.items()) provenance[key] = value;
   provenance["command_line"] = command_line();
+  provenance["rig"] = rig_json(study.simulation.rig, study.controller.velocity);
   provenance["wall_time_s"] = wall_time_s;
   record.provenance = provenance;
   write_run_record(out_dir, study, record);

@@ -21,6 +21,7 @@ nlohmann::json run_provenance(const CommonOptions& options, const Study& study) 
   provenance["overrides"] = options.overrides;
   provenance["seed"] = study.seed;
   provenance["seed_option"] = options.seed_given;
+  provenance["rig"] = rig_json(study.simulation.rig, study.controller.velocity);
   return provenance;
 }
 

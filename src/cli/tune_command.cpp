@@ -91,6 +91,16 @@ void run_tune(const TuneOptions& o) {
   provenance.backend = to_string(problem.tuning->backend());
   provenance.batch_width = problem.tuning->batch_width();
   const nlohmann::json d = write_tune_result(out_dir, result, provenance);
+  // A validation of earlier gains no longer applies; [validate] run_after_tune makes a new one.
+  std::filesystem::remove(out_dir / "validate.json");
+  std::filesystem::remove(out_dir / "validate.md");
+  bool worst_case_violates = false;
+  if (!result.summary.interrupted && study.validate.run_after_tune) {
+    CommonOptions quiet = o.common;
+    quiet.json = false;
+    quiet.quiet = quiet.quiet || o.common.json;
+    worst_case_violates = validate_into(study, out_dir.string(), out_dir / "tuned.json", quiet, o.backend);
+  }
   if (!result.summary.interrupted)
     finish_run_folder("tune", o.common, study, out_dir.string(), nlohmann::json::object(), result.summary.wall_time,
                       simulator_json(*problem.tuning));
@@ -119,6 +129,9 @@ void run_tune(const TuneOptions& o) {
   if (result.status == TuneStatus::infeasible)
     throw Infeasible("no evaluated point meets every requirement on the tuning set; the least-violating gains and "
                      "their margins are in " + out_dir.string() + "/tuned.json (exit code 3)");
+  if (worst_case_violates)
+    throw Infeasible("a worst case of the tuned gains violates a per-scenario requirement (" + out_dir.string() +
+                     "/validate.json; exit code 3)");
 }
 
 }  // namespace

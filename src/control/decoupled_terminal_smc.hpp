@@ -16,6 +16,7 @@
 
 #include "control/reaching_law.hpp"
 #include "control/sliding_surfaces.hpp"
+#include "control/velocity_estimator.hpp"
 #include "control/zdot_mode.hpp"
 #include "model/affine_plant.hpp"
 #include "util/lane_math.hpp"
@@ -38,6 +39,7 @@ struct DecoupledTerminalSmc {
   SurfaceParams surfaces;
   Law law;
   double u_max = std::numeric_limits<double>::infinity();
+  VelocityEstimatorSettings velocity;  // how x2, x4 are estimated from measured positions on a rig
 
   /// One copy for double and batches: gains are shared, states and plant terms per lane.
   template <class T>

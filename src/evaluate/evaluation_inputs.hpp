@@ -24,6 +24,8 @@ struct EvaluationInputs {
   std::vector<LawKind> laws;        // the study's laws: "baseline" scales computed for each
   ObjectiveSpec objective;          // the study's [objective]
   BackendOptions backend;           // the simulator (not a study key: --backend); every run, the baseline's included
+  bool ideal_loop = false;          // true: every scenario without its rig and every controller with the
+                                    // exact velocity (the paper's loop), to compare with the rig
 };
 
 }  // namespace smctune

@@ -53,6 +53,7 @@ struct Evaluator::Impl {
   std::map<LawKind, Evaluation> baseline_evaluations;          // computed for the scales, kept
   std::uint64_t rank_id = 0;  // rank 0 of several: this evaluator's copy on the workers (0: none)
   BackendOptions requested_backend;  // as asked for (what the workers are told)
+  bool ideal_loop = false;           // EvaluationInputs::ideal_loop
 
   // Batch backend (docs/batch-backend.md): the scenarios of this process's block
   // (`batched`: every scenario in one process, block_of(n, rank, ranks) with several
@@ -123,8 +124,8 @@ struct Evaluator::Impl {
       }
       f(controller, SuperTwistingObserver{c.observer_gains});
     };
-    if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max});
-    else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max});
+    if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity});
+    else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity});
   }
 
   // One batch: its lanes' slots (slots[i - block.begin] for scenario i).
@@ -180,7 +181,7 @@ struct Evaluator::Impl {
   }
 
   // Chooses the width (`requested`: 0 = the widest this CPU runs; none available: the
-  // scalar path) and groups the scenarios of `block` into batches: by (Ts, plant type)
+  // scalar path) and groups the scenarios of `block` into batches: by (Ts, plant type, rig)
   // in order of first appearance; inside a group by the disturbance's term counts
   // (stable: ties keep id order), so a batch's lanes pay for about the same number of
   // sines; then `width` at a time. A lane's result does not depend on its batch, so
@@ -193,13 +194,13 @@ struct Evaluator::Impl {
     batched = block;
     std::vector<std::size_t> order;
     std::vector<std::size_t> group_of(set.scenarios.size());
-    std::vector<std::pair<double, PlantKind>> groups;
+    std::vector<std::tuple<double, PlantKind, RigSettings>> groups;
     for (std::size_t i = block.begin; i < block.end; ++i) {
       if (!fits_batch_lane(disturbances[i])) {
         scalar_only.push_back(i);
         continue;
       }
-      const std::pair<double, PlantKind> key{set.scenarios[i].Ts, set.scenarios[i].plant.kind};
+      const std::tuple<double, PlantKind, RigSettings> key{set.scenarios[i].Ts, set.scenarios[i].plant.kind, options[i].rig};
       const auto it = std::find(groups.begin(), groups.end(), key);
       group_of[i] = static_cast<std::size_t>(it - groups.begin());
       if (it == groups.end()) groups.push_back(key);
@@ -220,7 +221,8 @@ struct Evaluator::Impl {
       lanes.clear();
       std::vector<std::size_t> members(order.begin() + static_cast<std::ptrdiff_t>(start),
                                        order.begin() + static_cast<std::ptrdiff_t>(end));
-      for (std::size_t i : members) lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i]});
+      for (std::size_t i : members)
+        lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i], options[i].measurement_stream});
       batches.emplace_back(w, lanes);
       batch_members.push_back(std::move(members));
       start = end;
@@ -231,7 +233,9 @@ struct Evaluator::Impl {
   // contiguous block (block_of) and rank 0 places the replies by block: slot i is
   // scenario i's outcome whichever rank ran it, so every reduction after this sees the
   // same values in the same order as one process.
-  std::vector<ScenarioOutcome> run(const ControllerSpec& c, LawKind law) const {
+  std::vector<ScenarioOutcome> run(const ControllerSpec& given, LawKind law) const {
+    ControllerSpec c = given;
+    if (ideal_loop) c.velocity.kind = VelocityEstimate::exact;  // the ideal loop measures x exactly
     const std::size_t n = set.scenarios.size();
     std::vector<ScenarioOutcome> slots(n);
     if (rank_id == 0) {
@@ -395,6 +399,7 @@ struct Evaluator::Impl {
 Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.objective = inputs.objective;
+  m.ideal_loop = inputs.ideal_loop;
   m.set = resolve_scenario_set(inputs.scenarios, inputs.base, inputs.seed, inputs.scenario_set);
   m.nominal = inputs.base.plant;
   m.baseline = inputs.baseline;
@@ -407,6 +412,8 @@ Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Im
     m.disturbances.emplace_back(s.disturbance);
     SimulationOptions o = m.shared_options;
     o.Ts = s.Ts;
+    o.rig = inputs.ideal_loop ? RigSettings{} : s.rig;
+    o.measurement_stream = s.measurement_stream;
     if (auto broken = o.metrics.problem(o.Ts, o.horizon))
       throw StudyError(m.objective.metrics_at + ": key 'objective.metrics." + broken->key + "': rule " + broken->rule +
                        ", got " + broken->got + " in scenario " + std::to_string(s.id));

@@ -1,5 +1,7 @@
 #include "report/provenance_json.hpp"
 
+#include <cmath>
+
 namespace smctune {
 
 nlohmann::json provenance_json(const Provenance& p) {
@@ -19,6 +21,34 @@ nlohmann::json provenance_json(const Provenance& p) {
           {"glibc", p.glibc},
           {"compiler", p.compiler},
           {"host", p.host}};
+}
+
+nlohmann::json rig_json(const RigSettings& rig, const VelocityEstimatorSettings& velocity) {
+  if (rig.ideal() && velocity.kind == VelocityEstimate::exact) return "ideal";
+  const MeasurementSettings& m = rig.measurement;
+  const ActuationSettings& a = rig.actuation;
+  nlohmann::json j = {{"x1_resolution", m.x1.resolution},
+                      {"x1_noise_std", m.x1.noise_std},
+                      {"x1_bias", m.x1.bias},
+                      {"x3_resolution", m.x3.resolution},
+                      {"x3_noise_std", m.x3.noise_std},
+                      {"x3_bias", m.x3.bias},
+                      {"delay_samples", m.delay_samples},
+                      {"velocity", to_string(velocity.kind)},
+                      {"velocity_tau", velocity.tau},
+                      {"levant_lambda0", velocity.levant_lambda0},
+                      {"levant_lambda1", velocity.levant_lambda1},
+                      {"levant_L1", velocity.levant_L1},
+                      {"levant_L3", velocity.levant_L3},
+                      {"computation_delay", a.computation_delay},
+                      {"dead_zone", a.dead_zone},
+                      {"lag_tau", a.lag_tau},
+                      {"viscous_friction", a.viscous_friction},
+                      {"coulomb_friction", a.coulomb_friction},
+                      {"static_friction", a.static_friction},
+                      {"stick_velocity", a.stick_velocity}};
+  j["rate_limit"] = std::isfinite(a.rate_limit) ? nlohmann::json(a.rate_limit) : nlohmann::json(nullptr);
+  return j;
 }
 
 }  // namespace smctune

@@ -7,9 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "report/provenance.hpp"
+#include "sim/simulation.hpp"
 
 namespace smctune {
 
 nlohmann::json provenance_json(const Provenance& provenance);
+
+/// The rig a run simulated (model.md §8): "ideal", or every sensor, velocity-estimator and
+/// actuator setting by its [rig] key (rate_limit null for none).
+nlohmann::json rig_json(const RigSettings& rig, const VelocityEstimatorSettings& velocity);
 
 }  // namespace smctune

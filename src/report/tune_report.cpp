@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "objectives/objective_catalog.hpp"
 #include "report/atomic_file.hpp"
@@ -166,6 +167,10 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& prov
   doc["tuning_set"] = set_json(r.tuning, true);
   doc["tuning_set"]["per_scenario"] = per_scenario_json(r.tuning.tuned);
   doc["baseline_tuning_set"] = set_json(r.tuning, false);
+  if (r.heldout_ideal) {
+    doc["heldout_ideal_set"] = set_json(*r.heldout_ideal, true);
+    doc["baseline_heldout_ideal_set"] = set_json(*r.heldout_ideal, false);
+  }
   if (r.heldout) {
     doc["heldout_set"] = set_json(*r.heldout, true);
     doc["heldout_set"]["per_scenario"] = per_scenario_json(r.heldout->tuned);
@@ -205,11 +210,25 @@ std::string tune_comparison_csv(const TuneStudyResult& r) { return compare_with_
 
 std::string tune_comparison_table(const TuneStudyResult& r) { return compare_with_baseline(r).table; }
 
+std::string robustness_csv(const RobustnessCurves& curves) {
+  std::string csv = "axis,value,gains,chattering_energy,chattering_tv,settling_time_x1,overshoot_x1,failures\n";
+  // The tuned rows, then the baseline's: each curve's rows are contiguous (a plot's lines
+  // connect consecutive rows of one curve).
+  for (const bool tuned : {true, false})
+    for (const RobustnessPoint& p : curves.points) {
+      csv += p.axis + "," + number(p.value) + "," + (tuned ? "tuned" : "baseline");
+      for (int m = 0; m < 4; ++m) csv += "," + number(tuned ? p.tuned[m] : p.baseline[m]);
+      csv += "," + std::to_string(tuned ? p.tuned_failures : p.baseline_failures) + "\n";
+    }
+  return csv;
+}
+
 nlohmann::json write_tune_result(const std::filesystem::path& directory, const TuneStudyResult& result,
                                  const Provenance& provenance) {
   const nlohmann::json doc = tune_result_json(result, provenance);
   write_file_atomic(directory / "history.csv", tune_history_csv(result));
   write_file_atomic(directory / "comparison.csv", tune_comparison_csv(result));
+  if (result.robustness) write_file_atomic(directory / "robustness.csv", robustness_csv(*result.robustness));
   write_file_atomic(directory / "tuned.json", doc.dump(2) + "\n");
   return doc;
 }

@@ -31,10 +31,13 @@ nlohmann::json controller_gains_json(const ControllerSpec& controller);
 nlohmann::json tune_result_json(const TuneStudyResult& result, const Provenance& provenance);
 std::string tune_history_csv(const TuneStudyResult& result);
 std::string tune_comparison_csv(const TuneStudyResult& result);
+/// robustness.csv: axis, value, gains (tuned | baseline), the four metrics' means, failures.
+std::string robustness_csv(const RobustnessCurves& curves);
 /// The comparison as the text table `smctune tune` prints.
 std::string tune_comparison_table(const TuneStudyResult& result);
 
-/// Writes tuned.json, history.csv and comparison.csv into `directory`; returns tuned.json's document.
+/// Writes tuned.json, history.csv, comparison.csv (and robustness.csv on a rig) into
+/// `directory`; returns tuned.json's document.
 nlohmann::json write_tune_result(const std::filesystem::path& directory, const TuneStudyResult& result,
                                  const Provenance& provenance);
 

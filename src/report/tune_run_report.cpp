@@ -11,6 +11,7 @@
 #include "objectives/failure_penalty.hpp"
 #include "report/gnuplot.hpp"
 #include "report/run_report_sections.hpp"
+#include "report/validation_report.hpp"
 #include "report/simulation_report.hpp"
 #include "sim/controller_parameters.hpp"
 #include "study/study.hpp"
@@ -124,6 +125,99 @@ std::string convergence_script(std::size_t stages) {
   return png_and_svg_script("convergence", 1000, 500, body);
 }
 
+// The headline metrics of the answer, in the order a control engineer reads them.
+constexpr const char* kHeadline[] = {"settling_time_x1", "settling_time_x3", "overshoot_x1", "max_abs_u",
+                                     "final_abs_x3", "chattering_energy", "chattering_tv", "chattering_energy_applied"};
+
+const json* set_of_role(const json& comparison, const std::string& role) {
+  for (const json& s : comparison)
+    if (s.value("role", std::string()) == role) return &s;
+  return nullptr;
+}
+
+const json* objective_row(const json& set, const std::string& name) {
+  for (const json& o : set.at("objectives"))
+    if (o.at("objective").get<std::string>() == name) return &o;
+  return nullptr;
+}
+
+// "## Answer": feasibility, then which metrics got better and which worse (and by how
+// much) on the held-out set on the rig and in the ideal loop, before any table.
+std::string answer_section(const json& t) {
+  const json& comparison = t.at("comparison");
+  std::string md = "## Answer\n\n";
+  const std::string status = t.at("status").get<std::string>();
+  md += status == "feasible"     ? "**The tuned gains are feasible**: every requirement holds on the tuning set"
+        : status == "infeasible" ? "**The tuned gains are infeasible**: no evaluated point met every requirement on the "
+                                   "tuning set (these are the least-violating gains)"
+                                 : "The study states no requirements";
+  const json* tuning = set_of_role(comparison, "tuning");
+  const json* heldout = set_of_role(comparison, "heldout");
+  const json* ideal = set_of_role(comparison, "heldout_ideal");
+  if (heldout)
+    md += std::string("; on the held-out set they ") +
+          (heldout->value("requirements_hold", false) ? "hold too" : "do **not** all hold") + ".";
+  else md += ".";
+  md += "\n\n";
+  const json* shown = heldout ? heldout : tuning;
+  if (!shown) return md;
+  std::vector<std::string> header = {"metric (mean)", std::string(heldout ? "held-out" : "tuning") + (ideal ? ", on the rig" : "")};
+  if (ideal) header.push_back("held-out, ideal model");
+  std::vector<std::vector<std::string>> rows;
+  for (const char* name : kHeadline) {
+    const json* o = objective_row(*shown, name);
+    if (!o) continue;
+    std::vector<std::string> row = {name, report_percent(o->at("relative_improvement").get<double>()) + " (" +
+                                              verdict_of(o->at("relative_improvement").get<double>()) + ")"};
+    if (ideal) {
+      const json* oi = objective_row(*ideal, name);
+      row.push_back(oi ? report_percent(oi->at("relative_improvement").get<double>()) + " (" +
+                             verdict_of(oi->at("relative_improvement").get<double>()) + ")"
+                       : "-");
+    }
+    rows.push_back(row);
+  }
+  md += "Change of the tuned over the baseline gains, (baseline - tuned) / |baseline| (> 0: better):\n\n" +
+        markdown_table(header, rows);
+  std::string worse;
+  for (const json& o : shown->at("objectives")) {
+    const double r = o.at("relative_improvement").get<double>();
+    if (r < -0.01) worse += (worse.empty() ? "" : ", ") + o.at("objective").get<std::string>() + " " + report_percent(r);
+  }
+  md += "Worse by more than 1 % on the " + std::string(heldout ? "held-out" : "tuning") + " set" +
+        (ideal ? " on the rig" : "") + ": " + (worse.empty() ? std::string("none") : worse) + ".\n\n";
+  md += "![responses](report/responses.png)\n\n";
+  return md;
+}
+
+std::string robustness_script() {
+  std::string body = "set datafile separator ','\nset grid\nset key top left font ',8'\n";
+  body += "set multiplot layout 4,3 title 'tuned (solid) and baseline (dashed) on the held-out set, one rig property varied'\n";
+  const struct {
+    const char* axis;
+    const char* label;
+    bool log;
+  } axes[] = {{"encoder", "x1 encoder (counts/rev)", true}, {"noise", "x1 noise (deg rms)", false},
+              {"delay", "measurement delay (samples)", false}};
+  const char* metrics[] = {"chattering energy (u^2/s)", "chattering TV (u)", "settling x1 (s)", "overshoot x1 (deg)"};
+  for (int m = 0; m < 4; ++m)
+    for (const auto& a : axes) {
+      char buf[900];
+      const double scale = m == 3 ? 57.29577951308232 : 1.0;
+      std::snprintf(buf, sizeof buf,
+                    "%s\nset xlabel '%s'\nset ylabel '%s'\n"
+                    "plot 'robustness.csv' using ((strcol(1) eq '%s' && strcol(3) eq 'baseline') ? $2 : 1/0):($%d*%g) "
+                    "with linespoints dt 2 lc rgb '#888888' title 'baseline', "
+                    "'robustness.csv' using ((strcol(1) eq '%s' && strcol(3) eq 'tuned') ? $2 : 1/0):($%d*%g) "
+                    "with linespoints lw 1.5 lc rgb '#0060c0' title 'tuned'\n",
+                    a.log ? "set logscale x 2" : "unset logscale x", a.label, metrics[m], a.axis, 4 + m, scale, a.axis,
+                    4 + m, scale);
+      body += buf;
+    }
+  body += "unset multiplot\n";
+  return png_and_svg_script("robustness", 1500, 1300, body);
+}
+
 void objectives_tables(const json& comparison, const fs::path& file, std::string& md) {
   for (const json& set : comparison) {
     const std::string name = required_field(set, "set", file).get<std::string>();
@@ -185,6 +279,7 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
 
   ReportSection out;
   std::string& md = out.markdown;
+  md += answer_section(t);
   md += "## Result\n\n";
   md += markdown_table({"law", "status", "termination", "evaluations", "budget", "best evaluation", "cost J"},
                        {{t["law"].get<std::string>(), t["status"].get<std::string>(), t["termination"].get<std::string>(),
@@ -218,6 +313,32 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   // Objectives and requirements.
   md += "## Objectives and requirements\n\n";
   objectives_tables(t["comparison"], file, md);
+
+  // Robustness curves (a study on a rig: robustness.csv, computed by `tune`).
+  if (fs::exists(dir / "robustness.csv")) {
+    const auto rows = read_run_csv(dir / "robustness.csv");
+    std::string csv;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].size() != 8) throw StudyError((dir / "robustness.csv").string() + ": row " + std::to_string(i) + ": expected 8 columns");
+      std::string line;
+      for (std::size_t c = 0; c < rows[i].size(); ++c) {
+        if (i > 0 && c != 0 && c != 2) cell_number(rows[i][c], dir / "robustness.csv", i, rows[0][c]);
+        line += (c ? "," : "") + rows[i][c];
+      }
+      csv += line + "\n";
+    }
+    md += "## Robustness\n\nThe tuned and the baseline gains on the held-out set while one property of the rig is "
+          "varied (the others as the study's rig): encoder counts per revolution (the cart's resolution scaled with "
+          "it), white noise on the measured angle (and 0.1 m times it on the cart), measurement delay. "
+          "robustness.csv holds the values.\n\n![robustness](report/robustness.png)\n\n";
+    out.figures.push_back({"robustness", robustness_script(), {{"robustness.csv", csv}}});
+  }
+
+  // Worst cases (`smctune validate`), when the folder has them for these gains.
+  if (fs::exists(dir / "validate.json")) {
+    const json v = read_run_json(dir / "validate.json");
+    md += validation_markdown(v);
+  }
 
   // Convergence.
   md += "## Convergence\n\n";

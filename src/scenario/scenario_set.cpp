@@ -45,7 +45,8 @@ void set_number(Scenario& s, FactorKey key, double v) {
     case FactorKey::m2: s.plant.m2 = v; break;
     case FactorKey::Ts: s.Ts = v; break;
     case FactorKey::disturbance_scale: s.disturbance_scale = v; break;
-    case FactorKey::disturbance: break;
+    case FactorKey::disturbance:
+    case FactorKey::rig: break;
   }
 }
 
@@ -69,16 +70,16 @@ AxisValues resolve_axis(const ScenarioAxis& axis, const Scenario& base, std::uin
     for (std::size_t j = 0; j < axis.length; ++j) {
       AxisValues::Assignment a{f.info->key, 0.0, {}};
       if (!axis.random) {
-        if (f.info->key == FactorKey::disturbance) a.name = f.names[j];
+        if (f.takes_names()) a.name = f.names[j];
         else a.number = f.relative ? nominal * f.numbers[j] : f.numbers[j];
       } else if (f.draw == ScenarioFactor::Draw::uniform) {
         const double u = stream.uniform();
         const double v = f.lo + (f.hi - f.lo) * u;
         a.number = f.relative ? nominal * v : v;
       } else {
-        const std::size_t n = f.info->key == FactorKey::disturbance ? f.names.size() : f.numbers.size();
+        const std::size_t n = f.takes_names() ? f.names.size() : f.numbers.size();
         const std::size_t pick = std::min(n - 1, static_cast<std::size_t>(stream.uniform() * static_cast<double>(n)));
-        if (f.info->key == FactorKey::disturbance) a.name = f.names[pick];
+        if (f.takes_names()) a.name = f.names[pick];
         else a.number = f.numbers[pick];
       }
       out.at[j].push_back(std::move(a));
@@ -99,6 +100,8 @@ void finish_disturbance(Scenario& s, const ScenarioSetSpec& spec, const Scenario
       term.seed = stream_seed(base_seed, s.id, k);
     }
   }
+  s.rig = s.rig_name == "study" ? study.rig : s.rig_name == "ideal" ? RigSettings{} : spec.rigs.at(s.rig_name);
+  s.measurement_stream = stream_seed(seed, fnv1a64("rig"), s.id);
 }
 
 }  // namespace
@@ -155,6 +158,7 @@ ScenarioSet resolve_scenario_set(const ScenarioSetSpec& spec, const ScenarioBase
     for (std::size_t a = 0; a < axes.size(); ++a)
       for (const auto& assignment : axes[a].at[digit[a]]) {
         if (assignment.key == FactorKey::disturbance) s.disturbance_name = assignment.name;
+        else if (assignment.key == FactorKey::rig) s.rig_name = assignment.name;
         else set_number(s, assignment.key, assignment.number);
       }
     if (s.Ts > study.horizon)
@@ -177,17 +181,19 @@ ClosedLoopSpec scenario_closed_loop(ClosedLoopSpec base, const Scenario& scenari
   base.plant = scenario.plant;
   base.x0 = scenario.x0;
   base.options.Ts = scenario.Ts;
+  base.options.rig = scenario.rig;
+  base.options.measurement_stream = scenario.measurement_stream;
   base.disturbance = Disturbance(scenario.disturbance);
   return base;
 }
 
 std::string scenarios_csv(const ScenarioSet& set) {
-  std::string out = "id,x1_deg,x1,x2,x3,x4,g,L,m1,m2,Ts,disturbance,disturbance_scale\n";
+  std::string out = "id,x1_deg,x1,x2,x3,x4,g,L,m1,m2,Ts,disturbance,disturbance_scale,rig\n";
   char line[640];
   for (const Scenario& s : set.scenarios) {
-    std::snprintf(line, sizeof line, "%zu,%.15g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", s.id,
-                  s.x0[0] * 180.0 / std::numbers::pi, s.x0[0], s.x0[1], s.x0[2], s.x0[3], s.plant.g, s.plant.L,
-                  s.plant.m1, s.plant.m2, s.Ts, s.disturbance_name.c_str(), s.disturbance_scale);
+    std::snprintf(line, sizeof line, "%zu,%.15g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%s\n",
+                  s.id, s.x0[0] * 180.0 / std::numbers::pi, s.x0[0], s.x0[1], s.x0[2], s.x0[3], s.plant.g, s.plant.L,
+                  s.plant.m1, s.plant.m2, s.Ts, s.disturbance_name.c_str(), s.disturbance_scale, s.rig_name.c_str());
     out += line;
   }
   return out;

@@ -26,7 +26,8 @@
 //
 // Factors: x1_deg, x1, x2, x3, x4 (initial state; x1 in rad), g, L, m1, m2 (plant,
 // absolute), Ts (s), disturbance (a profile name, replacing the study's
-// [[disturbance]]), disturbance_scale (multiplies every term's amplitude, value and rms).
+// [[disturbance]]), disturbance_scale (multiplies every term's amplitude, value and rms),
+// rig (a rig name of [scenarios.rigs], "study" for the study's [rig], "ideal" for none).
 // Values: a list [a, b, ...]; a grid {from, to, step | count, exclude = [...]} (count
 // points linspace, or from, from + step, ... <= to + 1e-9 step); {relative = r,
 // points = 2 | odd n} (nominal (1 + r t), t evenly spaced in [-1, 1]; r in [0, 1)). In a
@@ -57,6 +58,9 @@ struct Scenario {
   std::string disturbance_name = "study";     // profile name ("study": the [[disturbance]] list)
   double disturbance_scale = 1.0;
   std::vector<DisturbanceTerm> disturbance;   // resolved terms, noise seeds set
+  std::string rig_name = "study";             // rig profile ("study": the study's [rig]; "ideal")
+  RigSettings rig;                            // resolved
+  std::uint64_t measurement_stream = 0;       // measurement-noise stream: (seed, "rig", id)
 };
 
 struct ScenarioSet {
@@ -74,6 +78,7 @@ struct ScenarioBase {
   double Ts = 1e-3;                           // s
   double horizon = 10.0;                      // s
   std::vector<DisturbanceTerm> disturbance;
+  RigSettings rig;                            // the study's [rig]
 };
 
 /// The set `name` of `spec` (empty: spec.default_name, else the only set, else "base")
@@ -92,6 +97,6 @@ std::vector<std::string> scenario_set_names(const ScenarioSetSpec& spec);
 ClosedLoopSpec scenario_closed_loop(ClosedLoopSpec base, const Scenario& scenario);
 
 /// One row per scenario: id, x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance,
-/// disturbance_scale (17 significant digits; x1_deg, derived from x1, with 15).
+/// disturbance_scale, rig (17 significant digits; x1_deg, derived from x1, with 15).
 std::string scenarios_csv(const ScenarioSet& set);
 }  // namespace smctune

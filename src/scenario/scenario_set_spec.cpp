@@ -41,7 +41,8 @@ std::optional<std::string> domain_problem(FactorKey key, double v) {
     case FactorKey::disturbance_scale:
       if (!(v >= 0.0) || !std::isfinite(v)) return ">= 0";
       break;
-    case FactorKey::disturbance: break;
+    case FactorKey::disturbance:
+    case FactorKey::rig: break;
   }
   return std::nullopt;
 }

@@ -13,13 +13,14 @@
 #include <vector>
 
 #include "sim/disturbance.hpp"
+#include "sim/rig_settings.hpp"
 
 namespace smctune {
 
 /// Most scenarios a set (or a grid, or a random axis) may hold.
 inline constexpr std::size_t max_scenarios = 1'000'000;
 
-enum class FactorKey { x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance, disturbance_scale };
+enum class FactorKey { x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance, disturbance_scale, rig };
 
 struct FactorInfo {
   std::string_view name;
@@ -34,6 +35,7 @@ inline constexpr FactorInfo kFactors[] = {
     {"L", FactorKey::L, true},            {"m1", FactorKey::m1, true},
     {"m2", FactorKey::m2, true},          {"Ts", FactorKey::Ts, true},
     {"disturbance", FactorKey::disturbance, false}, {"disturbance_scale", FactorKey::disturbance_scale, false},
+    {"rig", FactorKey::rig, false},
 };
 
 struct ScenarioFactor {
@@ -50,7 +52,8 @@ struct ScenarioFactor {
   enum class Draw { uniform, choice } draw = Draw::choice;
   double lo = 0.0, hi = 0.0;
 
-  std::size_t length() const { return info->key == FactorKey::disturbance ? names.size() : numbers.size(); }
+  bool takes_names() const { return info->key == FactorKey::disturbance || info->key == FactorKey::rig; }
+  std::size_t length() const { return takes_names() ? names.size() : numbers.size(); }
 };
 
 struct ScenarioAxis {
@@ -74,6 +77,7 @@ struct ScenarioSetSpec {
   std::optional<std::string> default_name;
   std::string default_at;
   std::map<std::string, std::vector<DisturbanceTerm>> profiles;
+  std::map<std::string, RigSettings> rigs;     // [scenarios.rigs.<name>]: named rigs ("study", "ideal" built in)
   std::vector<NamedScenarioSet> sets;
 };
 

@@ -50,8 +50,10 @@ template <class A, class Plant, class Model, class Controller, class Observer>
   using T = Lanes<A>;
   constexpr std::size_t W = T::size;
   const PlantState<T> x0{load<A>(b.x0[0]), load<A>(b.x0[1]), load<A>(b.x0[2]), load<A>(b.x0[3])};
+  LaneStreams<T> streams{};
+  for (std::size_t lane = 0; lane < W; ++lane) streams[lane] = b.measurement_stream[lane];
   const LaneRunResult<T> r = run_closed_loop<T>(plant, model, mismatch, controller, observer, disturbance, x0, options,
-                                                [](long, const BasicSample<T>&) {});
+                                                streams, [](long, const BasicSample<T>&) {});
   alignas(64) double status[W], t_end[W], steps[W], state[4][W];
   r.status.store_unaligned(status);
   r.t_end.store_unaligned(t_end);
@@ -93,8 +95,8 @@ template <class A, class Plant, class Model, class Law>
     run_lanes<A>(b, plant, model, mismatch, controller, SuperTwistingObserver{c.observer_gains}, disturbance, options,
                  out);
   };
-  if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max});
-  else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max});
+  if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity});
+  else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity});
 }
 
 /// simulate_batch for instruction set A (b.width == the batch size of A).

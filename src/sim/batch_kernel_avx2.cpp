@@ -9,7 +9,7 @@
 
 namespace smctune {
 
-#if XSIMD_WITH_FMA3_AVX2
+#if XSIMD_WITH_FMA3_AVX2 && !defined(SMCTUNE_WITHOUT_WIDTH_4)
 static_assert(xsimd::batch<double, xsimd::fma3<xsimd::avx2>>::size == 4);
 
 void simulate_batch_avx2(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,

@@ -9,7 +9,7 @@
 
 namespace smctune {
 
-#if XSIMD_WITH_AVX512BW
+#if XSIMD_WITH_AVX512BW && !defined(SMCTUNE_WITHOUT_WIDTH_8)
 static_assert(xsimd::batch<double, xsimd::avx512bw>::size == 8);
 
 void simulate_batch_avx512(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,

@@ -9,7 +9,7 @@
 
 namespace smctune {
 
-#if XSIMD_WITH_SSE2
+#if XSIMD_WITH_SSE2 && !defined(SMCTUNE_WITHOUT_WIDTH_2)
 static_assert(xsimd::batch<double, xsimd::sse2>::size == 2);
 
 void simulate_batch_sse2(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,

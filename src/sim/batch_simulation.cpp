@@ -18,6 +18,15 @@ namespace {
 // GCC's and Clang's cpu-feature test also checks that the OS saves the wide registers
 // (XCR0), which xsimd 8.1's own detection does not.
 bool cpu_runs(int width) {
+#ifdef SMCTUNE_WITHOUT_WIDTH_8
+  if (width == 8) return false;  // not compiled in (CMake SMCTUNE_BATCH_WIDTHS)
+#endif
+#ifdef SMCTUNE_WITHOUT_WIDTH_4
+  if (width == 4) return false;
+#endif
+#ifdef SMCTUNE_WITHOUT_WIDTH_2
+  if (width == 2) return false;
+#endif
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
   switch (width) {
@@ -82,6 +91,7 @@ ScenarioBatch::ScenarioBatch(int w, std::span<const BatchLane> lane_specs) : wid
   }
   g.assign(W, 0.0), L.assign(W, 0.0), m1.assign(W, 0.0), m2.assign(W, 0.0), constant.assign(W, 0.0);
   for (auto& x : x0) x.assign(W, 0.0);
+  measurement_stream.assign(W, 0);
   step_t.assign(step_count * W, 0.0), step_value.assign(step_count * W, 0.0), step_present.assign(step_count * W, 0.0);
   sine_amplitude.assign(sine_count * W, 0.0), sine_omega.assign(sine_count * W, 0.0);
   sine_phase.assign(sine_count * W, 0.0), sine_present.assign(sine_count * W, 0.0);
@@ -90,6 +100,7 @@ ScenarioBatch::ScenarioBatch(int w, std::span<const BatchLane> lane_specs) : wid
     const BatchLane& l = lane_specs[lane < lane_specs.size() ? lane : 0];
     g[lane] = l.plant.g, L[lane] = l.plant.L, m1[lane] = l.plant.m1, m2[lane] = l.plant.m2;
     for (std::size_t i = 0; i < 4; ++i) x0[i][lane] = l.x0[i];
+    measurement_stream[lane] = l.measurement_stream;
     constant[lane] = l.disturbance->constant();
     const auto& steps = l.disturbance->steps();
     for (std::size_t j = 0; j < steps.size(); ++j) {

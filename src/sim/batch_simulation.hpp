@@ -19,6 +19,7 @@
 // same width. Stopped lanes (fell, non-finite, singular) are masked, not branched on.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -50,6 +51,7 @@ struct BatchLane {
   PlantParams plant;
   PlantState<double> x0{};
   const Disturbance* disturbance = nullptr;
+  std::uint64_t measurement_stream = 0;  // the lane's measurement-noise stream (a rig's noise)
 };
 
 /// W lanes in structure-of-arrays form, built once (this allocates), simulated any number
@@ -71,12 +73,14 @@ struct ScenarioBatch {
   std::size_t sine_count = 0;   // max over the lanes (noise expanded into its sines)
   std::vector<double> step_t, step_value, step_present;                   // present: 1 or 0
   std::vector<double> sine_amplitude, sine_omega, sine_phase, sine_present;
+  std::vector<std::uint64_t> measurement_stream;  // [lane]
 };
 
 /// True when the scenario's disturbance fits a batch lane (term counts above).
 bool fits_batch_lane(const Disturbance& disturbance);
 
-/// Simulates every lane of `batch`: the controller (its law, gains, modes, observer,
+/// Simulates every lane of `batch` (the rig of `options` shared by every lane, each lane's
+/// noise from its own measurement stream): the controller (its law, gains, modes, observer,
 /// u_max) with the model `model` (what the controller and observer assume) over each
 /// lane's true plant, for `options` (record_every must be 0). out.size() == batch.lanes;
 /// out[i] is lane i's result (trajectory left empty; nothing allocated).

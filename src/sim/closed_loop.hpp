@@ -16,6 +16,20 @@
 //       y' = observer.derivative(y, x2, f1_model + b1_model u)
 //     stop on non-finite state (non_finite) or |x1| >= fall_limit (fell)
 //
+// With a rig (options.rig not ideal; sim/rig_settings.hpp) the controller and the
+// observer see what the sensors give instead of x, and the plant gets what the actuator
+// applies instead of u_n:
+//
+//     x_hat  = sensor.measure(n, x)                 quantised, noisy, delayed positions,
+//                                                   estimated velocities (sim/sensor.hpp)
+//     model terms at x_hat; d_hat = observer.estimate(y, x_hat2); u_n = controller(x_hat)
+//     actuator.command(u_n)                         delay, rate limit, dead zone (sim/actuator.hpp)
+//     integrate: x' = (x2, f1 + b1 F + d, x4, f2 + b2 F), F = u_a(t) + F_f (lag, friction
+//                at every stage), y' = observer.derivative(y, x_hat2, f1_m + b1_m u_n), the
+//                observer's inputs held over the period (it is sampled like the controller)
+//     d_lumped(t_n) = f1 + b1 F + d - (f1_m + b1_m u_n): everything the model misses.
+//
+// The ideal loop runs the lines above the rig's, unchanged (same bits as before the rig).
 // The terms computed at t_n are reused as the first RK4 stage; with model == plant the
 // model terms are not computed twice. Nothing is allocated unless a trajectory is recorded.
 //
@@ -33,10 +47,15 @@
 #include "control/observer.hpp"
 #include "model/affine_plant.hpp"
 #include "objectives/closed_loop_metrics.hpp"
+#include "sim/actuator.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/rk4.hpp"
+#include "sim/sensor.hpp"
 #include "sim/simulation_types.hpp"
 #include "util/lane_math.hpp"
+
+// A function (or lambda) the flattened loop below must call rather than inline.
+#define SMCTUNE_NOINLINE __attribute__((noinline))
 
 namespace smctune {
 
@@ -54,11 +73,13 @@ struct LaneRunResult {
 /// parameters may be per lane), `model` the controller's; mismatch: whether they may
 /// differ (false: the model's terms are the plant's). `record(n, sample)` is called for
 /// every sample taken while every lane is running (the scalar path's trajectory).
+/// streams: each lane's measurement-noise stream (used when the rig adds noise).
 template <class T, class Plant, class Model, class Controller, class Observer, class Dist, class Record>
 LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mismatch,
                                                   const Controller& controller, const Observer& observer,
                                                   const Dist& disturbance, const PlantState<T>& x0,
-                                                  const SimulationOptions& options, Record&& record) {
+                                                  const SimulationOptions& options, const LaneStreams<T>& streams,
+                                                  Record&& record) {
   using std::abs;
   using std::isfinite;
   using Mask = MaskOf<T>;
@@ -131,15 +152,73 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     return rhs_with(a, tm, tm, disturbance_at(t));
   };
 
+  // The rig's loop: sensor and actuator state, the observer's inputs held over a period.
+  VelocityEstimatorSettings velocity;
+  if constexpr (requires { controller.velocity; }) velocity = controller.velocity;
+  const bool rig = !options.rig.ideal() || velocity.kind != VelocityEstimate::exact;
+  BasicSensor<T> sensor(options.rig.measurement, velocity, Ts, streams);
+  BasicActuator<T> actuator(options.rig.actuation, options.rig.breakaway_force(), Ts, options.substeps);
+  T held_velocity(0.0), held_known(0.0);
+  double t_sample = 0.0;
+  const double inv_half_step = 2.0 / h;
+  const auto rig_rhs_with = [&](const Augmented& a, const AffineTerms<T>& tm, const T& d, int half_step) {
+    Augmented dy;
+    const T u_a = actuator.applied_at(half_step);
+    dy[0] = a[1];
+    dy[2] = a[3];
+    if (actuator.has_friction()) {
+      const auto f = actuator.friction(a[3], tm.f2, tm.b2, u_a);
+      const T force = u_a + f.force;
+      dy[1] = tm.f1 + tm.b1 * force + d;
+      dy[3] = select(f.stuck, T(0.0), T(tm.f2 + tm.b2 * force));  // stuck: x4' = 0 exactly
+    } else {
+      dy[1] = tm.f1 + tm.b1 * u_a + d;
+      dy[3] = tm.f2 + tm.b2 * u_a;
+    }
+    if constexpr (no > 0) {
+      const auto dobs = observer.derivative(observer_part(a), held_velocity, held_known);
+      for (std::size_t i = 0; i < no; ++i) dy[4 + i] = dobs[i];
+    }
+    return dy;
+  };
+  const auto rig_rhs = [&](double t, const Augmented& a) {
+    const PlantState<T> xa = plant_part(a);
+    const auto [s, c] = sin_cos(xa[0]);
+    const int half_step = static_cast<int>(std::lround((t - t_sample) * inv_half_step));
+    return rig_rhs_with(a, plant.terms_at(xa, s, c), disturbance_at(t), half_step);
+  };
+
+  // One sample period of the rig's loop. Not inlined into the (flattened) ideal loop: the
+  // rig's stages are compiled once here, with the compiler's own inlining choices, so the
+  // paper's loop keeps its code and compile time.
+  const auto integrate_rig_period = [&](double t, const AffineTerms<T>& terms, const T& d) SMCTUNE_NOINLINE {
+    Augmented next = rk4_step_from(rig_rhs, t, y, h, rig_rhs_with(y, terms, d, 0));
+    for (int j = 1; j < options.substeps; ++j) next = rk4_step(rig_rhs, t + j * h, next, h);
+    actuator.end_period();
+    return next;
+  };
+
   Mask running(true);
   for (long n = 0;; ++n) {
     const double t = static_cast<double>(n) * Ts;
     const PlantState<T> x = plant_part(y);
     const auto [sin_x1, cos_x1] = sin_cos(x[0]);
     const AffineTerms<T> terms = plant.terms_at(x, sin_x1, cos_x1);
-    const AffineTerms<T> model_terms = mismatch ? model.terms_at(x, sin_x1, cos_x1) : terms;
-    const T d_hat = observer.estimate(observer_part(y), x[1]);
-    const auto out = controller.compute(x, model_terms, d_hat);
+    // The controller's view: x itself, or what the rig's sensors give.
+    const PlantState<T> seen = rig ? sensor.measure(n, x) : x;
+    if (rig && n == 0) {  // the observer starts from the first estimate, as on the rig
+      const auto y_obs = observer.initial_state(seen[1]);
+      for (std::size_t i = 0; i < no; ++i) y[4 + i] = y_obs[i];
+    }
+    AffineTerms<T> model_terms = terms;
+    if (rig) {
+      const auto [sin_seen, cos_seen] = sin_cos(seen[0]);
+      model_terms = model.terms_at(seen, sin_seen, cos_seen);
+    } else if (mismatch) {
+      model_terms = model.terms_at(x, sin_x1, cos_x1);
+    }
+    const T d_hat = observer.estimate(observer_part(y), seen[1]);
+    const auto out = controller.compute(seen, model_terms, d_hat);
     u = out.u;
     assign_where(running, result.t_end, T(t));
     for (std::size_t i = 0; i < 4; ++i) assign_where(running, result.final_state[i], x[i]);
@@ -151,15 +230,32 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     running = running && !control_non_finite;
     if (!any(running)) break;
     const T d = disturbance_at(t);
-    const T d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
-    const BasicSample<T> sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, d_lumped, d_hat};
+    T d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
+    T u_applied = u;
+    if (rig) {
+      actuator.command(u);
+      u_applied = actuator.applied_at(0);
+      const T force = actuator.has_friction()
+                          ? T(u_applied + actuator.friction(x[3], terms.f2, terms.b2, u_applied).force)
+                          : u_applied;
+      d_lumped = terms.f1 + terms.b1 * force + d - (model_terms.f1 + model_terms.b1 * u);
+      held_velocity = seen[1];
+      held_known = model_terms.f1 + model_terms.b1 * u;
+      t_sample = t;
+    }
+    const BasicSample<T> sample{t, x, u, out.surfaces.s1, out.surfaces.s2, out.surfaces.z, d_lumped, d_hat, u_applied};
     metrics.add(sample, n < samples, running);  // u_N at the horizon is never applied
     if (all(running)) record(n, sample);
     if (n == samples) break;
 
-    // The first RK4 stage of the sample period reuses `terms`.
-    Augmented next = rk4_step_from(rhs, t, y, h, rhs_with(y, terms, model_terms, d));
-    for (int j = 1; j < options.substeps; ++j) next = rk4_step(rhs, t + j * h, next, h);
+    Augmented next;
+    if (rig) {
+      next = integrate_rig_period(t, terms, d);
+    } else {
+      // The first RK4 stage of the sample period reuses `terms`.
+      next = rk4_step_from(rhs, t, y, h, rhs_with(y, terms, model_terms, d));
+      for (int j = 1; j < options.substeps; ++j) next = rk4_step(rhs, t + j * h, next, h);
+    }
     // A stopped lane keeps its state (no NaN or denormal arithmetic on stale lanes).
     for (std::size_t i = 0; i < n_aug; ++i) assign_where(running, y[i], next[i]);
     assign_where(running, result.steps, T(result.steps + static_cast<double>(options.substeps)));
@@ -209,7 +305,8 @@ SMCTUNE_FLATTEN SimulationResult simulate_closed_loop(const Plant& plant, const 
   };
   const bool mismatch = !(plant.params() == model.params());
   const LaneRunResult<double> r =
-      run_closed_loop<double>(plant, model, mismatch, controller, observer, disturbance, x0, options, record);
+      run_closed_loop<double>(plant, model, mismatch, controller, observer, disturbance, x0, options,
+                              LaneStreams<double>{options.measurement_stream}, record);
   result.status = static_cast<SimulationStatus>(static_cast<int>(r.status));
   result.t_end = r.t_end;
   result.final_state = r.final_state;

@@ -7,9 +7,10 @@
 namespace smctune {
 namespace {
 
-constexpr std::array<std::string_view, 19> kNames = {
+constexpr std::array<std::string_view, 24> kNames = {
     "k",       "k1",      "k2",     "eps1",   "eps2", "alpha1", "alpha2", "beta1", "beta2", "r",
-    "r1",      "lambda1", "lambda2", "gamma1", "gamma2", "p",    "phi_s",  "obs_a", "obs_b"};
+    "r1",      "lambda1", "lambda2", "gamma1", "gamma2", "p",    "phi_s",  "obs_a", "obs_b",
+    "velocity_tau", "levant_lambda0", "levant_lambda1", "levant_L1", "levant_L3"};
 
 }  // namespace
 
@@ -44,6 +45,12 @@ double& controller_parameter(ControllerSpec& spec, std::string_view name) {
   if (name == "phi_s") return s.phi_s;
   if (name == "obs_a") return o.obs_a;
   if (name == "obs_b") return o.obs_b;
+  VelocityEstimatorSettings& v = spec.velocity;
+  if (name == "velocity_tau") return v.tau;
+  if (name == "levant_lambda0") return v.levant_lambda0;
+  if (name == "levant_lambda1") return v.levant_lambda1;
+  if (name == "levant_L1") return v.levant_L1;
+  if (name == "levant_L3") return v.levant_L3;
   throw std::invalid_argument("not a tunable controller parameter: " + std::string(name));
 }
 

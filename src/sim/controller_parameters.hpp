@@ -2,7 +2,8 @@
 // The controller parameters a tuner may search or fix, by their docs/parameters.md names, and
 // access to them inside a ControllerSpec: the reaching-law gains (k, k1, k2, eps1, eps2,
 // alpha1, alpha2, beta1, beta2, r, r1), the surfaces (5)-(8) (lambda1, lambda2, gamma1,
-// gamma2, p, phi_s) and the observer (26) (obs_a, obs_b). Their admissible ranges are the
+// gamma2, p, phi_s), the observer (26) (obs_a, obs_b) and the velocity estimator of a rig
+// (velocity_tau, levant_lambda0, levant_lambda1, levant_L1, levant_L3). Their admissible ranges are the
 // study parser's rules (real_parameter_rule_violation), not restated here.
 #include <span>
 #include <string_view>

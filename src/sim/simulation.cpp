@@ -25,8 +25,8 @@ SimulationResult run_with_law(const Plant& plant, const Plant& model, const Law&
     return simulate_closed_loop(plant, model, controller, SuperTwistingObserver{c.observer_gains}, spec.disturbance,
                                 spec.x0, spec.options);
   };
-  if (c.zdot == ZdotMode::exact) return run(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max});
-  return run(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max});
+  if (c.zdot == ZdotMode::exact) return run(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity});
+  return run(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity});
 }
 
 }  // namespace

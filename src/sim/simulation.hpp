@@ -8,6 +8,7 @@
 #include "control/observer.hpp"
 #include "control/reaching_gains.hpp"
 #include "control/sliding_surfaces.hpp"
+#include "control/velocity_estimator.hpp"
 #include "control/zdot_mode.hpp"
 #include "model/plant_model.hpp"
 #include "sim/disturbance.hpp"
@@ -23,6 +24,7 @@ struct ControllerSpec {
   ObserverKind observer = ObserverKind::standard;
   ObserverGains observer_gains;
   double u_max = std::numeric_limits<double>::infinity();  // actuator limit (units of u)
+  VelocityEstimatorSettings velocity;  // x2, x4 from measured positions on a rig ([rig] velocity keys)
 };
 
 struct ClosedLoopSpec {

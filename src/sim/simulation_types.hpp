@@ -1,6 +1,7 @@
 #pragma once
 // Options, status and result of one closed-loop simulation (docs/model.md, the closed loop as simulated).
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include "objectives/closed_loop_metrics.hpp"
 #include "objectives/metric_settings.hpp"
 #include "objectives/sample.hpp"
+#include "sim/rig_settings.hpp"
 
 namespace smctune {
 
@@ -27,6 +29,8 @@ struct SimulationOptions {
   int record_every = 0;   // keep every n-th sample in the trajectory; 0: keep none
   double observer_window_start = -1.0;  // observer RMS from this t (s); < 0: horizon / 2
   MetricSettings metrics;  // bands, windows, cut-off of the objectives (study [objective.metrics])
+  RigSettings rig;         // sensors and actuator in the loop (study [rig]); default: the ideal loop
+  std::uint64_t measurement_stream = 0;  // the run's measurement-noise stream (a scenario's own)
 
   /// Samples of one run, round(horizon / Ts). Throws std::invalid_argument when
   /// horizon / Ts is not a count in [0, max_rk4_steps] (non-finite, negative, huge:

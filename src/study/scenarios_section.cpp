@@ -62,7 +62,7 @@ std::vector<double> grid_values(const toml::table& t, const toml::node& node, co
 
 // Deterministic factor value: list, grid or relative spread.
 void parse_fixed_factor(ScenarioFactor& f, const toml::node& node, const std::string& origin) {
-  const bool names = f.info->key == FactorKey::disturbance;
+  const bool names = f.takes_names();
   if (const auto* arr = node.as_array()) {
     if (arr->empty()) refuse(f.at, f.path, "non-empty list", "[]");
     for (const auto& e : *arr) {
@@ -103,7 +103,7 @@ void parse_fixed_factor(ScenarioFactor& f, const toml::node& node, const std::st
 }
 
 void parse_random_factor(ScenarioFactor& f, const toml::node& node, const std::string& origin) {
-  const bool names = f.info->key == FactorKey::disturbance;
+  const bool names = f.takes_names();
   if (const auto* arr = node.as_array()) {
     if (arr->empty()) refuse(f.at, f.path, "non-empty list", "[]");
     f.draw = ScenarioFactor::Draw::choice;
@@ -210,6 +210,17 @@ ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::s
           refuse(where(origin, profile), path, "'study' is reserved for the [[disturbance]] list", "study");
         spec.profiles[std::string(name.str())] = std::move(terms);
       }
+    } else if (key == "rigs") {
+      const auto* t = v.as_table();
+      if (!t) refuse(where(origin, v), "scenarios.rigs", "expected a table of named rigs", node_text(v));
+      for (const auto& [name, profile] : *t) {
+        const std::string path = "scenarios.rigs." + std::string(name.str());
+        const auto* rig = profile.as_table();
+        if (!rig) refuse(where(origin, profile), path, "expected a table of [rig] keys", node_text(profile));
+        if (name.str() == "study" || name.str() == "ideal")
+          refuse(where(origin, profile), path, "'study' and 'ideal' are reserved rig names", std::string(name.str()));
+        spec.rigs[std::string(name.str())] = parse_rig_profile(*rig, origin, path);
+      }
     } else if (key == "sets") {
       const auto* t = v.as_table();
       if (!t) refuse(where(origin, v), "scenarios.sets", "expected a table of sets ([[scenarios.sets.<name>]])", node_text(v));
@@ -239,7 +250,7 @@ ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::s
         spec.sets.push_back(std::move(set));
       }
     } else {
-      refuse(where(origin, v), "scenarios." + key, "known keys: default, disturbances, sets", node_text(v));
+      refuse(where(origin, v), "scenarios." + key, "known keys: default, disturbances, rigs, sets", node_text(v));
     }
   }
   // Profile names used by the sets must exist.
@@ -247,7 +258,12 @@ ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::s
     for (const ScenarioAxis& a : set.axes)
       for (const ScenarioFactor& f : a.factors)
         for (const std::string& n : f.names)
-          if (n != "study" && !spec.profiles.contains(n)) {
+          if (f.info->key == FactorKey::rig) {
+            if (n == "study" || n == "ideal" || spec.rigs.contains(n)) continue;
+            std::string known = "a rig of [scenarios.rigs], \"study\" or \"ideal\" (known:";
+            for (const auto& [r, _] : spec.rigs) known += " " + r;
+            refuse(f.at, f.path, known + ")", '"' + n + '"');
+          } else if (n != "study" && !spec.profiles.contains(n)) {
             std::string known = "a profile of [scenarios.disturbances] or \"study\" (known:";
             for (const auto& [p, _] : spec.profiles) known += " " + p;
             refuse(f.at, f.path, known + ")", '"' + n + '"');

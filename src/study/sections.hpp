@@ -17,6 +17,7 @@
 #include "sim/reach_settings.hpp"
 #include "tune/pareto_settings.hpp"
 #include "tune/tune_settings.hpp"
+#include "tune/validate_settings.hpp"
 
 namespace smctune {
 
@@ -32,6 +33,11 @@ ParetoSettings parse_pareto_section(const toml::table& section, const std::strin
 RequirementsSpec parse_requirements_section(const toml::table& section, const std::string& origin);
 ReachSettings parse_reach_section(const toml::table& section, const std::string& origin);
 ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::string& origin);
+/// A named rig of [scenarios.rigs]: the sensor and actuator keys of [rig] (the same rules),
+/// starting from the ideal rig; the velocity estimator keys are the controller's and are
+/// refused here (they go in [rig]).
+RigSettings parse_rig_profile(const toml::table& table, const std::string& origin, const std::string& path);
 TuneSettings parse_tune_section(const toml::table& section, const std::string& origin);
+ValidateSettings parse_validate_section(const toml::table& section, const std::string& origin);
 
 }  // namespace smctune

@@ -129,6 +129,68 @@ struct ParameterSpec {
 
 #define REAL_FIELD(expr) [](Study& s, const Value& v) { s.expr = as_real(v); }
 
+Rule at_least_zero(std::string name) {
+  return [name](const Value& v) -> std::optional<std::string> {
+    const double x = as_real(v);
+    if (x >= 0.0) return std::nullopt;
+    return name + " >= 0";
+  };
+}
+
+// [rig] (sim/rig_settings.hpp): the sensors, the controller's velocity estimator and the
+// actuator of docs/model.md "The rig". Counts per revolution set the resolution 2 pi / N.
+void add_rig_specs(std::vector<ParameterSpec>& p) {
+  const auto real = [&](std::string name, Rule rule, std::function<void(Study&, double)> set) {
+    p.push_back({"rig", std::move(name), ValueType::real, std::move(rule),
+                 [set](Study& s, const Value& v) { set(s, as_real(v)); }});
+  };
+  const auto counts = [&](std::string name, bool x1) {
+    const std::string rule_name = name;
+    p.push_back({"rig", std::move(name), ValueType::integer, integer_between(rule_name, 0, 1LL << 40),
+                 [x1](Study& s, const Value& v) {
+                   const auto n = std::get<std::int64_t>(v);
+                   ChannelSensing& c = x1 ? s.simulation.rig.measurement.x1 : s.simulation.rig.measurement.x3;
+                   c.resolution = n == 0 ? 0.0 : 2.0 * std::numbers::pi / static_cast<double>(n);
+                 }});
+  };
+  counts("x1_counts_per_rev", true);
+  real("x1_resolution", at_least_zero("x1_resolution"), [](Study& s, double v) { s.simulation.rig.measurement.x1.resolution = v; });
+  real("x1_noise_std", at_least_zero("x1_noise_std"), [](Study& s, double v) { s.simulation.rig.measurement.x1.noise_std = v; });
+  real("x1_bias", finite_number("x1_bias"), [](Study& s, double v) { s.simulation.rig.measurement.x1.bias = v; });
+  counts("x3_counts_per_rev", false);
+  real("x3_resolution", at_least_zero("x3_resolution"), [](Study& s, double v) { s.simulation.rig.measurement.x3.resolution = v; });
+  real("x3_noise_std", at_least_zero("x3_noise_std"), [](Study& s, double v) { s.simulation.rig.measurement.x3.noise_std = v; });
+  real("x3_bias", finite_number("x3_bias"), [](Study& s, double v) { s.simulation.rig.measurement.x3.bias = v; });
+  p.push_back({"rig", "velocity", ValueType::text, one_of({"exact", "difference", "filtered_difference", "levant"}),
+               [](Study& s, const Value& v) {
+                 const auto& t = std::get<std::string>(v);
+                 s.controller.velocity.kind = t == "difference"            ? VelocityEstimate::difference
+                                              : t == "filtered_difference" ? VelocityEstimate::filtered_difference
+                                              : t == "levant"              ? VelocityEstimate::levant
+                                                                           : VelocityEstimate::exact;
+               }});
+  for (const char* name : {"velocity_tau", "levant_lambda0", "levant_lambda1", "levant_L1", "levant_L3"})
+    real(name, positive(name), [name = std::string(name)](Study& s, double v) { controller_parameter(s.controller, name) = v; });
+  p.push_back({"rig", "delay_samples", ValueType::integer, integer_between("delay_samples", 0, max_delay_samples),
+               [](Study& s, const Value& v) {
+                 s.simulation.rig.measurement.delay_samples = static_cast<int>(std::get<std::int64_t>(v));
+               }});
+  p.push_back({"rig", "computation_delay", ValueType::boolean, any(),
+               [](Study& s, const Value& v) { s.simulation.rig.actuation.computation_delay = std::get<bool>(v); }});
+  real("rate_limit", at_least_zero("rate_limit"), [](Study& s, double v) {
+    s.simulation.rig.actuation.rate_limit = v == 0.0 ? std::numeric_limits<double>::infinity() : v;
+  });
+  real("dead_zone", at_least_zero("dead_zone"), [](Study& s, double v) { s.simulation.rig.actuation.dead_zone = v; });
+  real("lag_tau", at_least_zero("lag_tau"), [](Study& s, double v) { s.simulation.rig.actuation.lag_tau = v; });
+  real("viscous_friction", at_least_zero("viscous_friction"),
+       [](Study& s, double v) { s.simulation.rig.actuation.viscous_friction = v; });
+  real("coulomb_friction", at_least_zero("coulomb_friction"),
+       [](Study& s, double v) { s.simulation.rig.actuation.coulomb_friction = v; });
+  real("static_friction", at_least_zero("static_friction"),
+       [](Study& s, double v) { s.simulation.rig.actuation.static_friction = v; });
+  real("stick_velocity", positive("stick_velocity"), [](Study& s, double v) { s.simulation.rig.actuation.stick_velocity = v; });
+}
+
 using section_input::node_text;
 using section_input::where;
 
@@ -221,6 +283,7 @@ const std::vector<ParameterSpec>& parameter_specs() {
     for (const auto& [name, rule] : controller_rules)
       real("controller", name, rule,
            [name = name](Study& s, const Value& v) { controller_parameter(s.controller, name) = as_real(v); });
+    add_rig_specs(p);
     return p;
   }();
   return specs;
@@ -311,6 +374,7 @@ constexpr ModuleSection module_sections[] = {
     {"requirements", [](Study& s, const toml::table& t, const std::string& o) { s.requirements = parse_requirements_section(t, o); }},
     {"scenarios", [](Study& s, const toml::table& t, const std::string& o) { s.scenarios = parse_scenarios_section(t, o); }},
     {"tune", [](Study& s, const toml::table& t, const std::string& o) { s.tune = parse_tune_section(t, o); }},
+    {"validate", [](Study& s, const toml::table& t, const std::string& o) { s.validate = parse_validate_section(t, o); }},
 };
 
 const ModuleSection* find_module_section(std::string_view name) {
@@ -319,9 +383,28 @@ const ModuleSection* find_module_section(std::string_view name) {
   return nullptr;
 }
 
-constexpr std::string_view core_sections[] = {"study", "plant", "initial", "simulation", "controller"};
+constexpr std::string_view core_sections[] = {"study", "plant", "initial", "simulation", "controller", "rig"};
 
 }  // namespace
+
+RigSettings parse_rig_profile(const toml::table& table, const std::string& origin, const std::string& path) {
+  Study scratch;  // the rig keys' setters write into a study; only its rig is kept
+  for (const auto& [k, v] : table) {
+    const std::string key(k.str());
+    const std::string kat = where(origin, v.source());
+    const ParameterSpec* spec = find_spec("rig", key);
+    if (!spec) refuse(kat, path + "." + key, "unknown key in a rig (the sensor and actuator keys of [rig])", node_text(v));
+    if (key == "velocity" || key == "velocity_tau" || key.starts_with("levant_"))
+      refuse(kat, path + "." + key, "the velocity estimator is the controller's: set it in [rig], not in a named rig",
+             node_text(v));
+    const Value value = to_value(v, spec->type, kat, path + "." + key);
+    if (auto broken = spec->rule(value)) refuse(kat, path + "." + key, *broken, describe(value));
+    spec->set(scratch, value);
+  }
+  if (auto broken = scratch.simulation.rig.Validate()) refuse(where(origin, table.source()), path + "." + broken->key,
+                                                             broken->rule, broken->value);
+  return scratch.simulation.rig;
+}
 
 ClosedLoopSpec Study::closed_loop(LawKind law) const {
   ClosedLoopSpec spec;
@@ -341,6 +424,7 @@ ScenarioBase Study::scenario_base() const {
   base.Ts = simulation.Ts;
   base.horizon = simulation.horizon;
   base.disturbance = disturbance;
+  base.rig = simulation.rig;
   return base;
 }
 
@@ -390,7 +474,7 @@ Study parse_study(std::string_view text, const std::string& origin) {
     if (!core) {
       const ModuleSection* reader = find_module_section(section);
       if (!reader) {
-        std::string known = "known sections: study, plant, initial, simulation, controller, disturbance";
+        std::string known = "known sections: study, plant, initial, simulation, controller, rig, disturbance";
         for (const auto& s : module_sections) known += std::string(", ") + std::string(s.name);
         refuse(at, section, known, node_text(section_node));
       }
@@ -407,6 +491,12 @@ Study parse_study(std::string_view text, const std::string& origin) {
       const ParameterSpec* spec = find_spec(section, key);
       if (!spec) refuse(kat, section + "." + key, "unknown key in [" + section + "]", node_text(v));
       if (section == "study" && key == "seed") continue;
+      for (const char* channel : {"x1", "x3"}) {
+        const std::string counts = std::string(channel) + "_counts_per_rev", resolution = std::string(channel) + "_resolution";
+        if (section == "rig" && (key == counts || key == resolution) &&
+            (table->contains(counts) && table->contains(resolution)))
+          refuse(kat, section + "." + key, "give " + counts + " or " + resolution + ", not both", node_text(v));
+      }
       if (key == "x1" || key == "x1_deg") {
         if (x1_seen) refuse(kat, section + "." + key, "give x1 (rad) or x1_deg, not both", node_text(v));
         x1_seen = true;
@@ -519,6 +609,15 @@ void validate_study(const Study& study) {
   if (study.laws.empty())
     refuse(at_keys({"controller.laws", "controller.law"}), "controller.laws", "at least one law", "[]");
   check_run_length(study, at_keys);
+  if (study.simulation.rig.actuation.lag_tau > 0.0 && study.simulation.substeps > max_lag_substeps)
+    refuse(at_keys({"rig.lag_tau", "simulation.substeps"}), "simulation.substeps",
+           "substeps <= " + std::to_string(max_lag_substeps) + " with an actuator lag (rig.lag_tau > 0)",
+           std::to_string(study.simulation.substeps));
+  for (const auto& [name, rig] : study.scenarios.rigs)
+    if (rig.actuation.lag_tau > 0.0 && study.simulation.substeps > max_lag_substeps)
+      refuse(at_keys({"simulation.substeps"}), "simulation.substeps",
+             "substeps <= " + std::to_string(max_lag_substeps) + " with an actuator lag (rig '" + name + "')",
+             std::to_string(study.simulation.substeps));
   if (!(std::abs(study.x0[0]) < study.simulation.fall_limit)) {
     const bool deg = study.overridden.contains("initial.x1_deg") ||
                      (!study.overridden.contains("initial.x1") && study.key_locations.contains("initial.x1_deg"));

@@ -23,6 +23,10 @@
 //   [fit]        FitSettings       (fit/fit_settings.hpp)
 //   [tune]       TuneSettings      (tune/tune_settings.hpp)
 //   [pareto]     ParetoSettings    (tune/pareto_settings.hpp)
+//   [validate]   ValidateSettings  (tune/validate_settings.hpp)
+//
+// and the core section [rig] (sim/rig_settings.hpp): sensors, velocity estimator,
+// actuator, every key settable with --set.
 //
 // so a typo in any section refuses the whole file before anything runs. Every scalar
 // parameter (docs/parameters.md) can be overridden with `--set name=value`
@@ -46,6 +50,7 @@
 #include "study/study_source_file.hpp"
 #include "tune/pareto_settings.hpp"
 #include "tune/tune_settings.hpp"
+#include "tune/validate_settings.hpp"
 
 namespace smctune {
 
@@ -71,6 +76,7 @@ struct Study {
   FitSettings fit;                          // [fit]
   std::optional<TuneSettings> tune;         // [tune], when the file has one
   std::optional<ParetoSettings> pareto;     // [pareto], when the file has one
+  ValidateSettings validate;                // [validate]; its defaults when absent
 
   // Where each key of the core sections was written ("section.key" -> "file:line:col"),
   // for the cross-key refusals of validate_study after --set.

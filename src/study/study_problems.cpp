@@ -17,8 +17,17 @@ TuneProblem tune_problem(const Study& study, const BackendOptions& backend) {
   }
   EvaluationInputs tuning = evaluation_inputs(study, settings.scenario_set);
   tuning.backend = backend;
-  return TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time, tuning, heldout,
-                            study.requirements);
+  TuneProblem problem = TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time, tuning,
+                                           heldout, study.requirements);
+  // On a rig, the held-out set also without it: what the ideal model would have said.
+  const bool on_rig = !study.simulation.rig.ideal() || study.controller.velocity.kind != VelocityEstimate::exact;
+  if (heldout && on_rig) {
+    EvaluationInputs ideal = *heldout;
+    ideal.ideal_loop = true;
+    problem.heldout_ideal = std::make_shared<const Evaluator>(ideal);
+    problem.robustness = *heldout;
+  }
+  return problem;
 }
 
 ParetoProblem pareto_problem(const Study& study, const BackendOptions& backend) {

@@ -51,7 +51,8 @@ ComparisonOutputs compare_with_baseline(const TuneStudyResult& result) {
     const RequirementCheck& tuned_check;
   };
   std::vector<Set> sets;
-  for (const SetComparison* c : {&result.tuning, result.heldout ? &*result.heldout : nullptr})
+  for (const SetComparison* c : {&result.tuning, result.heldout ? &*result.heldout : nullptr,
+                                 result.heldout_ideal ? &*result.heldout_ideal : nullptr})
     if (c) sets.push_back({c->evaluator->scenario_set().name, c->role, &c->baseline, &c->tuned, c->baseline_check, c->tuned_check});
   ComparisonOutputs out;
   out.json = nlohmann::json::array();

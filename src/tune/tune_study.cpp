@@ -144,6 +144,13 @@ TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& o
   r.tuning = compare_on(problem.tuning, "tuning", r.tuned, std::move(baseline_tuning), tuning_limits, law);
   if (problem.heldout)
     r.heldout = compare_on(problem.heldout, "heldout", r.tuned, std::move(*baseline_heldout), heldout_limits, law);
+  if (problem.heldout_ideal) {
+    Evaluation baseline_ideal = problem.heldout_ideal->evaluate(baseline, law);
+    const std::vector<ResolvedLimit> ideal_limits = resolve_requirements(problem.requirements, &baseline_ideal);
+    r.heldout_ideal = compare_on(problem.heldout_ideal, "heldout_ideal", r.tuned, std::move(baseline_ideal), ideal_limits, law);
+  }
+  if (problem.robustness && !r.summary.interrupted)
+    r.robustness = robustness_curves(*problem.robustness, r.tuned, baseline, law);
   r.status = problem.requirements.empty()  ? TuneStatus::unconstrained
              : r.tuning.tuned_check.feasible ? TuneStatus::feasible
                                              : TuneStatus::infeasible;

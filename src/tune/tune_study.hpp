@@ -28,6 +28,7 @@
 #include "tune/parameter_space.hpp"
 #include "tune/progress_reporter.hpp"
 #include "tune/reach_time_constraint.hpp"
+#include "tune/robustness_curves.hpp"
 #include "tune/tune_settings.hpp"
 #include "tune/tuner.hpp"
 #include "tune/tuning_cost.hpp"
@@ -43,6 +44,10 @@ struct TuneProblem {
   ParameterSpace space;                         // settings around the study's controller
   std::shared_ptr<const Evaluator> tuning;      // the [tune].scenario_set
   std::shared_ptr<const Evaluator> heldout;     // the [tune].heldout_set; null: none
+  std::shared_ptr<const Evaluator> heldout_ideal;  // the held-out set in the ideal loop (a study on a
+                                                   // rig: what the ideal model says); null: none
+  std::optional<EvaluationInputs> robustness;   // a study on a rig: the held-out set whose rig the
+                                                // robustness curves vary (tune/robustness_curves.hpp)
   std::optional<ReachTimeConstraint> reach_limit;
   RequirementsSpec requirements;                // [requirements]: constraints on the tuning set
 
@@ -62,7 +67,7 @@ struct TuneStudyOptions {
 /// The tuned or the baseline gains on one scenario set.
 struct SetComparison {
   std::shared_ptr<const Evaluator> evaluator;   // the set (name, cost terms)
-  std::string role;                             // "tuning" | "heldout"
+  std::string role;                             // "tuning" | "heldout" | "heldout_ideal"
   Evaluation tuned;
   Evaluation baseline;
   RequirementCheck tuned_check;                 // [requirements], limits resolved on this set
@@ -89,6 +94,8 @@ struct TuneStudyResult {
   ControllerSpec tuned;                         // space.controller(summary.best_decision)
   SetComparison tuning;
   std::optional<SetComparison> heldout;
+  std::optional<SetComparison> heldout_ideal;   // role "heldout_ideal": the held-out set without the rig
+  std::optional<RobustnessCurves> robustness;   // on a rig: tuned and baseline against encoder, noise, delay
   std::optional<ReachTimeCheck> reach_time;           // tuned gains
   std::optional<ReachTimeCheck> baseline_reach_time;  // baseline gains
 };

@@ -18,6 +18,7 @@
 // scalar semantics exactly, NaN included: select_max(a, b) is std::max (b only if a < b),
 // clamp_like_std is std::clamp.
 #include <cmath>
+#include <cstddef>
 #include <type_traits>
 #include <utility>
 
@@ -110,6 +111,20 @@ class PowersOf {
   T a_;
   T log_a_{};
 };
+
+/// Lanes of T: 1 for a double, T::size for a batch.
+template <class T>
+constexpr std::size_t lane_count() {
+  if constexpr (is_scalar_lane<T>) return 1;
+  else return T::size;
+}
+
+/// T from lane_count<T>() doubles (lane i = v[i]).
+template <class T>
+inline T from_lanes(const double* v) {
+  if constexpr (is_scalar_lane<T>) return v[0];
+  else return T::load_unaligned(v);
+}
 
 /// dst = value where mask holds (a finished lane keeps its last value).
 template <class T, class M>
