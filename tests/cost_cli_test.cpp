@@ -86,7 +86,7 @@ TEST_CASE("cost: the tune's evaluations, bit for bit, and phi's feasibility-firs
   REQUIRE(header[0]["baseline"].size() == n);
   CHECK(header[0]["scenario_set"] == "wide");
   const std::size_t m = header[0]["constraints"].size();
-  CHECK(m == 7);
+  CHECK(m == 9);  // tune-pendulum's requirements
 
   const std::vector<LoggedPoint> logged = read_log(dir + "/tune/evaluations.log", n);
   REQUIRE(logged.size() == 8);

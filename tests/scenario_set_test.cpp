@@ -87,7 +87,7 @@ m1 = { relative = 0.2 }
   std::set<double> angles;
   for (const auto& s : set.scenarios) angles.insert(std::round(s.x0[0] * 180.0 / std::numbers::pi));
   CHECK(angles == std::set<double>{-60, -40, -20, 20, 40, 60});
-  CHECK_THAT(scenarios_csv(set), Contains("id,x1_deg,x1,x2,x3,x4,g,L,m1,m2,Ts,disturbance,disturbance_scale\n0,-60,"));
+  CHECK_THAT(scenarios_csv(set), Contains("id,x1_deg,x1,x2,x3,x4,g,L,m1,m2,Ts,disturbance,disturbance_scale,rig\n0,-60,"));
 }
 
 TEST_CASE("a study without [scenarios] has its single base scenario", "[scenarios]") {

@@ -23,7 +23,7 @@ x1_deg = -30.0
 
 }  // namespace
 
-TEST_CASE("[rig] keys set the sensors, the controller's estimator and the actuator", "[study][rig]") {
+TEST_CASE("rig section: keys set the sensors, the controller's estimator and the actuator", "[study][rig]") {
   const Study s = parse_study(kBase + R"([rig]
 x1_counts_per_rev = 4096
 x3_resolution = 5e-5
@@ -54,7 +54,7 @@ coulomb_friction = 0.5
   CHECK(parse_study(kBase, "x.toml").simulation.rig.ideal());
 }
 
-TEST_CASE("[rig] refusals name file:line, key and rule", "[study][rig][refusal]") {
+TEST_CASE("rig section: refusals name file:line, key and rule", "[study][rig][refusal]") {
   expect_refused(kBase + "[rig]\nx1_counts_per_rev = -1\n", "rig.x1_counts_per_rev", "0 <= x1_counts_per_rev",
                  "x1_counts_per_rev");
   expect_refused(kBase + "[rig]\nvelocity = \"magic\"\n", "rig.velocity", "one of {exact", "velocity");
@@ -67,7 +67,7 @@ TEST_CASE("[rig] refusals name file:line, key and rule", "[study][rig][refusal]"
                  "substeps <= 64 with an actuator lag", "lag_tau");
 }
 
-TEST_CASE("--set reaches every rig key, then validates once", "[study][rig][set]") {
+TEST_CASE("set overrides reach every rig key, then validate once", "[study][rig][set]") {
   Study s = parse_study(kBase, "x.toml");
   apply_overrides(s, {"x1_counts_per_rev=8000", "velocity=levant", "levant_L1=80", "delay_samples=1", "rate_limit=0"});
   CHECK(s.simulation.rig.measurement.x1.resolution == Approx(2.0 * std::numbers::pi / 8000.0));
@@ -78,7 +78,7 @@ TEST_CASE("--set reaches every rig key, then validates once", "[study][rig][set]
   CHECK_THROWS_AS(apply_overrides(s, {"x3_noise_std=-1"}), StudyError);
 }
 
-TEST_CASE("named rigs are a scenario axis; 'study' and 'ideal' are built in", "[study][rig][scenarios]") {
+TEST_CASE("named rigs are a scenario axis, with study and ideal built in", "[study][rig][scenarios]") {
   const Study s = parse_study(kBase + R"([rig]
 x1_counts_per_rev = 4096
 [scenarios.rigs.coarse]
