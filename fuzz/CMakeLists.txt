@@ -34,7 +34,7 @@ else()
   set(SMCTUNE_FUZZ_LINK smctune::smctune)
 endif()
 
-foreach(target study_parser set_override evaluation_log)
+foreach(target study_parser set_override evaluation_log cost_input run_files)
   add_executable(fuzz_${target} ${target}_fuzzer.cpp fuzz_support.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ${SMCTUNE_FUZZ_LINK})
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -4,7 +4,8 @@
 #
 #   fuzz/run.sh BUILD_DIR SECONDS [target ...]      (default: every target)
 #
-# Each target starts from its seed corpus (studies/, fuzz/corpus/<target>/) plus every
+# Each target starts from its seed corpus (fuzz/corpus/<target>/, and studies/ for the
+# targets that read study text and the evaluation log's, as before) plus every
 # input kept in fuzz/regressions/<target>/ (each runs first, so a fixed finding that
 # comes back fails at once); new coverage goes to BUILD_DIR/corpus/<target>/ (kept
 # between runs, never committed). A finding (crash, uncaught exception, sanitizer
@@ -17,7 +18,7 @@ seconds=$2
 shift 2
 src=$(cd "$(dirname "$0")/.." && pwd)
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(study_parser set_override evaluation_log)
+[ ${#targets[@]} -gt 0 ] || targets=(study_parser set_override evaluation_log cost_input run_files)
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
@@ -29,6 +30,8 @@ for t in "${targets[@]}"; do
   case $t in
     study_parser|set_override) dict=$src/fuzz/study.dict ;;
     evaluation_log) dict=$src/fuzz/evaluation_log.dict ;;
+    cost_input) dict=$src/fuzz/cost_input.dict ;;
+    run_files) dict=$src/fuzz/run_files.dict ;;
     *) echo "fuzz: unknown target $t" >&2; exit 2 ;;
   esac
   work=$build/corpus/$t
@@ -37,6 +40,8 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$findings"
   seeds=()
   for d in "$src/fuzz/corpus/$t" "$src/fuzz/regressions/$t" "$src/studies"; do
+    # studies/ seeds the targets that read study text; the others read other formats.
+    case $t:$d in cost_input:$src/studies|run_files:$src/studies) continue ;; esac
     [ -d "$d" ] && seeds+=("$d")
   done
   "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \

@@ -55,8 +55,12 @@ TEST_CASE("faults: a full device fails simulate with exit 1, the path, and no pa
   const auto run =
       test::run_cli_child({"simulate", "studies/paper-pendulum.toml", "--set", "horizon=0.5", "--out", dir}, full);
   CHECK(run.exit_code == 1);
-  CHECK_THAT(run.err, Contains(dir + "/simulate.json: cannot write: File too large"));
+  // Written in the staging folder beside the output folder (docs/outputs.md "Result sets").
+  CHECK_THAT(run.err, Contains(dir + ".tmp-"));
+  CHECK_THAT(run.err, Contains("/simulate.json: cannot write: File too large"));
   CHECK(files_in(dir).empty());  // neither simulate.json nor its temporary
+  for (const auto& e : fs::directory_iterator(fs::path(dir).parent_path()))
+    CHECK(e.path().filename().string().rfind(fs::path(dir).filename().string() + ".tmp-", 0) != 0);  // staging removed
   fs::remove_all(dir);
 }
 

@@ -80,5 +80,13 @@ TEST_CASE("without mpirun: one rank, an exchange is a call of local", "[ranks]")
                     Catch::Contains("injected failure on rank 0"));
   ::setenv("SMCTUNE_DEBUG_FAIL_RANK", "1", 1);
   CHECK_NOTHROW(exchange_with_ranks('E', "", [] { return std::string(); }));
+  // ... but a value that names no rank of the run is refused by the check main makes.
+  for (const char* bad : {"1", "-1", "x", "0x", "99999999999999999999"}) {
+    ::setenv("SMCTUNE_DEBUG_FAIL_RANK", bad, 1);
+    CHECK_THROWS_WITH(check_debug_failure_option(), Catch::Contains("rule an integer rank 0 <= R < N (N = 1"));
+  }
+  ::setenv("SMCTUNE_DEBUG_FAIL_RANK", "0", 1);
+  CHECK_NOTHROW(check_debug_failure_option());
   ::unsetenv("SMCTUNE_DEBUG_FAIL_RANK");
+  CHECK_NOTHROW(check_debug_failure_option());
 }

@@ -29,6 +29,9 @@ struct CommonOptions {
   bool no_report = false;              // --no-report (tune, pareto, fit, evaluate)
 };
 
+/// The check of every --out: a non-empty path (--out '' is refused, exit 2).
+CLI::Validator non_empty_out_dir();
+
 /// Adds study/--set/--json/--out/--threads/--seed/--quiet to a subcommand.
 void add_common_options(CLI::App& command, CommonOptions& options, bool study_required = true);
 

@@ -1,9 +1,19 @@
 #include "cli/commands.hpp"
 
-#include <fstream>
+#include <charconv>
+#include <cstdint>
 #include <sstream>
 
+#include "study/study_bounds.hpp"
+#include "study/study_error.hpp"
+
 namespace smctune::cli {
+
+CLI::Validator non_empty_out_dir() {
+  return CLI::Validator(
+      [](std::string& dir) { return dir.empty() ? std::string("rule a non-empty directory path, got ''") : std::string(); },
+      "DIR");
+}
 
 void add_common_options(CLI::App& command, CommonOptions& o, bool study_required) {
   auto* study = command.add_option("study", o.study_path, "study file (studies/*.toml)");
@@ -12,10 +22,27 @@ void add_common_options(CLI::App& command, CommonOptions& o, bool study_required
       ->type_name("NAME=VALUE")
       ->take_all();
   command.add_flag("--json", o.json, "print exactly one JSON document on stdout");
-  command.add_option("--out", o.out_dir, "output directory (default results/<study name>)");
+  // --out '' is refused (exit 2), not taken as "no --out": the results go exactly where
+  // --out says, or under results/ when it is not given.
+  command.add_option("--out", o.out_dir, "output directory (default results/<study name>)")
+      ->check(non_empty_out_dir());
   command.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  command.add_option_function<std::uint64_t>(
-      "--seed", [&o](const std::uint64_t& s) { o.seed = s; o.seed_given = true; }, "override the study's seed");
+  // The rule of `--set seed=` and of [study] seed: a decimal integer 0 <= S <= 2^63 - 1
+  // (TOML's integers), read as signed so that -1 is refused, not wrapped to 2^64 - 1, and
+  // an out-of-range value refused, not saturated.
+  command.add_option_function<std::string>(
+      "--seed",
+      [&o](const std::string& text) {
+        std::int64_t s = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), s);
+        if (text.empty() || error != std::errc() || end != text.data() + text.size() || s < 0)
+          throw CLI::ValidationError("--seed", "key 'study.seed': rule an integer 0 <= seed <= 9223372036854775807, got '" +
+                                                   text + "'");
+        o.seed = static_cast<std::uint64_t>(s);
+        o.seed_given = true;
+      },
+      "override the study's seed (0 <= S <= 2^63 - 1)")
+      ->type_name("S");
   command.add_flag("--quiet", o.quiet, "no progress output");
 }
 
@@ -46,7 +73,12 @@ std::string run_fingerprint(const CommonOptions& o, const Study& study, const Ba
 }
 
 std::string output_directory(const CommonOptions& o, const Study& study) {
-  return o.out_dir.empty() ? "results/" + study.name : o.out_dir;
+  if (!o.out_dir.empty()) return o.out_dir;
+  // Study names are checked when the study is read (study/study_bounds.hpp); a Study
+  // built in code is checked here, so results/<name> is always one folder of results/.
+  if (auto broken = study_name_violation(study.name))
+    throw StudyError(study.origin() + ": key 'study.name': rule " + *broken + ", got \"" + study.name + "\"");
+  return "results/" + study.name;
 }
 
 void add_backend_option(CLI::App& command, BackendChoice& backend) {

@@ -19,7 +19,9 @@
 // line, so a driver can hold the process open and ask point by point.
 //
 // Refused (exit 2, nothing more printed): a line with another count of numbers, a token
-// that is not a number, a number outside [0, 1] or not finite: "stdin:<line>: ...".
+// that is not a number, a number outside [0, 1] or not finite, a line longer than 1 MiB:
+// "stdin:<line>: ...", the token echoed to at most 64 characters; a number that
+// underflows (1e-400) is 0 or a subnormal and accepted (report/cost_input.hpp).
 // A study whose [tune] keeps the continuity constraint as an equality (constraint =
 // "equality") is refused: the black box has no equality constraint to hand back.
 #include <algorithm>
@@ -36,6 +38,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "report/cost_input.hpp"
 #include "study/study_error.hpp"
 #include "study/study_problems.hpp"
 #include "tune/feasibility_ranking.hpp"
@@ -62,32 +65,6 @@ nlohmann::json problem_header(const TuneProblem& problem, const TuningCost& cost
           {"constraints", cost.constraint_names}};
 }
 
-// The decision on one stdin line; refuses with "stdin:<line>: <what>".
-std::vector<double> parse_decision(const std::string& text, long line, std::size_t n) {
-  std::istringstream in(text);
-  std::vector<double> y;
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size())
-      throw StudyError("stdin:" + std::to_string(line) + ": '" + token + "' is not a number");
-    if (!(std::isfinite(v) && v >= 0.0 && v <= 1.0))
-      throw StudyError("stdin:" + std::to_string(line) + ": " + token +
-                       " is outside the unit box [0, 1] of the search space");
-    y.push_back(v);
-  }
-  if (y.size() != n)
-    throw StudyError("stdin:" + std::to_string(line) + ": " + std::to_string(y.size()) + " numbers, expected " +
-                     std::to_string(n) + " (the dimension of the search space)");
-  return y;
-}
-
 void run_cost(const CostOptions& o) {
   const Study study = load_study_with_overrides(o.common);
   std::optional<tbb::global_control> threads;
@@ -99,13 +76,14 @@ void run_cost(const CostOptions& o) {
   const std::vector<ResolvedLimit> limits = tuning_limits(problem);
   const TuningCost cost = tuning_cost(problem, limits);
   std::cout << problem_header(problem, cost).dump() << std::endl;
-  std::string text;
   long line = 0;
-  while (std::getline(std::cin, text)) {
+  // Bounded lines, strict numbers (report/cost_input.hpp).
+  while (const std::optional<std::string> read = read_cost_line(std::cin, line + 1)) {
+    const std::string& text = *read;
     ++line;
     const std::size_t first = text.find_first_not_of(" \t\r");
     if (first == std::string::npos || text[first] == '#') continue;
-    const std::vector<double> y = parse_decision(text, line, problem.space.dimension());
+    const std::vector<double> y = parse_unit_box_line(text, line, problem.space.dimension());
     CostSample s = cost.evaluate(problem.space.controller(y));
     // Non-finite values become [tune].nonfinite_cost, as the tuner records them (a NaN
     // constraint would otherwise count as met).

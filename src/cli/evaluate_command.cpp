@@ -60,10 +60,14 @@ void run_evaluate(const EvaluateOptions& o) {
   document["provenance"].update(simulator_json(evaluator));
   const std::string out = output_directory(o.common, study);
   const auto t_outputs = std::chrono::steady_clock::now();
-  write_evaluation_files(out, evaluator, evaluations);
-  write_file_atomic(out + "/evaluate.json", document.dump(2) + "\n");
-  finish_run_folder("evaluate", o.common, study, out,
+  // One result set: staged beside `out`, then put in place whole (report/atomic_file.hpp).
+  ResultFolder folder(out);
+  const std::string staging = folder.staging().string();
+  write_evaluation_files(staging, evaluator, evaluations);
+  write_file_atomic(staging + "/evaluate.json", document.dump(2) + "\n");
+  finish_run_folder("evaluate", o.common, study, staging,
                     {{"scenario_set", o.scenario_set}, {"laws", o.laws}}, seconds, simulator_json(evaluator));
+  folder.commit({"evaluate.json"});
   // Writing the files and the report (its gnuplot figure) takes the same time with either
   // backend; printed apart from the simulations so that a comparison of backends can
   // read the part the backend changes.

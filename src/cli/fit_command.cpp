@@ -24,14 +24,18 @@ void run_fit(const CommonOptions& o) {
   const ReachingFitReport report = run_reaching_fit(reaching_fit_inputs(study));
   const nlohmann::json document = to_json(report);
   const std::string out = output_directory(o, study);
+  // One result set: staged beside `out`, then put in place whole (report/atomic_file.hpp).
+  ResultFolder folder(out);
+  const std::string staging = folder.staging().string();
   for (const LawFit& f : report.laws) {
-    write_file_atomic(out + "/" + reaching_time_csv_name(f, false), reaching_time_csv(f));
-    write_file_atomic(out + "/" + reaching_time_csv_name(f, true), simulated_reaching_time_csv(f));
+    write_file_atomic(staging + "/" + reaching_time_csv_name(f, false), reaching_time_csv(f));
+    write_file_atomic(staging + "/" + reaching_time_csv_name(f, true), simulated_reaching_time_csv(f));
   }
-  const bool plotted = render_gnuplot(out + "/reaching_time.gp", reaching_time_plot_script(report, "reaching_time"));
-  write_file_atomic(out + "/fit.json", document.dump(2) + "\n");
-  finish_run_folder("fit", o, study, out, nlohmann::json::object(),
+  const bool plotted = render_gnuplot(staging + "/reaching_time.gp", reaching_time_plot_script(report, "reaching_time"));
+  write_file_atomic(staging + "/fit.json", document.dump(2) + "\n");
+  finish_run_folder("fit", o, study, staging, nlohmann::json::object(),
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  folder.commit({"fit.json"});
   if (o.json) {
     std::cout << document.dump(2) << '\n';
     return;

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   smctune::cli::add_report_command(app);
   smctune::cli::add_cost_command(app);
   try {
+    smctune::check_debug_failure_option();  // a debug value naming no rank is refused, not ignored
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;

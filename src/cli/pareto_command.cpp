@@ -16,6 +16,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "report/atomic_file.hpp"
 #include "report/evaluation_log.hpp"
 #include "report/pareto_report.hpp"
 #include "study/study_problems.hpp"
@@ -126,11 +127,15 @@ void run_pareto(const ParetoOptions& o) {
     throw;
   }
   sigaction(SIGINT, &previous, nullptr);
-  const nlohmann::json doc = write_pareto_result(out_dir, *result);
+  // One result set, staged beside out_dir (which holds the checkpoint logs), then moved
+  // in entry by entry with pareto.json last, undone on a failure (report/atomic_file.hpp).
+  ResultFolder folder(out_dir);
+  const nlohmann::json doc = write_pareto_result(folder.staging(), *result);
   if (!result->interrupted)
-    finish_run_folder("pareto", o.common, study, out_dir.string(), nlohmann::json::object(),
+    finish_run_folder("pareto", o.common, study, folder.staging().string(), nlohmann::json::object(),
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
                       simulator_json(backend_options(o.backend)));
+  folder.commit({"pareto.json"});
   if (o.common.json) std::cout << doc.dump(2) << '\n';
   else print_summary(doc, out_dir);
   std::fflush(stdout);

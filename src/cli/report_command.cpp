@@ -2,12 +2,14 @@
 // Rebuilds the report of a tune, pareto, fit or evaluate run folder (report/run_report.hpp):
 // DIR/report.md, DIR/report.html (figures embedded) and DIR/report/ (figure data, gnuplot
 // scripts, PNG, SVG). A missing or corrupt input file: exit 2, the file named, nothing
-// written. The verbs themselves call finish_run_folder() at the end of a run.
+// written; the three are written as one set (report/atomic_file.hpp ResultFolder). The
+// verbs themselves call finish_run_folder() at the end of a run, on their staging folder.
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/provenance.hpp"
+#include "report/atomic_file.hpp"
 #include "report/provenance_json.hpp"
 #include "report/run_record.hpp"
 #include "report/run_report.hpp"
@@ -54,7 +56,12 @@ void add_report_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("report", "write report.md and report.html of a tune, pareto, fit or evaluate folder");
   cmd->add_option("dir", *dir, "the run's output folder (results/<study>)")->required();
   cmd->callback([dir] {
-    write_run_report(*dir);
+    // Read and check everything first (a refusal writes nothing), then the report's
+    // files as one set: report/, report.html, report.md replace the old ones together.
+    const PreparedRunReport report = prepare_run_report(*dir);
+    ResultFolder folder(*dir);
+    write_prepared_report(report, folder.staging(), *dir);
+    folder.commit({"report.md"});
     std::printf("wrote %s/report.md, report.html and report/\n", dir->c_str());
   });
 }

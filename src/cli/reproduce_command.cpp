@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "report/atomic_file.hpp"
 #include "report/paper_reproduction.hpp"
 
 namespace smctune::cli {
@@ -32,7 +33,10 @@ void run_reproduce(const ReproduceOptions& o) {
     inputs.identification.profile_points = 3;
     inputs.identification.profile_evaluations = 5;
   }
-  const nlohmann::json result = write_paper_reproduction(inputs, o.out);
+  // One result set: staged beside --out, then put in place whole (report/atomic_file.hpp).
+  ResultFolder folder(o.out);
+  const nlohmann::json result = write_paper_reproduction(inputs, folder.staging());
+  folder.commit({"reproduce.json"});
   if (o.json) std::cout << result.dump(2) << '\n';
   else std::cout << "wrote " << o.out << "/report.md (figures beside it)\n";
 }
@@ -43,7 +47,7 @@ void add_reproduce_command(CLI::App& app) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce", "regenerate the paper's simulations next to its printed values");
   cmd->add_option("--studies", options->studies, "directory of the paper studies (default studies)");
-  cmd->add_option("--out", options->out, "output directory (default results/reproduce)");
+  cmd->add_option("--out", options->out, "output directory (default results/reproduce)")->check(non_empty_out_dir());
   cmd->add_flag("--json", options->json, "print the numbers as one JSON document");
   cmd->add_flag("--quick", options->quick, "identify gamma1, gamma2, p, phi_s with a small budget (a check, not the answer)");
   cmd->add_option("--comparison", options->comparison,

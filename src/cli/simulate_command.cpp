@@ -53,10 +53,14 @@ void run_simulate(const SimulateOptions& o) {
   const std::string out = output_directory(o.common, study);
   nlohmann::json document = {{"study", study.name}, {"seed", study.seed}, {"runs", all}};
   document["provenance"] = run_provenance(o.common, study);
-  write_file_atomic(out + "/simulate.json", document.dump(2) + "\n");
-  for (const auto& [file, content] : files) write_file_atomic(out + "/" + file, content);
+  // One result set: staged beside `out`, then put in place whole (report/atomic_file.hpp).
+  ResultFolder folder(out);
+  const std::filesystem::path& staging = folder.staging();
+  write_file_atomic(staging / "simulate.json", document.dump(2) + "\n");
+  for (const auto& [file, content] : files) write_file_atomic(staging / file, content);
   bool plotted = false;
-  if (o.plot) plotted = render_gnuplot(out + "/trajectories.gp", trajectory_plot_script(names, "trajectories", study.name));
+  if (o.plot) plotted = render_gnuplot(staging / "trajectories.gp", trajectory_plot_script(names, "trajectories", study.name));
+  folder.commit({"simulate.json"});
 
   if (o.common.json) {
     std::cout << all.dump(2) << '\n';

@@ -10,8 +10,11 @@
 // SIGINT: the evaluation in progress finishes and is logged, the partial result (best
 // point so far) is written, exit code 130; `--resume` then continues to the answer an
 // uninterrupted run gives, bit for bit. A second SIGINT restores the default action.
-// Under mpirun with several ranks SIGTERM counts as SIGINT on rank 0: mpirun turns a
-// Ctrl-C into SIGTERM to every rank (the workers ignore it; docs/cluster.md).
+// Under mpirun with several ranks SIGTERM and SIGUSR1 count as SIGINT on rank 0 (the
+// workers ignore them; docs/cluster.md): mpirun turns a Ctrl-C into SIGTERM to every
+// rank but then exits 1 whatever the ranks return (Open MPI treats its own SIGINT as an
+// abort and cannot forward it), while it forwards SIGUSR1 to every rank and exits with
+// rank 0's code: `kill -USR1 <mpirun>` ends the run with exit code 130.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -27,6 +30,7 @@
 #include "cli/commands.hpp"
 #include "cli/provenance.hpp"
 #include "evaluate/rank_distribution.hpp"
+#include "report/atomic_file.hpp"
 #include "report/evaluation_log.hpp"
 #include "report/tune_report.hpp"
 #include "study/study_problems.hpp"
@@ -71,12 +75,19 @@ void run_tune(const TuneOptions& o) {
   sigemptyset(&action.sa_mask);
   struct sigaction previous {};
   struct sigaction previous_term {};
+  struct sigaction previous_usr1 {};
   const bool ranks = rank_count() > 1;
   sigaction(SIGINT, &action, &previous);
-  if (ranks) sigaction(SIGTERM, &action, &previous_term);
+  if (ranks) {
+    sigaction(SIGTERM, &action, &previous_term);
+    sigaction(SIGUSR1, &action, &previous_usr1);
+  }
   const auto restore = [&] {
     sigaction(SIGINT, &previous, nullptr);
-    if (ranks) sigaction(SIGTERM, &previous_term, nullptr);
+    if (ranks) {
+      sigaction(SIGTERM, &previous_term, nullptr);
+      sigaction(SIGUSR1, &previous_usr1, nullptr);
+    }
   };
   std::optional<TuneStudyResult> tuned;
   try {
@@ -90,10 +101,15 @@ void run_tune(const TuneOptions& o) {
   Provenance provenance = gather_provenance(o.common.threads, o.resume);
   provenance.backend = to_string(problem.tuning->backend());
   provenance.batch_width = problem.tuning->batch_width();
-  const nlohmann::json d = write_tune_result(out_dir, result, provenance);
+  // One result set, staged beside out_dir (which holds the checkpoint log), then moved
+  // in entry by entry with tuned.json last, every move undone on a failure
+  // (report/atomic_file.hpp): never a tuned.json without its history.csv.
+  ResultFolder folder(out_dir);
+  const nlohmann::json d = write_tune_result(folder.staging(), result, provenance);
   if (!result.summary.interrupted)
-    finish_run_folder("tune", o.common, study, out_dir.string(), nlohmann::json::object(), result.summary.wall_time,
-                      simulator_json(*problem.tuning));
+    finish_run_folder("tune", o.common, study, folder.staging().string(), nlohmann::json::object(),
+                      result.summary.wall_time, simulator_json(*problem.tuning));
+  folder.commit({"tuned.json"});
 
   if (o.common.json) {
     std::cout << d.dump(2) << '\n';

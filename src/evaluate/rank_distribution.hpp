@@ -30,7 +30,9 @@
 //
 // Debug option (documented in docs/cluster.md): the environment variable
 // SMCTUNE_DEBUG_FAIL_RANK=r makes rank r throw instead of handling any request, to test
-// that a failing rank ends the run with its message.
+// that a failing rank ends the run with its message; a value that is not a rank of the
+// run (not an integer, negative, >= the number of ranks) is refused at the start
+// (check_debug_failure_option, exit code 2), never ignored.
 #include <cstddef>
 #include <functional>
 #include <stdexcept>
@@ -82,8 +84,9 @@ class RankSession {
 
   bool is_worker() const { return this_rank() != 0; }
 
-  /// Workers: serves rank 0's requests with `handler` until the stop request; SIGINT and
-  /// SIGTERM are ignored meanwhile (rank 0 decides when the run ends). Returns 0.
+  /// Workers: serves rank 0's requests with `handler` until the stop request; SIGINT,
+  /// SIGTERM and SIGUSR1 are ignored meanwhile (rank 0 decides when the run ends).
+  /// Returns 0.
   int serve(const RequestHandler& handler);
 };
 
@@ -93,6 +96,12 @@ class RankSession {
 /// one rank: {local()}, exceptions unchanged. Serialised: one exchange at a time.
 std::vector<std::string> exchange_with_ranks(char kind, std::string_view payload,
                                              const std::function<std::string()>& local);
+
+/// Refuses, with StudyError "SMCTUNE_DEBUG_FAIL_RANK=<v>: rule an integer rank
+/// 0 <= R < N (N = <ranks>, the ranks of this run), got '<v>'", a debug value that names
+/// no rank of this run; nothing when it is unset or empty. main calls it on rank 0 before
+/// the verb runs.
+void check_debug_failure_option();
 
 namespace detail {
 /// Throws std::runtime_error when SMCTUNE_DEBUG_FAIL_RANK names `rank` (debug option).

@@ -140,6 +140,7 @@ RankSession::~RankSession() {
 int RankSession::serve(const RequestHandler& handler) {
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
+  std::signal(SIGUSR1, SIG_IGN);  // mpirun forwards it to every rank: rank 0's interrupt
   for (;;) {
     RequestHeader header;
     demand_mpi(MPI_Bcast(&header, 3, MPI_INT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast(request header)");

@@ -68,11 +68,11 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   const json& evaluations = required_field(e, "evaluations", file);
   const std::string set_name = required_field(e, "scenario_set", file).get<std::string>();
   const fs::path metrics_file = dir / "metrics.csv";
-  const auto metrics = read_run_csv(metrics_file);
+  const auto metrics = read_checked_run_csv(metrics_file);
   const auto& header = metrics.front();
   if (header.size() < 4 || header[0] != "law" || header[1] != "scenario")
     throw StudyError(metrics_file.string() + ": corrupt: header must start with law,scenario,status,failed");
-  read_run_csv(dir / "scenarios.csv");
+  read_checked_run_csv(dir / "scenarios.csv");
   const ScenarioSet set = resolve_scenario_set(run.study, set_name == "base" ? std::string() : set_name);
 
   // law -> rows of metrics.csv, in file order.

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -17,6 +16,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "util/bounded_file.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
@@ -132,11 +132,15 @@ ParsedLog parse_log_text(std::string_view text, const std::filesystem::path& pat
 }
 
 ParsedLog parse_log(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open evaluation log");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_log_text(buffer.str(), path);
+  std::string text;
+  try {
+    text = read_regular_file(path, max_evaluation_log_bytes);
+  } catch (const FileReadError& e) {
+    // A log that is a device (/dev/zero, /dev/full), a FIFO or a directory, or too large,
+    // is refused before a byte is read; a read error is refused too, never an empty log.
+    throw StudyError(path.string() + ": evaluation log: rule " + e.rule() + ", got " + e.found());
+  }
+  return parse_log_text(text, path);
 }
 
 void write_all(int fd, const std::string& text, const std::filesystem::path& path) {

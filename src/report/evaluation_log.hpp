@@ -62,6 +62,13 @@ class EvaluationLog final : public EvaluationCheckpoint {
 /// written so far used, so those logs still resume.
 constexpr std::uint64_t evaluation_log_fingerprint(std::string_view text) { return fnv1a64(text, 1469598103934665603ULL); }
 
+/// Largest log `--resume` reads: 1 GiB (about a million evaluations of a 10-parameter
+/// search with 30 objectives). A larger log, or one that is not a regular file (a
+/// directory, a device such as /dev/zero or /dev/full, a FIFO), is refused with
+/// StudyError "<path>: evaluation log: rule <rule>, got <what>" before a byte is read
+/// (util/bounded_file.hpp); so is a read error (EIO): never an empty log.
+inline constexpr std::size_t max_evaluation_log_bytes = std::size_t{1} << 30;
+
 /// Reads a log's records (used by tests and by resume); a partial last line is ignored.
 /// A corrupt log is refused with StudyError "<path>:<line>: evaluation log: <what>".
 /// What is accepted is exactly what the writer writes: line 1 the magic line, line 2

@@ -35,12 +35,18 @@ std::string mime_type(const std::filesystem::path& file) {
   return "";
 }
 
-// The data: URI of a figure under base_dir, or "" when it cannot be embedded.
-std::string data_uri(const std::filesystem::path& base_dir, const char* url) {
+// The data: URI of a figure under the first of base_dirs that has it, or "" when it
+// cannot be embedded.
+std::string data_uri(const std::vector<std::filesystem::path>& base_dirs, const char* url) {
   if (!url || !*url) return "";
   const std::string link(url);
   if (link.find("://") != std::string::npos || link.rfind("data:", 0) == 0) return "";
-  const std::filesystem::path file = base_dir / link;
+  std::filesystem::path file;
+  for (const auto& dir : base_dirs) {
+    file = dir / link;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(file, ec)) break;
+  }
   const std::string mime = mime_type(file);
   if (mime.empty()) return "";
   std::ifstream in(file, std::ios::binary);
@@ -89,6 +95,11 @@ std::string base64_encode(std::string_view bytes) {
 
 std::string markdown_to_html(const std::string& markdown, const std::filesystem::path& base_dir,
                              const std::string& title) {
+  return markdown_to_html(markdown, std::vector<std::filesystem::path>{base_dir}, title);
+}
+
+std::string markdown_to_html(const std::string& markdown, const std::vector<std::filesystem::path>& base_dirs,
+                             const std::string& title) {
   cmark_gfm_core_extensions_ensure_registered();
   std::unique_ptr<cmark_parser, ParserDeleter> parser(cmark_parser_new(CMARK_OPT_DEFAULT));
   for (const char* name : {"table", "strikethrough", "autolink"}) {
@@ -103,7 +114,7 @@ std::string markdown_to_html(const std::string& markdown, const std::filesystem:
   for (cmark_event_type ev; (ev = cmark_iter_next(iter)) != CMARK_EVENT_DONE;) {
     cmark_node* node = cmark_iter_get_node(iter);
     if (ev == CMARK_EVENT_ENTER && cmark_node_get_type(node) == CMARK_NODE_IMAGE) {
-      const std::string uri = data_uri(base_dir, cmark_node_get_url(node));
+      const std::string uri = data_uri(base_dirs, cmark_node_get_url(node));
       if (!uri.empty()) cmark_node_set_url(node, uri.c_str());
     }
   }

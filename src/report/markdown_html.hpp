@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace smctune {
 
@@ -15,6 +16,12 @@ std::string base64_encode(std::string_view bytes);
 /// A complete HTML page (<!DOCTYPE html> ... </html>, UTF-8, a small inline style sheet)
 /// titled `title`, its body rendered from `markdown`; images relative to `base_dir`.
 std::string markdown_to_html(const std::string& markdown, const std::filesystem::path& base_dir,
+                             const std::string& title);
+
+/// The same with images looked up under each of `base_dirs` in turn (the first that has
+/// the file): `smctune report` writes report/ into a staging folder while the verb's
+/// figures stay in the run folder.
+std::string markdown_to_html(const std::string& markdown, const std::vector<std::filesystem::path>& base_dirs,
                              const std::string& title);
 
 }  // namespace smctune

@@ -137,6 +137,8 @@ ReportSection pareto_report_section(const LoadedRun& run, const fs::path& dir) {
   (void)run;
   const fs::path file = dir / "pareto.json";
   const json p = read_run_json(file);
+  // The CSVs of the run (not shown, but part of it): checked.
+  for (const char* csv : {"pareto.csv", "pareto_paper.csv", "hypervolume.csv"}) read_checked_run_csv(dir / csv);
   if (!p.is_object()) throw StudyError(file.string() + ": corrupt: not a JSON object");
   ReportSection out;
   std::string& md = out.markdown;

@@ -47,11 +47,23 @@ struct LoadedRun {
 /// rebuilds the study. Throws StudyError naming the file that is missing or corrupt.
 LoadedRun load_run_record(const std::filesystem::path& dir);
 
-/// Reads a JSON file of a run folder. Throws StudyError "<file>: missing" or
-/// "<file>: not valid JSON (...)".
+/// Deepest JSON a run folder's files may nest (objects and arrays; the verbs write 7 at
+/// most): the report walks documents recursively.
+inline constexpr std::size_t max_run_json_depth = 64;
+
+/// Reads a JSON file of a run folder. Throws StudyError "<file>: missing", "<file>: rule
+/// JSON nested at most 64 deep, got deeper" or "<file>: not valid JSON (...)".
 nlohmann::json read_run_json(const std::filesystem::path& file);
 
-/// Reads a text file of a run folder. Throws StudyError "<file>: missing".
+/// The same on a file's text; `file` names it in refusals.
+nlohmann::json parse_run_json(std::string_view text, const std::filesystem::path& file);
+
+/// Largest file of a run folder `smctune report` reads: 1 GiB.
+inline constexpr std::size_t max_run_file_bytes = std::size_t{1} << 30;
+
+/// Reads a text file of a run folder, a regular file of at most max_run_file_bytes
+/// (util/bounded_file.hpp). Throws StudyError "<file>: missing" or "<file>: rule <rule>,
+/// got <what>" (a directory or device in its place, too large, a read error).
 std::string read_run_text(const std::filesystem::path& file);
 
 }  // namespace smctune

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/markdown_html.hpp"
 #include "report/run_report_sections.hpp"
+#include "study/study.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
@@ -56,7 +60,44 @@ const json& required_field(const json& j, const std::string& key, const fs::path
 }
 
 std::vector<std::vector<std::string>> read_run_csv(const fs::path& file) {
-  const std::string text = read_run_text(file);
+  return parse_run_csv(read_run_text(file), file, RunCsvLayout{{}, false, {}});
+}
+
+std::optional<RunCsvLayout> run_csv_layout(std::string_view name) {
+  // As the writers write them: src/report/tune_report.cpp, src/tune/tune_comparison.cpp,
+  // src/report/evaluation_report.cpp, src/report/pareto_report.cpp.
+  if (name == "history.csv")
+    return RunCsvLayout{{"evaluation", "stage", "algorithm", "cost", "violation", "best_cost"}, false, {"algorithm"}};
+  if (name == "comparison.csv")
+    return RunCsvLayout{{"set", "role", "kind", "metric", "aggregate", "direction", "unit", "Ts", "baseline", "tuned",
+                         "limit", "relative_improvement", "baseline_margin", "tuned_margin", "tuned_holds"},
+                        true,
+                        {"set", "role", "kind", "metric", "aggregate", "direction", "unit", "tuned_holds"}};
+  if (name == "metrics.csv") return RunCsvLayout{{"law", "scenario", "status", "failed"}, false, {"law", "status"}};
+  if (name == "scenarios.csv")
+    return RunCsvLayout{{"id", "x1_deg", "x1", "x2", "x3", "x4", "g", "L", "m1", "m2", "Ts", "disturbance",
+                         "disturbance_scale"},
+                        true,
+                        {"disturbance"}};
+  if (name == "pareto.csv")
+    return RunCsvLayout{{"law", "method", "evaluation", "speed", "chattering", "feasible", "violation"}, false, {"law", "method"}};
+  if (name == "pareto_paper.csv")
+    return RunCsvLayout{{"law", "speed", "chattering", "feasible", "heldout_speed", "heldout_chattering", "heldout_feasible"},
+                        true,
+                        {"law"}};
+  if (name == "hypervolume.csv") return RunCsvLayout{{"law", "method", "evaluations", "hypervolume"}, true, {"law", "method"}};
+  return std::nullopt;
+}
+
+std::vector<std::vector<std::string>> read_checked_run_csv(const fs::path& file) {
+  const auto layout = run_csv_layout(file.filename().string());
+  if (!layout) throw std::invalid_argument("read_checked_run_csv: no layout for " + file.string());
+  return parse_run_csv(read_run_text(file), file, *layout);
+}
+
+std::vector<std::vector<std::string>> parse_run_csv(std::string_view text_view, const fs::path& file,
+                                                    const RunCsvLayout& layout) {
+  const std::string text(text_view);
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);
   std::string line;
@@ -72,7 +113,49 @@ std::vector<std::vector<std::string>> read_run_csv(const fs::path& file) {
     rows.push_back(std::move(cells));
   }
   if (rows.empty()) throw StudyError(file.string() + ": corrupt: empty");
+  const auto cut = [](const std::string& cell) {
+    return cell.size() <= 64 ? cell : cell.substr(0, 64) + "... (" + std::to_string(cell.size()) + " characters)";
+  };
+  const std::vector<std::string>& header = rows.front();
+  const bool header_ok = layout.exact ? header == layout.header
+                                      : header.size() >= layout.header.size() &&
+                                            std::equal(layout.header.begin(), layout.header.end(), header.begin());
+  if (!header_ok) {
+    std::string expected;
+    for (const auto& h : layout.header) expected += (expected.empty() ? "" : ",") + h;
+    std::string got;
+    for (const auto& h : header) got += (got.empty() ? "" : ",") + h;
+    throw StudyError(file.string() + ":1: corrupt: rule the header " + expected + (layout.exact ? "" : ",...") + ", got '" +
+                     cut(got) + "'");
+  }
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const std::string& cell = rows[r][c];
+      if (cell.empty() || std::find(layout.words.begin(), layout.words.end(), header[c]) != layout.words.end()) continue;
+      char* end = nullptr;
+      std::strtod(cell.c_str(), &end);
+      if (end != cell.c_str() + cell.size())
+        throw StudyError(file.string() + ":" + std::to_string(r + 1) + ": corrupt: column '" + cut(header[c]) +
+                         "': rule a number or empty, got '" + cut(cell) + "'");
+    }
   return rows;
+}
+
+void check_gains_json(const json& gains, const std::string& key, const fs::path& file) {
+  if (!gains.is_object()) throw StudyError(file.string() + ": key '" + key + "': rule an object of gains, got " + gains.type_name());
+  for (const auto& [name, value] : gains.items()) {
+    const std::string at = file.string() + ": key '" + key + "." + name + "': rule ";
+    if (!value.is_number()) throw StudyError(at + "a number, got " + value.type_name());
+    const double v = value.get<double>();
+    if (!std::isfinite(v)) throw StudyError(at + "a finite number, got " + report_number(v));
+    std::optional<std::string> broken;
+    try {
+      broken = real_parameter_rule_violation(name, v);
+    } catch (const std::invalid_argument&) {
+      throw StudyError(at + "a controller parameter (docs/parameters.md), got '" + name + "'");
+    }
+    if (broken) throw StudyError(at + *broken + ", got " + report_number(v));
+  }
 }
 
 std::string scenario_table(const ScenarioSet& set) {
@@ -85,7 +168,9 @@ std::string scenario_table(const ScenarioSet& set) {
   return markdown_table({"id", "x1 (deg)", "x2", "x3", "x4", "g", "L", "m1", "m2", "Ts", "disturbance", "scale"}, rows);
 }
 
-RunReport write_run_report(const fs::path& dir) {
+namespace {
+
+PreparedRunReport prepare(const fs::path& dir) {
   // Read and check everything first: a refusal writes nothing.
   const LoadedRun run = load_run_record(dir);
   const std::string verb = run.record["verb"].get<std::string>();
@@ -137,17 +222,34 @@ RunReport write_run_report(const fs::path& dir) {
     }
   }
   md += markdown_table({"field", "value"}, rows);
+  return {title + ": " + run.study.name, md, std::move(section.figures)};
+}
 
-  // Write: figure data and scripts, figures, then the report.
-  const fs::path figures = dir / "report";
-  for (const ReportFigure& f : section.figures) {
+}  // namespace
+
+PreparedRunReport prepare_run_report(const fs::path& dir) {
+  try {
+    return prepare(dir);
+  } catch (const nlohmann::json::exception& e) {
+    // A field of the folder's JSON of another type than its writer writes (a string
+    // where a number goes, ...): a corrupt folder, refused like the others (exit 2).
+    throw StudyError(dir.string() + ": corrupt run folder: a JSON field of the wrong type or shape (" + e.what() + ")");
+  }
+}
+
+RunReport write_prepared_report(const PreparedRunReport& prepared, const fs::path& out, const fs::path& run_dir) {
+  // Figure data and scripts, figures, then the report.
+  const fs::path figures = out / "report";
+  for (const ReportFigure& f : prepared.figures) {
     for (const auto& [name, content] : f.data) write_file_atomic(figures / name, content);
     render_gnuplot(figures / (f.stem + ".gp"), f.script);
   }
-  RunReport report{md, markdown_to_html(md, dir, title + ": " + run.study.name)};
-  write_file_atomic(dir / "report.md", report.markdown);
-  write_file_atomic(dir / "report.html", report.html);
+  RunReport report{prepared.markdown, markdown_to_html(prepared.markdown, std::vector<fs::path>{out, run_dir}, prepared.title)};
+  write_file_atomic(out / "report.md", report.markdown);
+  write_file_atomic(out / "report.html", report.html);
   return report;
 }
+
+RunReport write_run_report(const fs::path& dir) { return write_prepared_report(prepare_run_report(dir), dir, dir); }
 
 }  // namespace smctune

@@ -15,6 +15,9 @@
 // thrown before anything is written.
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "report/report_text.hpp"
 
 namespace smctune {
 
@@ -26,7 +29,24 @@ struct RunReport {
   std::string html;
 };
 
-/// Builds and writes DIR/report.md, DIR/report.html and DIR/report/. Returns them.
+/// A report built from a run folder (everything read and checked), not yet written.
+struct PreparedRunReport {
+  std::string title;
+  std::string markdown;
+  std::vector<ReportFigure> figures;
+};
+
+/// Reads and checks DIR's files and builds the report; writes nothing. Throws StudyError.
+PreparedRunReport prepare_run_report(const std::filesystem::path& dir);
+
+/// Writes `report` into OUT (OUT/report/ figure data, scripts and figures, then
+/// OUT/report.md and OUT/report.html, figures embedded from OUT, else from `run_dir`,
+/// the folder the report describes). Returns them.
+RunReport write_prepared_report(const PreparedRunReport& report, const std::filesystem::path& out,
+                                const std::filesystem::path& run_dir);
+
+/// prepare_run_report(dir), then write_prepared_report(..., dir): what the verbs call on
+/// the staging folder of their result set (report/atomic_file.hpp ResultFolder).
 RunReport write_run_report(const std::filesystem::path& dir);
 
 }  // namespace smctune

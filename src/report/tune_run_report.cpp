@@ -163,8 +163,12 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
                           "gains", "baseline_gains", "searched", "settings", "stages", "comparison", "tuning_set",
                           "residuals"})
     required_field(t, key, file);
+  // The gains by the rules of a study file (a k of -5 is refused, as in the study).
+  check_gains_json(t["gains"], "gains", file);
+  check_gains_json(t["baseline_gains"], "baseline_gains", file);
   const fs::path history_file = dir / "history.csv";
-  const auto history = read_run_csv(history_file);
+  const auto history = read_checked_run_csv(history_file);
+  read_checked_run_csv(dir / "comparison.csv");  // not shown, but part of the run: checked
   const std::vector<std::string>& header = history.front();
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);

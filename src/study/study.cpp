@@ -13,6 +13,7 @@
 #include "sim/controller_parameters.hpp"
 #include "study/section_input.hpp"
 #include "study/sections.hpp"
+#include "study/study_bounds.hpp"
 #include "study/study_error.hpp"
 #include "study/study_inheritance.hpp"
 
@@ -415,17 +416,24 @@ Study parse_study(std::string_view text, const std::string& origin) {
       study.key_locations[section + "." + key] = kat;
     }
   }
+  // The name is a folder under results/: never a path (study/study_bounds.hpp).
+  if (auto it = study.key_locations.find("study.name"); it != study.key_locations.end())
+    if (auto broken = study_name_violation(study.name)) refuse(it->second, "study.name", *broken, "\"" + study.name + "\"");
   validate_study(study);
   return study;
 }
 
 Study load_study(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw StudyError(path.string() + ": cannot open study file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  Study study = parse_study(buffer.str(), path.string());
-  if (!study.key_locations.contains("study.name")) study.name = path.stem().string();
+  // A regular file of at most max_study_file_bytes, every read error refused
+  // (study/study_bounds.hpp).
+  Study study = parse_study(read_study_file(path), path.string());
+  if (!study.key_locations.contains("study.name")) {
+    study.name = path.stem().string();
+    // Named after its file: the file name must then make a study name.
+    if (auto broken = study_name_violation(study.name))
+      refuse(path.string(), "study.name", *broken + " (the study has no [study] name and is named after its file)",
+             "\"" + study.name + "\"");
+  }
   return study;
 }
 
@@ -548,6 +556,7 @@ void apply_assignment(Study& study, std::string_view assignment) {
   // Reuse the TOML reader for the value so `--set` and files accept the same literals;
   // a bare word is taken as a string.
   toml::table parsed;
+  check_override_value_bounds("v = " + text, at);  // before the parser, as for a file
   try {
     parsed = toml::parse("v = " + text);
   } catch (const toml::parse_error&) {

@@ -1,13 +1,13 @@
 #include "study/study_inheritance.hpp"
 
 #include <array>
-#include <fstream>
-#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "study/section_input.hpp"
+#include "study/study_bounds.hpp"
 #include "study/study_error.hpp"
+#include "util/bounded_file.hpp"
 
 namespace smctune {
 namespace {
@@ -55,6 +55,7 @@ void merge_tables(toml::table& base, toml::table&& derived, const std::string& p
 }
 
 toml::table parse_file_text(std::string_view text, const std::string& origin) {
+  check_study_text_bounds(text, origin);  // before the parser: its recursion is bounded by nothing else
   try {
     return toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
@@ -63,16 +64,6 @@ toml::table parse_file_text(std::string_view text, const std::string& origin) {
        << e.description();
     throw StudyError(os.str());
   }
-}
-
-std::optional<std::string> read_bytes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 std::filesystem::path identity_of(const std::filesystem::path& path) {
@@ -106,13 +97,24 @@ ResolvedStudyDocument resolve(std::string_view text, const std::string& origin, 
     for (std::size_t j = i; j < chain.size(); ++j) cycle += chain[j].shown + " -> ";
     refuse(at, "study.extends", "no cycle of extends (" + cycle + base_path.string() + ")", node_text(*extends));
   }
-  const auto bytes = read_bytes(base_path);
-  if (!bytes)
-    refuse(at, "study.extends", "a readable study file (resolved relative to this file: " + base_path.string() + ")",
+  if (chain.size() >= max_extends_chain)
+    refuse(at, "study.extends",
+           "a chain of at most " + std::to_string(max_extends_chain) + " study files (the study and the bases it extends)",
+           node_text(*extends) + " (file " + std::to_string(chain.size() + 1) + " of the chain)");
+  std::string bytes;
+  try {
+    bytes = read_regular_file(base_path, max_study_file_bytes);
+  } catch (const FileReadError& e) {
+    // Every failure is a refusal, never an empty base: missing, not a regular file (a
+    // directory, a device, a FIFO), too large, a read error.
+    refuse(at, "study.extends",
+           "a readable study file (resolved relative to this file: " + base_path.string() + "; " + e.rule() + ", got " +
+               e.found() + ")",
            node_text(*extends));
+  }
 
   chain.push_back({identity, base_path.string()});
-  ResolvedStudyDocument base = resolve(*bytes, base_path.string(), chain);
+  ResolvedStudyDocument base = resolve(bytes, base_path.string(), chain);
   chain.pop_back();
 
   if (toml::table* base_study = base.document["study"].as_table())

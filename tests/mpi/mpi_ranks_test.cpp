@@ -266,6 +266,21 @@ TEST_CASE("mpirun: a rank that throws ends the run with exit 1 and its message",
   fs::remove_all(dir);
 }
 
+TEST_CASE("mpirun: a failing-rank debug value that names no rank of the run is refused with exit 2", "[mpi][failure]") {
+  const std::string dir = test::temporary_directory("mpi-failure-range");
+  test::write_text(dir + "/s.toml", kStudy + kStages);
+  for (const char* value : {"3", "-1", "one"}) {
+    INFO("SMCTUNE_DEBUG_FAIL_RANK=" << value);
+    const auto run = run_ranks(3, "tune '" + dir + "/s.toml' --quiet --out '" + dir + "/out'",
+                               std::string("SMCTUNE_DEBUG_FAIL_RANK=") + value);
+    INFO(run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Contains("rule an integer rank 0 <= R < N (N = 3, the ranks of this run)"));
+    CHECK_FALSE(fs::exists(dir + "/out"));
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("mpirun tune: SIGINT to rank 0 leaves a partial result that --resume completes", "[mpi][tune][sigint]") {
   const std::string dir = test::temporary_directory("mpi-sigint");
   const std::string stages = "[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 200\n";
@@ -301,6 +316,55 @@ TEST_CASE("mpirun tune: SIGINT to rank 0 leaves a partial result that --resume c
   REQUIRE(::waitpid(child, &status, 0) == child);
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);  // mpirun reports rank 0's code
+  const nlohmann::json partial = nlohmann::json::parse(slurp(out + "/tuned.json"));
+  CHECK(partial["termination"] == "interrupted");
+  CHECK(partial["evaluations"].get<long>() < 200);
+
+  const auto resumed = run_ranks(2, "tune '" + dir + "/s.toml' --resume --quiet --out '" + out + "'");
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  const auto full = test::run_cli("tune '" + dir + "/s.toml' --quiet --out '" + dir + "/full'");
+  REQUIRE(full.exit_code == 0);
+  CHECK(expect_same_tree(dir + "/full", out) == 4);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mpirun tune: SIGUSR1 to mpirun is forwarded, rank 0 stops as on SIGINT, mpirun exits 130",
+          "[mpi][tune][sigint]") {
+  const std::string dir = test::temporary_directory("mpi-sigusr1");
+  const std::string stages = "[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 200\n";
+  test::write_text(dir + "/s.toml", kStudy + stages);
+  const std::string out = dir + "/out";
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
+    const std::string study = dir + "/s.toml";
+    ::execl(SMCTUNE_MPIRUN, "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl", "self,vader", "-np", "2",
+            SMCTUNE_CLI_PATH, "tune", study.c_str(), "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::string log_path = out + "/evaluations.log";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::size_t records = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string text = slurp(log_path);
+    records = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    if (records >= 3 + 30) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (records < 3 + 30) ::kill(child, SIGKILL);
+  REQUIRE(records >= 3 + 30);
+  // To mpirun itself: Open MPI's mpirun cannot forward SIGINT (it aborts the job and
+  // exits 1 whatever the ranks return), but it forwards SIGUSR1 to every rank.
+  REQUIRE(::kill(child, SIGUSR1) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);  // rank 0's code, as mpirun reports it
   const nlohmann::json partial = nlohmann::json::parse(slurp(out + "/tuned.json"));
   CHECK(partial["termination"] == "interrupted");
   CHECK(partial["evaluations"].get<long>() < 200);

@@ -46,9 +46,11 @@ CliRun run_cli_child(const std::vector<std::string>& arguments, const ChildOptio
   const pid_t child = ::fork();
   if (child < 0) return {-1, "", "fork failed"};
   if (child == 0) {
-    redirect(STDIN_FILENO, "/dev/null");
+    const int in = ::open(options.stdin_path.c_str(), O_RDONLY);
+    if (in < 0 || ::dup2(in, STDIN_FILENO) < 0) ::_exit(125);
     redirect(STDOUT_FILENO, out);
     redirect(STDERR_FILENO, err);
+    for (const auto& assignment : options.environment) ::putenv(const_cast<char*>(assignment.c_str()));
     if (options.file_size_limit) {
       std::signal(SIGXFSZ, SIG_IGN);  // stays ignored across exec: writes fail with EFBIG instead
       const rlimit limit{static_cast<rlim_t>(*options.file_size_limit), static_cast<rlim_t>(*options.file_size_limit)};

@@ -14,7 +14,9 @@
 namespace smctune::test {
 
 struct ChildOptions {
-  std::optional<long> file_size_limit;  // bytes any one file of the child may grow to
+  std::optional<long> file_size_limit;   // bytes any one file of the child may grow to
+  std::vector<std::string> environment;  // NAME=VALUE set in the child
+  std::string stdin_path = "/dev/null";  // the child's standard input
 };
 
 /// Runs `smctune <arguments...>` from the source directory and waits for it.
