@@ -68,14 +68,17 @@ TEST_CASE("bounded input: a dotted key one level deeper than the limit is refuse
           "[bounds][study]") {
   const std::string dir = test::temporary_directory("bounds-dotted");
   const std::string deep = dir + "/deep.toml";
-  test::write_text(deep, "[study]\nname = \"deep\"\n" + dotted(max_study_nesting + 1) + " = 1\n");
+  test::write_text(deep, dotted(max_study_nesting + 1) + " = 1\n[study]\nname = \"deep\"\n");
   check_refused(timed({"simulate", deep, "--out", dir + "/out"}),
-                {deep + ":3:1: key 'a.a.a", "rule a key path at most 64 deep", "got a key path 65 deep"});
+                {deep + ":1:1: key 'a.a.a", "rule a key path at most 64 deep", "got a key path 65 deep"});
   CHECK_FALSE(fs::exists(dir + "/out"));
   // At the limit the pre-scan lets it through; the study's own rules then refuse the
   // unknown section (another message: the limit is exactly max_study_nesting).
-  test::write_text(deep, "[study]\nname = \"deep\"\n" + dotted(max_study_nesting) + " = 1\n");
+  test::write_text(deep, dotted(max_study_nesting) + " = 1\n[study]\nname = \"deep\"\n");
   CHECK_THROWS_WITH(load_study(deep), Contains("known sections"));
+  // Under a [table] header the header's parts count too: [study] + 64 parts is 65.
+  test::write_text(deep, "[study]\nname = \"deep\"\n" + dotted(max_study_nesting) + " = 1\n");
+  CHECK_THROWS_WITH(load_study(deep), Contains(deep + ":3:1:") && Contains("got a key path 65 deep"));
   // The probe's 50 000 levels (about 100 kB): refused at once, no stack overflow.
   test::write_text(deep, dotted(50000) + " = 1\n");
   check_refused(timed({"simulate", deep}), {deep + ":1:1: key 'a.a.a", "got a key path 50000 deep"});
@@ -122,7 +125,7 @@ TEST_CASE("bounded input: a study file larger than the limit is refused", "[boun
   fs::remove_all(dir);
 }
 
-TEST_CASE("bounded input: an extends chain one file longer than the limit is refused; at the limit it runs",
+TEST_CASE("bounded input: an extends chain one file longer than the limit is refused, one at the limit runs",
           "[bounds][study][extends]") {
   const std::string dir = test::temporary_directory("bounds-chain");
   // f0 extends f1 extends ... extends f<n - 1>: a chain of n files.
@@ -160,6 +163,13 @@ TEST_CASE("bounded input: a STUDY that is a device, a directory or a FIFO is ref
   check_refused(timed({"simulate", dir + "/s.toml"}), {"rule a readable study file", "got a character device"});
   test::write_text(dir + "/s.toml", "[study]\nextends = \".\"\n");
   check_refused(timed({"simulate", dir + "/s.toml"}), {"got a directory"});
+  // A read that fails (EIO: /proc/self/mem is a regular file whose offset 0 is not
+  // mapped) is an error, never an empty study or base.
+  check_refused(timed({"simulate", "/proc/self/mem"}),
+                {"/proc/self/mem: study file: rule a readable file, got read error: Input/output error"});
+  test::write_text(dir + "/s.toml", "[study]\nextends = \"/proc/self/mem\"\n");
+  check_refused(timed({"simulate", dir + "/s.toml"}),
+                {dir + "/s.toml:2:11: key 'study.extends'", "got read error: Input/output error"});
   fs::remove_all(dir);
 }
 
@@ -167,15 +177,15 @@ TEST_CASE("study names: a name is one folder under results/, anything else is re
           "[bounds][study][names]") {
   const std::string dir = test::temporary_directory("bounds-name");
   const std::string study = dir + "/s.toml";
-  for (const std::string name : {"../../escaped", "..", ".", "a/b", "a\\\\b", ".hidden", "", "with space",
-                                 std::string(129, 'n')}) {
+  for (const std::string& name : std::vector<std::string>{"../../escaped", "..", ".", "a/b", "a\\\\b", ".hidden", "",
+                                                          "with space", std::string(129, 'n')}) {
     INFO(name);
     test::write_text(study, "[study]\nname = \"" + name + "\"\n[simulation]\nhorizon = 0.5\n");
     check_refused(timed({"simulate", study}), {study + ":2:8: key 'study.name'", "rule a study name: 1 to 128 characters"});
   }
   CHECK_FALSE(fs::exists(fs::path(SMCTUNE_SOURCE_DIR) / "../../escaped"));
   CHECK_FALSE(fs::exists(fs::path(SMCTUNE_SOURCE_DIR) / "results/a"));
-  for (const std::string name : {"robust-pendulum", "a.b_c-1", std::string(128, 'n')}) {
+  for (const std::string& name : std::vector<std::string>{"robust-pendulum", "a.b_c-1", std::string(128, 'n')}) {
     test::write_text(study, "[study]\nname = \"" + name + "\"\n");
     CHECK(load_study(study).name == name);
   }

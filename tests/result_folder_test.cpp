@@ -155,7 +155,7 @@ TEST_CASE("result sets: tune on a full device never leaves a history.csv without
   const std::string dir = test::temporary_directory("result-tune");
   test::write_text(dir + "/s.toml", test::small_tune_study(10, 0));
   test::ChildOptions full;
-  full.file_size_limit = 8 * 1024;  // the log and history.csv fit, tuned.json does not
+  full.file_size_limit = 16 * 1024;  // the log (7 kB), history.csv and comparison.csv fit, tuned.json (55 kB) does not
   const auto run = test::run_cli_child({"tune", dir + "/s.toml", "--quiet", "--no-report", "--out", dir + "/out"}, full);
   INFO(run.err);
   CHECK(run.exit_code == 1);
