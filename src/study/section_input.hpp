@@ -32,11 +32,15 @@ inline std::string where(const std::string& origin, const toml::node& node) { re
   throw StudyError(at + ": key '" + key + "': rule " + rule + ", got " + got);
 }
 
+// The value as a refusal echoes it; a string longer than 256 characters is cut there
+// ("... (N characters)"), so that no message repeats a huge input.
 inline std::string node_text(const toml::node& node) {
   std::ostringstream os;
   os.precision(17);
-  if (node.is_string()) os << '"' << *node.value<std::string>() << '"';
-  else if (node.is_table()) os << "a table";
+  if (node.is_string()) {
+    const std::string s = *node.value<std::string>();
+    os << '"' << (s.size() <= 256 ? s : s.substr(0, 256) + "... (" + std::to_string(s.size()) + " characters)") << '"';
+  } else if (node.is_table()) os << "a table";
   else if (node.is_array()) os << "an array";
   else if (auto d = node.value_exact<double>()) os << *d;
   else if (auto i = node.value_exact<std::int64_t>()) os << *i;

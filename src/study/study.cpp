@@ -418,7 +418,8 @@ Study parse_study(std::string_view text, const std::string& origin) {
   }
   // The name is a folder under results/: never a path (study/study_bounds.hpp).
   if (auto it = study.key_locations.find("study.name"); it != study.key_locations.end())
-    if (auto broken = study_name_violation(study.name)) refuse(it->second, "study.name", *broken, "\"" + study.name + "\"");
+    if (auto broken = study_name_violation(study.name))
+      refuse(it->second, "study.name", *broken, "\"" + echoed_text(study.name) + "\"");
   validate_study(study);
   return study;
 }
@@ -432,7 +433,7 @@ Study load_study(const std::filesystem::path& path) {
     // Named after its file: the file name must then make a study name.
     if (auto broken = study_name_violation(study.name))
       refuse(path.string(), "study.name", *broken + " (the study has no [study] name and is named after its file)",
-             "\"" + study.name + "\"");
+             "\"" + echoed_text(study.name) + "\"");
   }
   return study;
 }
@@ -541,7 +542,7 @@ namespace {
 // One `name=value` override, checked by its own key's rule only (apply_overrides
 // validates the cross-key rules once, after every override).
 void apply_assignment(Study& study, std::string_view assignment) {
-  const std::string at = "--set " + std::string(assignment);
+  const std::string at = "--set " + echoed_text(assignment, 256);  // a refusal never repeats a huge argument
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
     throw StudyError(at + ": expected name=value (e.g. --set gamma1=1.2)");
@@ -551,7 +552,8 @@ void apply_assignment(Study& study, std::string_view assignment) {
   if (!spec || !spec->overridable) {
     std::string known;
     for (const auto& n : overridable_parameters()) known += (known.empty() ? "" : ", ") + n;
-    throw StudyError(at + ": key '" + name + "': rule unknown parameter (known: " + known + "), got " + name);
+    throw StudyError(at + ": key '" + echoed_text(name) + "': rule unknown parameter (known: " + known + "), got " +
+                     echoed_text(name));
   }
   // Reuse the TOML reader for the value so `--set` and files accept the same literals;
   // a bare word is taken as a string.
@@ -560,16 +562,18 @@ void apply_assignment(Study& study, std::string_view assignment) {
   try {
     parsed = toml::parse("v = " + text);
   } catch (const toml::parse_error&) {
+    check_override_value_bounds("v = \"" + text + "\"", at);  // this text too reaches the parser
     try {
       parsed = toml::parse("v = \"" + text + "\"");
     } catch (const toml::parse_error&) {
-      throw StudyError(at + ": key '" + name + "': rule expected " + type_name(spec->type) + ", got " + text);
+      throw StudyError(at + ": key '" + name + "': rule expected " + type_name(spec->type) + ", got " + echoed_text(text, 256));
     }
   }
   // One value only: text that smuggles in more TOML after it (a newline, then another
   // key) is refused, not silently cut to its first line.
   if (parsed.size() != 1)
-    throw StudyError(at + ": key '" + name + "': rule a single value (" + type_name(spec->type) + "), got " + text);
+    throw StudyError(at + ": key '" + name + "': rule a single value (" + type_name(spec->type) + "), got " +
+                     echoed_text(text, 256));
   const toml::node& node = *parsed.get("v");
   apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
   study.overridden[spec->section + "." + name] = at;

@@ -15,11 +15,7 @@ std::string nesting_rule() {
 }
 
 // At most 64 characters of `text`, then "..." (refusals never echo a whole long key).
-std::string shortened(std::string_view text) {
-  constexpr std::size_t shown = 64;
-  if (text.size() <= shown) return std::string(text);
-  return std::string(text.substr(0, shown)) + "... (" + std::to_string(text.size()) + " characters)";
-}
+std::string shortened(std::string_view text) { return echoed_text(text); }
 
 // A lexical pass over TOML text that tracks how deep every key path goes, without
 // building anything and without recursion (an explicit stack of the open arrays and
@@ -236,6 +232,11 @@ class NestingScanner {
 };
 
 }  // namespace
+
+std::string echoed_text(std::string_view text, std::size_t shown) {
+  if (text.size() <= shown) return std::string(text);
+  return std::string(text.substr(0, shown)) + "... (" + std::to_string(text.size()) + " characters)";
+}
 
 void check_study_text_bounds(std::string_view text, const std::string& origin) {
   if (text.size() > max_study_file_bytes)

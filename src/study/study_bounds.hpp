@@ -41,6 +41,11 @@ void check_override_value_bounds(std::string_view value_text, const std::string&
 /// max_study_file_bytes (StudyError "<path>: study file: rule <rule>, got <found>").
 std::string read_study_file(const std::filesystem::path& path);
 
+/// `text` as a refusal echoes it: whole up to `shown` characters, else its first `shown`,
+/// "..." and its length ("... (100002 characters)"), so that no message repeats a huge
+/// input.
+std::string echoed_text(std::string_view text, std::size_t shown = 64);
+
 /// Why `name` is not a study name, or nothing. A study name is one folder under
 /// results/: 1 to 128 characters of [A-Za-z0-9_.-], not starting with '.' (so never
 /// "." or "..", never hidden); hence no '/', no '\\', no space.

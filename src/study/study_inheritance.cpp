@@ -108,8 +108,8 @@ ResolvedStudyDocument resolve(std::string_view text, const std::string& origin, 
     // Every failure is a refusal, never an empty base: missing, not a regular file (a
     // directory, a device, a FIFO), too large, a read error.
     refuse(at, "study.extends",
-           "a readable study file (resolved relative to this file: " + base_path.string() + "; " + e.rule() + ", got " +
-               e.found() + ")",
+           "a readable study file (resolved relative to this file: " + echoed_text(base_path.string(), 256) + "; " +
+               e.rule() + ", got " + e.found() + ")",
            node_text(*extends));
   }
 
