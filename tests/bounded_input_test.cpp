@@ -112,7 +112,7 @@ TEST_CASE("bounded input: a table header deeper than the limit, or a header and 
 }
 
 TEST_CASE("bounded input: --set values are scanned like a file", "[bounds][study]") {
-  Study study = load_study("studies/paper-pendulum.toml");
+  Study study = load_study(fs::path(SMCTUNE_SOURCE_DIR) / "studies/paper-pendulum.toml");
   CHECK_THROWS_WITH(apply_override(study, "k={" + dotted(70) + "=1}"),
                     Contains("--set k={a.a") && Contains("rule a key path at most 64 deep"));
 }

@@ -45,7 +45,7 @@ TEST_CASE("fuzz regressions: deep study keys, a deep --set value and an escaping
     fs::copy_file(kRegressions / "study_parser" / file, dir + "/study.toml", fs::copy_options::overwrite_existing);
     CHECK_THROWS_WITH(load_study(dir + "/study.toml"), Contains(message));
   }
-  Study study = load_study("studies/tune-pendulum.toml");
+  Study study = load_study(fs::path(SMCTUNE_SOURCE_DIR) / "studies/tune-pendulum.toml");
   CHECK_THROWS_WITH(apply_override(study, slurp(kRegressions / "set_override" / "deep-inline-value")),
                     Contains("rule a key path at most 64 deep") && Contains("characters)"));
   // The fallback that quotes a bare word reaches the parser too: scanned as well.
