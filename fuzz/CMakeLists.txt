@@ -40,3 +40,7 @@ foreach(target study_parser set_override evaluation_log cost_input run_files)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${target} PRIVATE SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
 endforeach()
+# The study target also parses its input with toml++ directly: the property that the
+# nesting pre-scan bounds what the parser builds (study_parser_fuzzer.cpp).
+find_package(tomlplusplus REQUIRED)
+target_link_libraries(fuzz_study_parser PRIVATE tomlplusplus::tomlplusplus)

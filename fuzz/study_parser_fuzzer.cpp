@@ -9,17 +9,27 @@
 // section's rules, the cross-key rules), then every scenario set it defines is resolved
 // (the sampling the evaluator does up front).
 // Expected: a Study or a StudyError. Anything else is a finding (fuzz_support.hpp);
-// so is an accepted study that validate_study() then refuses.
+// so is an accepted study that validate_study() then refuses, and so is a study.toml
+// that the nesting pre-scan (study/study_bounds.hpp) lets through while the TOML parser
+// builds a document deeper than 2 * max_study_nesting + 1 levels of tables and arrays
+// (each key part counts one level for the scan, an array of tables two in the document):
+// the pre-scan must bound what the parser recurses over.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include <toml++/toml.h>
 
 #include "fuzz_support.hpp"
 #include "study_property.hpp"
 #include "scenario/scenario_set.hpp"
 #include "study/study.hpp"
+#include "study/study_bounds.hpp"
 #include "study/study_error.hpp"
 
 namespace {
@@ -27,6 +37,34 @@ namespace {
 const std::string& default_base() {
   static const std::string text = smctune::fuzz::source_file("studies/paper-pendulum.toml");
   return text;
+}
+
+// Levels of tables and arrays below `node` (recursion bounded by the parser's result,
+// which the property bounds).
+std::size_t depth_of(const toml::node& node) {
+  std::size_t deepest = 0;
+  if (const auto* t = node.as_table())
+    for (auto&& [key, value] : *t) deepest = std::max(deepest, 1 + depth_of(value));
+  if (const auto* a = node.as_array())
+    for (auto&& value : *a) deepest = std::max(deepest, 1 + depth_of(value));
+  return deepest;
+}
+
+void check_prescan_bounds_parser(std::string_view text) {
+  try {
+    smctune::check_study_text_bounds(text, "study.toml");
+  } catch (const smctune::StudyError&) {
+    return;  // refused before the parser
+  }
+  try {
+    const toml::table document = toml::parse(text, std::string_view("study.toml"));
+    if (depth_of(document) > 2 * smctune::max_study_nesting + 1) {
+      std::fprintf(stderr, "study_parser fuzzer: property broken: the pre-scan let through a document %zu deep\n",
+                   depth_of(document));
+      std::abort();
+    }
+  } catch (const toml::parse_error&) {
+  }
 }
 
 }  // namespace
@@ -39,6 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& dir = smctune::fuzz::scratch_directory();
   smctune::fuzz::write_whole_file(dir / "paper-pendulum.toml", base);
   smctune::fuzz::write_whole_file(dir / "study.toml", derived);
+  check_prescan_bounds_parser(derived);
   std::optional<smctune::Study> study;
   try {
     study = smctune::load_study(dir / "study.toml");
