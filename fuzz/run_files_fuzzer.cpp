@@ -6,7 +6,8 @@
 // The input's first byte chooses the file (byte % 9): 0..6 the CSVs (history.csv,
 // comparison.csv, metrics.csv, scenarios.csv, pareto.csv, pareto_paper.csv,
 // hypervolume.csv), 7 tuned.json (parsed, then its "gains" and "baseline_gains" checked
-// when present), 8 pareto.json (parsed); the rest is the file's text. Expected: the
+// when present), 8 pareto.json (parsed, then every "gains" object in it checked); the
+// rest is the file's text. Expected: the
 // parsed content or a StudyError naming the file (fuzz_support.hpp: anything else is a
 // finding). Properties on what is accepted:
 //   - CSV: the header is the layout's (whole, or its leading names), every row has the
@@ -85,6 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const nlohmann::json doc = smctune::parse_run_json(text, which == 7 ? "tuned.json" : "pareto.json");
     if (depth_of(doc) > smctune::max_run_json_depth + 1) property_broken("an accepted JSON is nested too deep");
+    if (which == 8) smctune::check_every_gains_json(doc, "pareto.json");
     if (which == 7 && doc.is_object()) {
       for (const char* key : {"gains", "baseline_gains"}) {
         if (!doc.contains(key)) continue;

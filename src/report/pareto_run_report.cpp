@@ -140,6 +140,7 @@ ReportSection pareto_report_section(const LoadedRun& run, const fs::path& dir) {
   // The CSVs of the run (not shown, but part of it): checked.
   for (const char* csv : {"pareto.csv", "pareto_paper.csv", "hypervolume.csv"}) read_checked_run_csv(dir / csv);
   if (!p.is_object()) throw StudyError(file.string() + ": corrupt: not a JSON object");
+  check_every_gains_json(p, file);  // every front point's and paper's gains by the study's rules
   ReportSection out;
   std::string& md = out.markdown;
   md += "## Pareto result\n\nEvery field of pareto.json";

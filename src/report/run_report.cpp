@@ -158,6 +158,23 @@ void check_gains_json(const json& gains, const std::string& key, const fs::path&
   }
 }
 
+void check_every_gains_json(const json& document, const fs::path& file) {
+  std::vector<std::pair<const json*, std::string>> pending{{&document, ""}};
+  while (!pending.empty()) {
+    const auto [node, path] = pending.back();
+    pending.pop_back();
+    if (node->is_object()) {
+      for (const auto& [key, value] : node->items()) {
+        const std::string inner = path.empty() ? key : path + "." + key;
+        if (key == "gains") check_gains_json(value, inner, file);
+        else pending.emplace_back(&value, inner);
+      }
+    } else if (node->is_array()) {
+      for (std::size_t i = 0; i < node->size(); ++i) pending.emplace_back(&(*node)[i], path + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+
 std::string scenario_table(const ScenarioSet& set) {
   std::vector<std::vector<std::string>> rows;
   for (const Scenario& s : set.scenarios)

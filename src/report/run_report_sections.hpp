@@ -61,4 +61,10 @@ std::vector<std::vector<std::string>> read_checked_run_csv(const std::filesystem
 /// StudyError "<file>: key '<key>.<name>': rule <rule>, got <value>".
 void check_gains_json(const nlohmann::json& gains, const std::string& key, const std::filesystem::path& file);
 
+/// check_gains_json on every object member named "gains" anywhere in `document`
+/// (pareto.json: each front point's and each law's paper gains), the key named by its
+/// path ("runs[0].front[3].gains"). Iterative: the depth of `document` is bounded by
+/// read_run_json, not trusted here.
+void check_every_gains_json(const nlohmann::json& document, const std::filesystem::path& file);
+
 }  // namespace smctune
