@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "report/cost_input.hpp"
 #include "report/run_record.hpp"
 #include "report/run_report_sections.hpp"
@@ -70,6 +72,16 @@ TEST_CASE("fuzz regressions: cost stdin and run-folder files", "[fuzz][bounds]")
   CHECK_THROWS_WITH(check_gains_json(gains["gains"], "gains", "tuned.json"),
                     Contains("tuned.json: key 'gains.k': rule k > 0, got -5"));
   CHECK_NOTHROW(check_gains_json(gains["baseline_gains"], "baseline_gains", "tuned.json"));
+  // pareto.json: every gains object, wherever it is, named by its path.
+  nlohmann::json pareto = {{"laws", {{{"paper", {{"gains", gains["baseline_gains"]}}}}}},
+                           {"runs", {{{"front", {{{"gains", gains["baseline_gains"]}}, {{"gains", gains["gains"]}}}}}}}};
+  CHECK_THROWS_WITH(check_every_gains_json(pareto, "pareto.json"),
+                    Contains("pareto.json: key 'runs[0].front[1].gains.k': rule k > 0, got -5"));
+  pareto["runs"][0]["front"][1]["gains"]["k"] = 2.0;
+  CHECK_NOTHROW(check_every_gains_json(pareto, "pareto.json"));
+  pareto["laws"][0]["paper"]["gains"]["gamma1"] = 2.5;
+  CHECK_THROWS_WITH(check_every_gains_json(pareto, "pareto.json"),
+                    Contains("key 'laws[0].paper.gains.gamma1': rule 1 < gamma1 < 2, got 2.5"));
   CHECK_THROWS_WITH(parse_run_csv(slurp(kRegressions / "run_files" / "garbage-comparison").substr(1), "comparison.csv",
                                   *run_csv_layout("comparison.csv")),
                     Contains("comparison.csv:5: corrupt: 1 columns, the header has 15"));
