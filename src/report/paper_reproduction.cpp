@@ -12,6 +12,7 @@
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/markdown_html.hpp"
+#include "report/run_record.hpp"
 #include "sim/controller_parameters.hpp"
 #include "report/simulation_report.hpp"
 #include "sim/reaching_time.hpp"
@@ -313,17 +314,15 @@ void tuned_comparison_section(const std::filesystem::path& dir, Reproduction& re
   std::map<std::string, nlohmann::json> tuned;
   for (const char* law : {"fprl", "dprl", "pdprl"}) {
     const std::filesystem::path file = dir / (std::string("compare-laws-") + law) / "tuned.json";
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
+    std::error_code missing;
+    if (!std::filesystem::exists(file, missing)) {
       rep.md += "Not run: `" + file.string() + "` is missing (`make results` runs `smctune tune "
                 "studies/compare-laws-<law>.toml` for the three laws).\n\n";
       return;
     }
-    try {
-      tuned[law] = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw StudyError(file.string() + ": not valid JSON (" + e.what() + ")");
-    }
+    // Bounded like every run-folder file (a regular file of at most 1 GiB, JSON nested at
+    // most 64 deep; report/run_record.hpp): StudyError otherwise.
+    tuned[law] = read_run_json(file);
   }
   rep.md += "`studies/compare-laws.toml`: the same 16 tuning scenarios, cost (scales from the paper's PDPRL), absolute "
             "requirements and evaluation budget for each law, each started from the paper's gains; judged on the "
