@@ -40,8 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::istringstream in(input);
   std::string seen;
   long line = 0;
+  static std::string buffer;  // kept between inputs, as the verb keeps it between lines
   try {
-    while (const auto text = smctune::read_cost_line(in, line + 1)) {
+    while (const auto text = smctune::read_cost_line(in, line + 1, buffer)) {
       ++line;
       seen += *text + "\n";
       const std::size_t first = text->find_first_not_of(" \t\r");
@@ -59,7 +60,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (seen != input && seen != input + "\n") property_broken("the lines read are not the input");
   } catch (const smctune::StudyError& e) {
     if (std::string_view(e.what()).size() > 512) property_broken("a refusal echoes too much");
-    if (input.compare(0, seen.size(), seen) != 0) property_broken("the lines read before a refusal are not the input");
+    // `seen` ends with a newline even when the refused line was the last and had none.
+    if ((input + "\n").compare(0, seen.size(), seen) != 0)
+      property_broken("the lines read before a refusal are not the input");
   }
   return 0;
 }

@@ -237,12 +237,13 @@ TEST_CASE("cost input: a huge token is echoed shortened, 1e-400 is a number, ove
     CHECK(m.size() < 200);
   }
   std::istringstream lines("0.5\n" + std::string(max_cost_line_bytes, ' ') + "\n" + std::string(max_cost_line_bytes + 1, ' '));
-  CHECK(read_cost_line(lines, 1) == std::optional<std::string>("0.5"));
-  CHECK(read_cost_line(lines, 2)->size() == max_cost_line_bytes);
-  CHECK_THROWS_WITH(read_cost_line(lines, 3), Contains("stdin:3: a line of at most 1048576 bytes"));
+  std::string buffer;
+  CHECK(read_cost_line(lines, 1, buffer) == std::optional<std::string>("0.5"));
+  CHECK(read_cost_line(lines, 2, buffer)->size() == max_cost_line_bytes);
+  CHECK_THROWS_WITH(read_cost_line(lines, 3, buffer), Contains("stdin:3: a line of at most 1048576 bytes"));
   std::istringstream last("0.25");
-  CHECK(read_cost_line(last, 1) == std::optional<std::string>("0.25"));
-  CHECK_FALSE(read_cost_line(last, 2));
+  CHECK(read_cost_line(last, 1, buffer) == std::optional<std::string>("0.25"));
+  CHECK_FALSE(read_cost_line(last, 2, buffer));
 
   // End to end: the probe's inputs.
   const std::string dir = test::temporary_directory("bounds-cost");

@@ -61,10 +61,11 @@ TEST_CASE("fuzz regressions: cost stdin and run-folder files", "[fuzz][bounds]")
   const std::string token = slurp(kRegressions / "cost_input" / "huge-token").substr(1);
   CHECK_THROWS_WITH(parse_unit_box_line(token, 1, 1), Contains("(12001 characters)' is not a number"));
   std::istringstream subnormal(slurp(kRegressions / "cost_input" / "subnormal").substr(1));
-  const auto first = read_cost_line(subnormal, 1);
+  std::string buffer;
+  const auto first = read_cost_line(subnormal, 1, buffer);
   REQUIRE(first);
   CHECK(parse_unit_box_line(*first, 1, 2) == std::vector<double>{0.0, 4.9e-324});
-  CHECK_THROWS_WITH(parse_unit_box_line(*read_cost_line(subnormal, 2), 2, 2), Contains("1e400 is outside the unit box"));
+  CHECK_THROWS_WITH(parse_unit_box_line(*read_cost_line(subnormal, 2, buffer), 2, 2), Contains("1e400 is outside the unit box"));
 
   CHECK_THROWS_WITH(parse_run_json(slurp(kRegressions / "run_files" / "deep-json").substr(1), "pareto.json"),
                     Contains("pareto.json: rule JSON nested at most 64 deep"));

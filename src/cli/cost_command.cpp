@@ -77,8 +77,9 @@ void run_cost(const CostOptions& o) {
   const TuningCost cost = tuning_cost(problem, limits);
   std::cout << problem_header(problem, cost).dump() << std::endl;
   long line = 0;
+  std::string buffer;
   // Bounded lines, strict numbers (report/cost_input.hpp).
-  while (const std::optional<std::string> read = read_cost_line(std::cin, line + 1)) {
+  while (const std::optional<std::string> read = read_cost_line(std::cin, line + 1, buffer)) {
     const std::string& text = *read;
     ++line;
     const std::size_t first = text.find_first_not_of(" \t\r");

@@ -24,12 +24,12 @@ std::string echoed_token(std::string_view token) {
   return std::string(token.substr(0, shown)) + "... (" + std::to_string(token.size()) + " characters)";
 }
 
-std::optional<std::string> read_cost_line(std::istream& in, long line_number) {
+std::optional<std::string> read_cost_line(std::istream& in, long line_number, std::string& buffer) {
   // istream::getline into a buffer one byte longer than the limit: a line of up to
   // max_cost_line_bytes bytes is read whole; a longer one stops there with failbit and
   // is refused, so no line is held beyond the limit.
-  std::string buffer(max_cost_line_bytes + 1, '\0');
-  in.getline(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  if (buffer.size() < max_cost_line_bytes + 1) buffer.resize(max_cost_line_bytes + 1);
+  in.getline(buffer.data(), static_cast<std::streamsize>(max_cost_line_bytes + 1));
   const auto got = static_cast<std::size_t>(in.gcount());
   if (in.bad()) throw std::runtime_error("stdin:" + std::to_string(line_number) + ": read error");
   if (in.fail() && !in.eof())
@@ -37,9 +37,9 @@ std::optional<std::string> read_cost_line(std::istream& in, long line_number) {
   if (in.eof() && got == 0) return std::nullopt;
   // gcount counts the newline when one ended the line (it is not stored).
   const bool ended_by_newline = !in.eof();
-  buffer.resize(ended_by_newline ? got - 1 : got);
+  std::string line(buffer.data(), ended_by_newline ? got - 1 : got);
   if (in.eof()) in.clear(std::ios::eofbit);  // a last line without a newline: taken, then the end
-  return buffer;
+  return line;
 }
 
 std::vector<double> parse_unit_box_line(std::string_view text, long line, std::size_t dimension) {

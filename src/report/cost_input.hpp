@@ -27,8 +27,9 @@ inline constexpr std::size_t max_cost_line_bytes = std::size_t{1} << 20;
 
 /// The next line of `in` without its newline, nothing at the end of the input. Throws
 /// StudyError "stdin:<line_number>: ..." for a line longer than max_cost_line_bytes and
-/// std::runtime_error for a read error.
-std::optional<std::string> read_cost_line(std::istream& in, long line_number);
+/// std::runtime_error for a read error. `buffer`: the caller's, kept between calls (it
+/// grows once to max_cost_line_bytes + 1 bytes, so no line costs more).
+std::optional<std::string> read_cost_line(std::istream& in, long line_number, std::string& buffer);
 
 /// The n = `dimension` numbers of one line, each in [0, 1]. Throws StudyError
 /// "stdin:<line>: ..." naming the token (shortened) and the rule.
