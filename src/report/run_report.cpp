@@ -76,15 +76,20 @@ std::optional<RunCsvLayout> run_csv_layout(std::string_view name) {
   if (name == "metrics.csv") return RunCsvLayout{{"law", "scenario", "status", "failed"}, false, {"law", "status"}};
   if (name == "scenarios.csv")
     return RunCsvLayout{{"id", "x1_deg", "x1", "x2", "x3", "x4", "g", "L", "m1", "m2", "Ts", "disturbance",
-                         "disturbance_scale"},
+                         "disturbance_scale", "rig"},
                         true,
-                        {"disturbance"}};
+                        {"disturbance", "rig"}};
   if (name == "pareto.csv")
     return RunCsvLayout{{"law", "method", "evaluation", "speed", "chattering", "feasible", "violation"}, false, {"law", "method"}};
   if (name == "pareto_paper.csv")
     return RunCsvLayout{{"law", "speed", "chattering", "feasible", "heldout_speed", "heldout_chattering", "heldout_feasible"},
                         true,
                         {"law"}};
+  if (name == "robustness.csv")
+    return RunCsvLayout{{"axis", "value", "gains", "chattering_energy", "chattering_tv", "settling_time_x1", "overshoot_x1",
+                         "failures"},
+                        true,
+                        {"axis", "gains"}};
   if (name == "hypervolume.csv") return RunCsvLayout{{"law", "method", "evaluations", "hypervolume"}, true, {"law", "method"}};
   return std::nullopt;
 }

@@ -320,15 +320,11 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
 
   // Robustness curves (a study on a rig: robustness.csv, computed by `tune`).
   if (fs::exists(dir / "robustness.csv")) {
-    const auto rows = read_run_csv(dir / "robustness.csv");
+    const auto rows = read_checked_run_csv(dir / "robustness.csv");  // header, columns, numbers checked
     std::string csv;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].size() != 8) throw StudyError((dir / "robustness.csv").string() + ": row " + std::to_string(i) + ": expected 8 columns");
+    for (const auto& row : rows) {
       std::string line;
-      for (std::size_t c = 0; c < rows[i].size(); ++c) {
-        if (i > 0 && c != 0 && c != 2) cell_number(rows[i][c], dir / "robustness.csv", i, rows[0][c]);
-        line += (c ? "," : "") + rows[i][c];
-      }
+      for (std::size_t c = 0; c < row.size(); ++c) line += (c ? "," : "") + row[c];
       csv += line + "\n";
     }
     md += "## Robustness\n\nThe tuned and the baseline gains on the held-out set while one property of the rig is "
