@@ -111,6 +111,43 @@ TEST_CASE("bounded input: a table header deeper than the limit, or a header and 
   fs::remove_all(dir);
 }
 
+TEST_CASE("bounded input: the nesting pre-scan keeps in step with TOML's strings, comments, arrays and tables",
+          "[bounds][study]") {
+  // Each snippet is valid TOML with shallow keys: the pre-scan accepts it; the same
+  // snippet followed by a top-level key 65 deep is refused at that key's line, so the
+  // scan did not lose its place inside the snippet.
+  const std::vector<std::string> snippets = {
+      "s = \"a.b.c # not a comment \\\" still a string\"\n",
+      "s = 'C:\\path\\with.dots'\n",
+      "s = \"\"\"\nmulti \"quoted\" \"\" line a.b.c = 1\n[not.a.header]\n\"\"\"\n",
+      "s = \"\"\"ends with quotes\"\"\"\"\"\n",
+      "s = '''\nliteral a.b.c \\ ''\n'''\n",
+      "s = \"\"\"\\\n  line continuation\"\"\"\n",
+      "a = [\n  1, # a comment with [ and {\n  [2, 3],\n  { x = 1, y.z = [4] },\n]\n",
+      "t = { a = { b = 1 }, c = [ { d = 2 } ], e = {} }\n",
+      "d = 1979-05-27 07:32:00Z\nf = 1e3\nh = 0x1F\ng = +inf\n",
+      "\"quoted.key\".'other.key' = 1\n",
+      "crlf = 1\r\nz = 2\r\n",
+      "\xEF\xBB\xBF" "bom = 1\n",
+      "empty = []\nnested = [[], [[]]]\n",
+  };
+  for (const auto& snippet : snippets) {
+    INFO(snippet);
+    CHECK_NOTHROW(check_study_text_bounds(snippet, "s.toml"));
+    const auto lines = std::count(snippet.begin(), snippet.end(), '\n');
+    CHECK_THROWS_WITH(check_study_text_bounds(snippet + dotted(max_study_nesting + 1) + " = 1\n", "s.toml"),
+                      Contains("s.toml:" + std::to_string(lines + 1) + ":1: key 'a.a") &&
+                          Contains("got a key path 65 deep"));
+  }
+  // After a [table] header the key is one level deeper: 64 parts under [x] are 65.
+  for (const std::string header : {"[ table . \"sub.part\" ]  # comment\n", "[[aot]]\nx = 1\n[[aot]]\n"}) {
+    INFO(header);
+    CHECK_NOTHROW(check_study_text_bounds(header + dotted(max_study_nesting - 2) + " = 1\n", "s.toml"));
+    CHECK_THROWS_WITH(check_study_text_bounds(header + dotted(max_study_nesting) + " = 1\n", "s.toml"),
+                      Contains("rule a key path at most 64 deep"));
+  }
+}
+
 TEST_CASE("bounded input: --set values are scanned like a file", "[bounds][study]") {
   Study study = load_study(fs::path(SMCTUNE_SOURCE_DIR) / "studies/paper-pendulum.toml");
   CHECK_THROWS_WITH(apply_override(study, "k={" + dotted(70) + "=1}"),
