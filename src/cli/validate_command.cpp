@@ -86,8 +86,12 @@ void run_validate(const ValidateOptions& o) {
   std::optional<tbb::global_control> threads;
   if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
   const fs::path tuned_file = fs::path(is_run_folder ? o.common.study_path : out) / "tuned.json";
-  if (validate_into(study, out, tuned_file, o.common, o.backend))
-    throw Infeasible("a worst case of the tuned gains violates a per-scenario requirement");
+  // validate.json and validate.md as one set (report/atomic_file.hpp), validate.json last.
+  ResultFolder folder(out);
+  const bool violates = validate_into(study, folder.staging().string(), tuned_file, o.common, o.backend);
+  folder.commit({"validate.json"});
+  if (!o.common.json && !o.common.quiet) std::printf("wrote %s/validate.json, validate.md\n", out.c_str());
+  if (violates) throw Infeasible("a worst case of the tuned gains violates a per-scenario requirement");
 }
 
 }  // namespace
@@ -120,8 +124,7 @@ bool validate_into(const Study& study, const std::string& out, const std::filesy
   if (common.json) std::cout << document.dump(2) << '\n';
   else if (!common.quiet) {
     std::fputs(validation_summary_text(result).c_str(), stdout);
-    std::printf("wrote %s/validate.json, validate.md (%.1f s)\n", out.c_str(),
-                document["provenance"]["wall_time_s"].get<double>());
+    std::printf("validated in %.1f s\n", document["provenance"]["wall_time_s"].get<double>());
   }
   return result.tuned_violates;
 }
