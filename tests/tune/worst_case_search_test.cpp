@@ -1,5 +1,5 @@
 // The worst-case search of `smctune validate` (tune/worst_case_search.hpp) against a
-// planted problem: a violation g > 0 only in a corner of volume ~1e-6 of the 4-D unit box
+// planted problem: a violation g > 0 only in a corner of volume ~3e-8 of the 4-D unit box
 // (u1 u2 u3 u4 > 0.97), which a 1000-point uniform sample misses while the search finds
 // it; and Wilson's interval (tune/proportion_interval.hpp) against values computed by
 // hand from its formula.
