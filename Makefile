@@ -57,7 +57,9 @@ sanitize: setup
 	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # `make fuzz`: the libFuzzer targets of fuzz/ (clang, separate build dir build-fuzz/),
-# each run FUZZ_SECONDS; `make fuzz-smoke`: FUZZ_SMOKE_SECONDS each (what CI runs).
+# each run FUZZ_SECONDS; `make fuzz-smoke`: FUZZ_SMOKE_SECONDS each (what CI runs). The library
+# is built with one batch width (SSE2): no fuzz target simulates, and each kernel takes
+# minutes under ASan.
 FUZZ_DIR           ?= build-fuzz
 FUZZ_SECONDS       ?= 60
 FUZZ_SMOKE_SECONDS ?= 15
@@ -65,7 +67,7 @@ FUZZ_CXX           ?= $(shell command -v clang++-14 || command -v clang++)
 FUZZ_CC            ?= $(shell command -v clang-14 || command -v clang)
 
 fuzz-build: setup
-	@CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S fuzz -B $(FUZZ_DIR) $(CCACHE_FLAG) >/dev/null
+	@CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S fuzz -B $(FUZZ_DIR) -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) >/dev/null
 	@cmake --build $(FUZZ_DIR) -j $(JOBS)
 
 fuzz: fuzz-build
