@@ -77,8 +77,6 @@ struct RigSettings {
   /// With the `exact` velocity estimate too, the simulator runs the paper's loop (the
   /// continuous-observer path, bit for bit as before the rig existed).
   bool ideal() const { return *this == RigSettings{}; }
-  bool has_friction() const { return actuation.viscous_friction > 0.0 || actuation.coulomb_friction > 0.0 ||
-                                      actuation.static_friction > 0.0; }
   /// F_s as used: max(static_friction, coulomb_friction).
   double breakaway_force() const {
     return actuation.static_friction > actuation.coulomb_friction ? actuation.static_friction
