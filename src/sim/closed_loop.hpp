@@ -230,9 +230,11 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     running = running && !control_non_finite;
     if (!any(running)) break;
     const T d = disturbance_at(t);
-    T d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
+    T d_lumped(0.0);
     T u_applied = u;
-    if (rig) {
+    if (!rig) {
+      d_lumped = d + (terms.f1 - model_terms.f1) + (terms.b1 - model_terms.b1) * u;
+    } else {
       actuator.command(u);
       u_applied = actuator.applied_at(0);
       const T force = actuator.has_friction()
