@@ -106,7 +106,7 @@ Rule one_of(std::vector<std::string> choices) {
     };
     bool ok = true;
     if (const auto* s = std::get_if<std::string>(&v)) ok = check(*s);
-    else for (const auto& s : std::get<std::vector<std::string>>(v)) ok = ok && check(s);
+    else for (const auto& item : std::get<std::vector<std::string>>(v)) ok = ok && check(item);
     if (std::holds_alternative<std::vector<std::string>>(v) && std::get<std::vector<std::string>>(v).empty())
       ok = false;
     if (ok) return std::nullopt;

@@ -13,8 +13,10 @@ using namespace section_input;
 
 ValidateSettings parse_validate_section(const toml::table& section, const std::string& origin) {
   ValidateSettings out;
-  for (const auto& [k, node] : section) {
-    const std::string key(k.str());
+  for (const auto& entry : section) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const toml::node& node = entry.second;
+    const std::string key(entry.first.str());
     const std::string path = "validate." + key;
     const auto pair = [&]() {
       const toml::array* a = node.as_array();
