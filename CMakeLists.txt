@@ -247,16 +247,25 @@ add_dependencies(smctune smctune_git_revision)
 target_include_directories(smctune PRIVATE ${SMCTUNE_GENERATED_DIR})
 target_compile_options(smctune PRIVATE ${SMCTUNE_WARNINGS})
 target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
+# CLI11 and nlohmann-json parsed once for the command files, not once per file.
+target_precompile_headers(smctune PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 install(TARGETS smctune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Tests: one Catch2 executable, one file per unit, registered test case by test case.
+# Catch2's main is Debian's prebuilt libCatch2WithMain.a (compiling CATCH_CONFIG_MAIN
+# took a minute under the sanitizers). The headers every test file parses (Catch2,
+# nlohmann-json, the standard library) are one precompiled header, shared with the MPI
+# tests: a test file's own code is a fraction of what it parses (docs/ci.md).
 enable_testing()
 include(Catch)
+set(SMCTUNE_TEST_PCH <catch2/catch.hpp> <nlohmann/json.hpp> <filesystem> <fstream> <sstream> <string>
+  <vector> <cmath> <algorithm>)
 file(GLOB_RECURSE SMCTUNE_TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp tests/support/*.cpp)
 list(FILTER SMCTUNE_TEST_SOURCES EXCLUDE REGEX "/tests/mpi/")
-add_executable(smctune_tests tests/catch_main.cpp ${SMCTUNE_TEST_SOURCES})
+add_executable(smctune_tests ${SMCTUNE_TEST_SOURCES})
 target_include_directories(smctune_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${XSIMD_INCLUDE_DIR})
-target_link_libraries(smctune_tests PRIVATE smctune_lib smctune_tight_loop Catch2::Catch2)
+target_link_libraries(smctune_tests PRIVATE smctune_lib smctune_tight_loop Catch2::Catch2WithMain)
+target_precompile_headers(smctune_tests PRIVATE ${SMCTUNE_TEST_PCH})
 target_compile_definitions(smctune_tests PRIVATE
   SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMCTUNE_CLI_PATH="$<TARGET_FILE:smctune>")
@@ -268,9 +277,10 @@ catch_discover_tests(smctune_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
 if(SMCTUNE_MPI_ENABLED)
   find_program(SMCTUNE_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
   file(GLOB SMCTUNE_MPI_TEST_SOURCES CONFIGURE_DEPENDS tests/mpi/*_test.cpp)
-  add_executable(smctune_mpi_tests tests/catch_main.cpp ${SMCTUNE_MPI_TEST_SOURCES} tests/support/cli_runner.cpp)
+  add_executable(smctune_mpi_tests ${SMCTUNE_MPI_TEST_SOURCES} tests/support/cli_runner.cpp)
   target_include_directories(smctune_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  target_link_libraries(smctune_mpi_tests PRIVATE smctune_lib Catch2::Catch2)
+  target_link_libraries(smctune_mpi_tests PRIVATE smctune_lib Catch2::Catch2WithMain)
+  target_precompile_headers(smctune_mpi_tests PRIVATE ${SMCTUNE_TEST_PCH})
   target_compile_definitions(smctune_mpi_tests PRIVATE
     SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SMCTUNE_CLI_PATH="$<TARGET_FILE:smctune>"

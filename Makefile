@@ -10,13 +10,17 @@ TUNE_STUDY ?= studies/tune-pendulum.toml
 
 .PHONY: setup configure build run test bench clean sanitize fuzz fuzz-build fuzz-smoke results
 CCACHE_FLAG := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# Ninja (Debian ninja-build) for a build directory configured here for the first time: it
+# starts a module's compilations before the modules below it are archived, so both cores
+# stay busy through the long batch kernels (make's per-target order leaves one idle). A
+# directory configured earlier keeps its generator (cmake refuses to switch).
+generator = $(if $(wildcard $(1)/CMakeCache.txt),,$(shell command -v ninja >/dev/null 2>&1 && echo -G Ninja))
 
 setup:
 	@bash .ci/install-deps
 
 configure: setup
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release \
-	  $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache) >/dev/null
+	@cmake -S . -B $(BUILD_DIR) $(call generator,$(BUILD_DIR)) -DCMAKE_BUILD_TYPE=Release $(CCACHE_FLAG) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
@@ -40,7 +44,9 @@ results: build
 # OpenMPI's own start-up allocations are reported by LeakSanitizer as leaks, and the rank
 # layer is exercised by the MPI tests of `make test`. One batch width (SSE2, every x86-64
 # has it): the three kernels are one template, and each takes minutes under ASan; `make
-# test` covers every width the CPU runs.
+# test` covers every width the CPU runs. -O1 -g1 (line tables, all a sanitizer's stack
+# trace needs): the heaviest file compiles in 80 s instead of 185 s at -O2 -g, and -O1 is
+# the level AddressSanitizer's documentation recommends.
 SANITIZE_DIR   ?= build-sanitize
 # EIGEN_MALLOC_ALREADY_ALIGNED=1: under AddressSanitizer Eigen otherwise switches to its
 # own over-aligned malloc, while prebuilt libraries (pagmo's cmaes, Ceres) allocate Eigen
@@ -51,7 +57,8 @@ export ASAN_OPTIONS  ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1:d
 export UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1
 
 sanitize: setup
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMCTUNE_WITH_MPI=OFF -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) \
+	@cmake -S . -B $(SANITIZE_DIR) $(call generator,$(SANITIZE_DIR)) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSMCTUNE_WITH_MPI=OFF -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)
@@ -67,7 +74,7 @@ FUZZ_CXX           ?= $(shell command -v clang++-14 || command -v clang++)
 FUZZ_CC            ?= $(shell command -v clang-14 || command -v clang)
 
 fuzz-build: setup
-	@CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S fuzz -B $(FUZZ_DIR) -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) >/dev/null
+	@CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S fuzz -B $(FUZZ_DIR) $(call generator,$(FUZZ_DIR)) -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) >/dev/null
 	@cmake --build $(FUZZ_DIR) -j $(JOBS)
 
 fuzz: fuzz-build

@@ -19,8 +19,10 @@ endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
-# Optimised, with debug info and with assertions (no -DNDEBUG).
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+# -O1 with line tables and with assertions (no -DNDEBUG): libFuzzer's recommended
+# flags; a crash's stack trace has file and line, and the library compiles in less than
+# half the time of -O2 -g (the batch kernels dominate).
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -gline-tables-only")
 set(SMCTUNE_FUZZ_SANITIZERS "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer")
 set(CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS} -fsanitize=fuzzer-no-link ${SMCTUNE_FUZZ_SANITIZERS}")
 set(CMAKE_EXE_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS} ${SMCTUNE_FUZZ_SANITIZERS}")
