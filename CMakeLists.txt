@@ -272,6 +272,19 @@ target_compile_definitions(smctune_tests PRIVATE
 add_dependencies(smctune_tests smctune)
 catch_discover_tests(smctune_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
+# `make sanitize` (docs/ci.md): the test and command files are glue around the library and
+# compile a third faster at -O0 under the sanitizers; the test files that instantiate the
+# closed loop themselves (their simulations run in the test's own code) keep -O1. Every
+# file is instrumented all the same.
+option(SMCTUNE_GLUE_AT_O0 "compile the test and command files at -O0 (sanitized builds)" OFF)
+if(SMCTUNE_GLUE_AT_O0)
+  target_compile_options(smctune PRIVATE -O0)
+  target_compile_options(smctune_tests PRIVATE -O0)
+  set_source_files_properties(tests/batch_simulation_test.cpp tests/closed_loop_test.cpp tests/plant_test.cpp
+    tests/rk4_test.cpp tests/vector_math_test.cpp tests/sim/actuator_test.cpp tests/sim/rig_batch_test.cpp
+    tests/sim/rig_closed_loop_test.cpp tests/sim/sensor_test.cpp PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
+endif()
+
 # Multi-rank end-to-end tests (tests/mpi/): `mpirun -np 2` against one process. Their own
 # executable so that each test carries a timeout (a hang is a failure, not a stuck CI).
 if(SMCTUNE_MPI_ENABLED)

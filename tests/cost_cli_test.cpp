@@ -24,11 +24,13 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// tune-pendulum on a 1 s horizon, 8 evaluations (fast; requirements kept).
+// tune-pendulum on a 1 s horizon, 2 scenarios, 8 evaluations (fast; requirements kept).
 std::string short_tune_study() {
   return "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) +
          "/studies/tune-pendulum.toml\"\nname = \"cost-check\"\n"
          "[simulation]\nhorizon = 1.0\n"
+         "[tune]\nscenario_set = \"tiny\"\nheldout_set = \"tiny\"\n"
+         "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
          "[[tune.stage]]\nalgorithm = \"LN_COBYLA\"\nmax_evaluations = 8\ninitial_step = 0.1\n";
 }
 
@@ -84,7 +86,7 @@ TEST_CASE("cost: the tune's evaluations, bit for bit, and phi's feasibility-firs
   const std::size_t n = header[0]["dimension"].get<std::size_t>();
   REQUIRE(header[0]["coordinates"].size() == n);
   REQUIRE(header[0]["baseline"].size() == n);
-  CHECK(header[0]["scenario_set"] == "wide");
+  CHECK(header[0]["scenario_set"] == "tiny");  // the test study's tuning set
   const std::size_t m = header[0]["constraints"].size();
   CHECK(m == 9);  // tune-pendulum's requirements
 

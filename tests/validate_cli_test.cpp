@@ -1,4 +1,4 @@
-// `smctune validate` end to end on a small tune (1 s horizon, 8 evaluations): every
+// `smctune validate` end to end on a small tune (1 s horizon, 2 scenarios, 8 evaluations): every
 // requirement gets a worst case for the tuned and the baseline gains, consistent with its
 // own numbers (margin = -(value - limit) / |limit|, violated iff margin < 0), the search's
 // evaluations within the budget, the interval around the sample estimate; the same bytes
@@ -22,6 +22,8 @@ std::string small_study() {
   return "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) +
          "/studies/tune-pendulum.toml\"\nname = \"validate-check\"\n"
          "[simulation]\nhorizon = 1.0\n"
+         "[tune]\nscenario_set = \"tiny\"\nheldout_set = \"tiny\"\n"
+         "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
          "[[tune.stage]]\nalgorithm = \"LN_COBYLA\"\nmax_evaluations = 8\ninitial_step = 0.1\n"
          "[validate]\nsamples = 24\nmax_evaluations = 12\ndelay_samples = [0, 2]\n";
 }
