@@ -105,6 +105,19 @@ TEST_CASE("result folder: staged entries replace theirs, other entries stay, a f
     folder.commit();
   }
   CHECK(tree(dir / "fresh") == std::map<std::string, std::string>{{"x", "x"}});
+  {
+    // A bare name (`--out run2`) is a folder in the working directory.
+    const fs::path cwd = fs::current_path();
+    fs::current_path(dir);
+    {
+      ResultFolder folder("run2");
+      test::write_text((folder.staging() / "x").string(), "x");
+      folder.commit();
+    }
+    fs::current_path(cwd);
+  }
+  CHECK(tree(dir / "run2") == std::map<std::string, std::string>{{"x", "x"}});
+  CHECK(beside(dir, "run2") == std::vector<std::string>{"run2"});
   test::write_text((dir / "file").string(), "");
   CHECK_THROWS_WITH(ResultFolder(dir / "file"), Contains("cannot create the output directory: Not a directory"));
   fs::remove_all(dir);

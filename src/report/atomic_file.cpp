@@ -35,7 +35,8 @@ int write_everything(int fd, std::string_view content) {
 }
 
 // The path of the folder `target` names, without a trailing separator; ".", ".." and
-// paths ending in them made absolute, so that a sibling "<name>.tmp-<pid>" exists.
+// paths ending in them made absolute, a bare name ("run") taken in the working
+// directory ("./run"), so that a sibling "<name>.tmp-<pid>" exists.
 std::filesystem::path folder_path(const std::filesystem::path& target) {
   std::filesystem::path p = target;
   while (!p.empty() && !p.has_filename() && p != p.root_path()) p = p.parent_path();  // "dir/" -> "dir"
@@ -43,6 +44,7 @@ std::filesystem::path folder_path(const std::filesystem::path& target) {
     p = std::filesystem::absolute(p.empty() ? std::filesystem::path(".") : p).lexically_normal();
     if (!p.has_filename()) p = p.parent_path();
   }
+  if (p.is_relative() && !p.has_parent_path()) p = std::filesystem::path(".") / p;  // "run": ./run
   if (!p.has_filename() || !p.has_parent_path())
     throw std::runtime_error(target.string() + ": cannot create the output directory: a result folder needs a parent "
                              "folder (not the root directory)");
