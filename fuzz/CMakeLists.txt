@@ -29,6 +29,18 @@ set(CMAKE_EXE_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS} ${SMCTUNE_FUZZ_SANITIZERS}
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. smctune EXCLUDE_FROM_ALL)
 
+# No target simulates, evaluates or fits: the files that instantiate the closed loop, the
+# evaluator and the fits are linked (the study module depends on them) but never run by a
+# fuzz input. They compile at -O0, instrumented all the same, which saves about two
+# minutes of the fuzz build (docs/ci.md); a parser that reached them would still be
+# checked, only more slowly.
+set_property(SOURCE
+  ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/batch_kernel_avx512.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/batch_kernel_avx2.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/batch_kernel_sse2.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/simulation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/reaching_time.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../src/evaluate/evaluator.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../src/fit/gain_surrogate.cpp
+  DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/.. APPEND PROPERTY COMPILE_OPTIONS -O0)
+
 # The library target that holds the study parser and the evaluation log.
 if(TARGET smctune_lib)
   set(SMCTUNE_FUZZ_LINK smctune_lib)
