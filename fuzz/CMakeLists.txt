@@ -31,8 +31,8 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. smctune EXCLUDE_FROM_ALL)
 
 # No target simulates, evaluates or fits: the files that instantiate the closed loop, the
 # evaluator and the fits are linked (the study module depends on them) but never run by a
-# fuzz input. They compile at -O0, instrumented all the same, which saves about two
-# minutes of the fuzz build (docs/ci.md); a parser that reached them would still be
+# fuzz input. They compile at -O0, instrumented all the same (the fuzz build: 718 -> 663
+# CPU-s, 363 -> 334 s wall, docs/ci.md); a parser that reached them would still be
 # checked, only more slowly.
 set_property(SOURCE
   ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/batch_kernel_avx512.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../src/sim/batch_kernel_avx2.cpp

@@ -17,22 +17,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/short_tune_pendulum_study.hpp"
 #include "support/study_text.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
 
 namespace {
-
-// tune-pendulum on a 1 s horizon, 2 scenarios, 8 evaluations (fast; requirements kept).
-std::string short_tune_study() {
-  return "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) +
-         "/studies/tune-pendulum.toml\"\nname = \"cost-check\"\n"
-         "[simulation]\nhorizon = 1.0\n"
-         "[tune]\nscenario_set = \"tiny\"\nheldout_set = \"tiny\"\n"
-         "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
-         "[[tune.stage]]\nalgorithm = \"LN_COBYLA\"\nmax_evaluations = 8\ninitial_step = 0.1\n";
-}
 
 struct LoggedPoint {
   std::vector<double> y;
@@ -73,7 +64,7 @@ std::vector<nlohmann::json> json_lines(const std::string& text) {
 
 TEST_CASE("cost: the tune's evaluations, bit for bit, and phi's feasibility-first order", "[cost][cli]") {
   const std::string dir = test::temporary_directory("cost");
-  test::write_text(dir + "/s.toml", short_tune_study());
+  test::write_text(dir + "/s.toml", test::short_tune_pendulum_study("cost-check"));
   const auto tuned = test::run_cli("tune '" + dir + "/s.toml' --quiet --no-report --out '" + dir + "/tune'");
   INFO(tuned.err);
   REQUIRE((tuned.exit_code == 0 || tuned.exit_code == 3));
@@ -128,7 +119,7 @@ TEST_CASE("cost: the tune's evaluations, bit for bit, and phi's feasibility-firs
 
 TEST_CASE("cost: a malformed line is refused with its line number", "[cost][cli]") {
   const std::string dir = test::temporary_directory("cost-bad");
-  test::write_text(dir + "/s.toml", short_tune_study());
+  test::write_text(dir + "/s.toml", test::short_tune_pendulum_study("cost-check"));
   for (const auto& [text, message] :
        std::vector<std::pair<std::string, std::string>>{{"0.5 0.5\n", "stdin:1: 2 numbers, expected"},
                                                          {"\n0.5 x\n", "stdin:2: 'x' is not a number"},

@@ -12,27 +12,16 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/short_tune_pendulum_study.hpp"
 #include "support/study_text.hpp"
 
 using namespace smctune;
 
-namespace {
-
-std::string small_study() {
-  return "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) +
-         "/studies/tune-pendulum.toml\"\nname = \"validate-check\"\n"
-         "[simulation]\nhorizon = 1.0\n"
-         "[tune]\nscenario_set = \"tiny\"\nheldout_set = \"tiny\"\n"
-         "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
-         "[[tune.stage]]\nalgorithm = \"LN_COBYLA\"\nmax_evaluations = 8\ninitial_step = 0.1\n"
-         "[validate]\nsamples = 24\nmax_evaluations = 12\ndelay_samples = [0, 2]\n";
-}
-
-}  // namespace
-
 TEST_CASE("validate: a worst case per requirement and gain set, consistent and deterministic", "[validate][cli]") {
   const std::string dir = test::temporary_directory("validate");
-  test::write_text(dir + "/s.toml", small_study());
+  test::write_text(dir + "/s.toml",
+                   test::short_tune_pendulum_study("validate-check",
+                                                   "[validate]\nsamples = 24\nmax_evaluations = 12\ndelay_samples = [0, 2]\n"));
   const auto tuned = test::run_cli("tune '" + dir + "/s.toml' --quiet --no-report --out '" + dir + "/run'");
   INFO(tuned.err);
   REQUIRE((tuned.exit_code == 0 || tuned.exit_code == 3));
