@@ -232,10 +232,10 @@ TEST_CASE("study names: a name is one folder under results/, anything else is re
   fs::remove_all(dir);
 }
 
-TEST_CASE("command line: --out '' and a --seed outside 0 <= S <= 2^63 - 1 are refused with exit 2", "[bounds][cli]") {
+TEST_CASE("command line: --out '' and a --seed or --scenario-seed outside 0 <= S <= 2^63 - 1 are refused with exit 2", "[bounds][cli]") {
   const std::string dir = test::temporary_directory("bounds-options");
   const std::string empty_out = "--out: rule a non-empty directory path, got ''";
-  const std::string seed_rule = "--seed: key 'study.seed': rule an integer 0 <= seed <= 9223372036854775807, got '";
+  const std::string seed_rule = "--seed: key 'tune.seed': rule an integer 0 <= seed <= 9223372036854775807, got '";
   const std::string sim = "studies/paper-pendulum.toml";
   for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"simulate", sim, "--out", ""}, empty_out},
@@ -243,7 +243,9 @@ TEST_CASE("command line: --out '' and a --seed outside 0 <= S <= 2^63 - 1 are re
            {{"simulate", sim, "--seed", "-1", "--out", dir + "/out"}, seed_rule + "-1'"},
            {{"simulate", sim, "--seed", "9223372036854775808", "--out", dir + "/out"}, seed_rule + "9223372036854775808'"},
            {{"simulate", sim, "--seed", "99999999999999999999", "--out", dir + "/out"}, seed_rule + "99999999999999999999'"},
-           {{"simulate", sim, "--seed", "1e3", "--out", dir + "/out"}, seed_rule + "1e3'"}}) {
+           {{"simulate", sim, "--seed", "1e3", "--out", dir + "/out"}, seed_rule + "1e3'"},
+           {{"simulate", sim, "--scenario-seed", "-1", "--out", dir + "/out"},
+            "--scenario-seed: key 'scenarios.seed': rule an integer 0 <= seed <= 9223372036854775807, got '-1'"}}) {
     const TimedRun r = timed(args);
     INFO(r.run.err);
     CHECK(r.run.exit_code == 2);

@@ -48,7 +48,7 @@ nlohmann::json without_provenance(nlohmann::json j) {
 
 TEST_CASE("simulate.json records provenance, outside it two runs are identical", "[cli][provenance]") {
   const std::string dir = test::temporary_directory("provenance-simulate");
-  const std::string flags = " --law pdprl --set horizon=0.5 --set gamma1=1.1 --seed 3";
+  const std::string flags = " --law pdprl --set horizon=0.5 --set gamma1=1.1 --scenario-seed 3";
   const auto a = test::run_cli("simulate studies/paper-pendulum-disturbed.toml" + flags + " --out '" + dir + "/a'");
   const auto b = test::run_cli("simulate studies/paper-pendulum-disturbed.toml" + flags + " --out '" + dir + "/b'");
   INFO(a.err);
@@ -77,6 +77,19 @@ TEST_CASE("simulate.json records provenance, outside it two runs are identical",
   // Outside "provenance": byte-identical.
   CHECK(without_provenance(ja).dump(2) == without_provenance(jb).dump(2));
   CHECK(ja["seed"] == 3);
+  CHECK(p["scenario_seed_option"] == true);
+  CHECK(p["search_seed"] == 1);  // the study's: simulate searches nothing
+  // --seed seeds searches only: simulate's numbers stay those of the study's seed.
+  const auto d = test::run_cli("simulate studies/paper-pendulum-disturbed.toml --law pdprl --set horizon=0.5 "
+                               "--set gamma1=1.1 --out '" + dir + "/d'");
+  const auto e = test::run_cli("simulate studies/paper-pendulum-disturbed.toml --law pdprl --set horizon=0.5 "
+                               "--set gamma1=1.1 --seed 3 --out '" + dir + "/e'");
+  REQUIRE(d.exit_code == 0);
+  REQUIRE(e.exit_code == 0);
+  const auto jd = nlohmann::json::parse(read_bytes(dir + "/d/simulate.json"));
+  const auto je = nlohmann::json::parse(read_bytes(dir + "/e/simulate.json"));
+  CHECK(without_provenance(jd).dump(2) == without_provenance(je).dump(2));
+  CHECK(je["provenance"]["search_seed"] == 3);
   // --json on stdout prints the runs alone (as before), identical across runs.
   const auto c = test::run_cli("simulate studies/paper-pendulum-disturbed.toml" + flags + " --json --out '" + dir + "/c'");
   REQUIRE(c.exit_code == 0);

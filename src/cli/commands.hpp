@@ -24,8 +24,10 @@ struct CommonOptions {
   bool json = false;                   // one JSON document on stdout, nothing else
   std::string out_dir;                 // default results/<study name>
   int threads = 0;                     // 0: all cores
-  std::uint64_t seed = 0;              // 0 with seed_given = false: the study's seed
+  std::uint64_t seed = 0;              // --seed: the search seed (seed_given false: the study's)
   bool seed_given = false;
+  std::uint64_t scenario_seed = 0;     // --scenario-seed: the problem seed (given false: the study's)
+  bool scenario_seed_given = false;
   bool quiet = false;
   bool no_report = false;              // --no-report (tune, pareto, fit, evaluate)
 };
@@ -33,10 +35,10 @@ struct CommonOptions {
 /// The check of every --out: a non-empty path (--out '' is refused, exit 2).
 CLI::Validator non_empty_out_dir();
 
-/// Adds study/--set/--json/--out/--threads/--seed/--quiet to a subcommand.
+/// Adds study/--set/--json/--out/--threads/--seed/--scenario-seed/--quiet to a subcommand.
 void add_common_options(CLI::App& command, CommonOptions& options, bool study_required = true);
 
-/// Loads options.study_path, applies the overrides and --seed. Throws StudyError.
+/// Loads options.study_path, applies the overrides, --scenario-seed and --seed. Throws StudyError.
 Study load_study_with_overrides(const CommonOptions& options);
 
 /// What makes two tuning runs "the same run" for --resume: the study text, the

@@ -27,29 +27,41 @@ void add_common_options(CLI::App& command, CommonOptions& o, bool study_required
   command.add_option("--out", o.out_dir, "output directory (default results/<study name>)")
       ->check(non_empty_out_dir());
   command.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  // The rule of `--set seed=` and of [study] seed: a decimal integer 0 <= S <= 2^63 - 1
-  // (TOML's integers), read as signed so that -1 is refused, not wrapped to 2^64 - 1, and
-  // an out-of-range value refused, not saturated.
-  command.add_option_function<std::string>(
-      "--seed",
-      [&o](const std::string& text) {
-        std::int64_t s = 0;
-        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), s);
-        if (text.empty() || error != std::errc() || end != text.data() + text.size() || s < 0)
-          throw CLI::ValidationError("--seed", "key 'study.seed': rule an integer 0 <= seed <= 9223372036854775807, got '" +
-                                                   text + "'");
-        o.seed = static_cast<std::uint64_t>(s);
-        o.seed_given = true;
-      },
-      "override the study's seed (0 <= S <= 2^63 - 1)")
-      ->type_name("S");
+  // The rule of --seed, --scenario-seed, `--set seed=` and of [study], [scenarios] and
+  // [tune] seed: a decimal integer 0 <= S <= 2^63 - 1 (TOML's integers), read as signed
+  // so that -1 is refused, not wrapped to 2^64 - 1, and an out-of-range value refused,
+  // not saturated.
+  const auto seed_option = [&command](const char* name, const char* key, std::uint64_t& seed, bool& given,
+                                      const char* help) {
+    command
+        .add_option_function<std::string>(
+            name,
+            [name, key, &seed, &given](const std::string& text) {
+              std::int64_t s = 0;
+              const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), s);
+              if (text.empty() || error != std::errc() || end != text.data() + text.size() || s < 0)
+                throw CLI::ValidationError(name, std::string("key '") + key +
+                                                     "': rule an integer 0 <= seed <= 9223372036854775807, got '" +
+                                                     text + "'");
+              seed = static_cast<std::uint64_t>(s);
+              given = true;
+            },
+            help)
+        ->type_name("S");
+  };
+  seed_option("--seed", "tune.seed", o.seed, o.seed_given,
+              "the search seed: optimisers and gain samples only; the scenarios, noise streams and the baseline's "
+              "numbers stay (0 <= S <= 2^63 - 1)");
+  seed_option("--scenario-seed", "scenarios.seed", o.scenario_seed, o.scenario_seed_given,
+              "the problem seed: random scenario draws and every noise stream (0 <= S <= 2^63 - 1)");
   command.add_flag("--quiet", o.quiet, "no progress output");
 }
 
 Study load_study_with_overrides(const CommonOptions& o) {
   Study study = load_study(o.study_path);
   apply_overrides(study, o.overrides);  // all of them, then one validation
-  if (o.seed_given) set_study_seed(study, o.seed);
+  if (o.scenario_seed_given) set_scenario_seed(study, o.scenario_seed);
+  if (o.seed_given) set_search_seed(study, o.seed);
   return study;
 }
 
@@ -64,7 +76,11 @@ std::string run_fingerprint(const CommonOptions& o, const Study& study) {
   }
   text << "\n--\n";
   for (const auto& s : o.overrides) text << "--set " << s << "\n";
-  text << "seed " << study.seed << "\nsmctune " << SMCTUNE_VERSION << "\n";
+  // "seed" is the search seed; the problem seed only when it differs (so that a folder
+  // of a study with one seed resumes across this split).
+  text << "seed " << study.search_seed << "\n";
+  if (study.seed != study.search_seed) text << "scenario_seed " << study.seed << "\n";
+  text << "smctune " << SMCTUNE_VERSION << "\n";
   return text.str();
 }
 

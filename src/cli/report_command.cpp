@@ -38,7 +38,10 @@ void finish_run_folder(const std::string& verb, const CommonOptions& common, con
   record.verb = verb;
   record.overrides = common.overrides;
   record.options = options;
-  nlohmann::json provenance = provenance_json(gather_provenance(common.threads, false));
+  Provenance gathered = gather_provenance(common.threads, false);
+  gathered.search_seed = study.search_seed;
+  gathered.scenario_seed = study.seed;
+  nlohmann::json provenance = provenance_json(gathered);
   provenance.erase("resumed");
   provenance.erase("backend");
   provenance.erase("batch_width");

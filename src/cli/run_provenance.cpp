@@ -15,11 +15,16 @@ nlohmann::json run_provenance(const CommonOptions& options, const Study& study) 
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(f.bytes)));
     files.push_back({{"path", f.path.string()}, {"bytes", f.bytes.size()}, {"fnv1a64", hash}});
   }
-  nlohmann::json provenance = provenance_json(gather_provenance(options.threads, false));
+  Provenance gathered = gather_provenance(options.threads, false);
+  gathered.search_seed = study.search_seed;
+  gathered.scenario_seed = study.seed;
+  nlohmann::json provenance = provenance_json(gathered);
   provenance.erase("resumed");  // simulate and evaluate never resume
   provenance["study_files"] = files;
   provenance["overrides"] = options.overrides;
-  provenance["seed"] = study.seed;
+  // simulate and evaluate search nothing: their numbers follow the problem seed alone.
+  provenance["seed"] = study.seed;                       // the problem seed ([scenarios] seed)
+  provenance["scenario_seed_option"] = options.scenario_seed_given;
   provenance["seed_option"] = options.seed_given;
   provenance["rig"] = rig_json(study.simulation.rig, study.controller.velocity);
   return provenance;

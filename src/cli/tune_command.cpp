@@ -101,6 +101,8 @@ void run_tune(const TuneOptions& o) {
   Provenance provenance = gather_provenance(o.common.threads, o.resume);
   provenance.backend = to_string(problem.tuning->backend());
   provenance.batch_width = problem.tuning->batch_width();
+  provenance.search_seed = study.search_seed;
+  provenance.scenario_seed = study.seed;
   // One result set, staged beside out_dir (which holds the checkpoint log), then moved
   // in entry by entry with tuned.json last, every move undone on a failure
   // (report/atomic_file.hpp): never a tuned.json without its history.csv.

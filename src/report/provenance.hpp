@@ -2,6 +2,7 @@
 // Where and with what a result was computed: gathered once per run by the command line
 // (src/cli/provenance.cpp) and written by report/ into a separate "provenance" object,
 // outside which every output is byte-identical for the same study and seed.
+#include <cstdint>
 #include <string>
 
 namespace smctune {
@@ -23,6 +24,8 @@ struct Provenance {
   std::string host;                     // gethostname(2)
   std::string backend = "scalar";       // --backend as run: scalar | batch (docs/batch-backend.md)
   int batch_width = 0;                  // lanes per batch (0: scalar)
+  std::uint64_t search_seed = 1;        // the optimisers' seed (Study::search_seed, --seed)
+  std::uint64_t scenario_seed = 1;      // the problem's: scenario draws, noise (Study::seed, --scenario-seed)
 };
 
 }  // namespace smctune

@@ -10,6 +10,8 @@ nlohmann::json provenance_json(const Provenance& p) {
           {"mpi_ranks", p.ranks},
           {"backend", p.backend},
           {"batch_width", p.batch_width},
+          {"search_seed", p.search_seed},
+          {"scenario_seed", p.scenario_seed},
           {"git_commit", p.git_commit},
           {"git_dirty", p.git_dirty},
           {"smctune", p.smctune},

@@ -59,14 +59,17 @@ void write_run_record(const std::filesystem::path& dir, const Study& study, cons
     }
     main_copy = layout.front();
   }
-  const nlohmann::json doc = {{"verb", record.verb},
-                              {"study_name", study.name},
-                              {"study", main_copy.generic_string()},
-                              {"study_files", files},
-                              {"overrides", record.overrides},
-                              {"seed", study.seed},
-                              {"options", record.options},
-                              {"provenance", record.provenance}};
+  // "seed" is the search seed; "scenario_seed" (the problem's) only when it differs, so
+  // that the record of a one-seed study keeps its bytes.
+  nlohmann::json doc = {{"verb", record.verb},
+                        {"study_name", study.name},
+                        {"study", main_copy.generic_string()},
+                        {"study_files", files},
+                        {"overrides", record.overrides},
+                        {"seed", study.search_seed},
+                        {"options", record.options},
+                        {"provenance", record.provenance}};
+  if (study.seed != study.search_seed) doc["scenario_seed"] = study.seed;
   write_file_atomic(dir / "run.json", doc.dump(2) + "\n");
 }
 
@@ -126,6 +129,10 @@ LoadedRun load_run_record(const std::filesystem::path& dir) {
   if (r.contains("study_name") && r["study_name"].is_string()) run.study.name = r["study_name"].get<std::string>();
   apply_overrides(run.study, overrides);
   set_study_seed(run.study, r["seed"].get<std::uint64_t>());
+  if (r.contains("scenario_seed")) {
+    if (!r["scenario_seed"].is_number_unsigned()) corrupt("scenario_seed is not an unsigned integer");
+    set_scenario_seed(run.study, r["scenario_seed"].get<std::uint64_t>());
+  }
   return run;
 }
 

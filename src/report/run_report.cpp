@@ -43,6 +43,8 @@ std::string regenerate_command(const json& record, const fs::path& dir) {
                         record["study_files"][0]["path"].get<std::string>();
   for (const auto& o : record["overrides"]) command += " --set " + o.get<std::string>();
   command += " --seed " + std::to_string(record["seed"].get<std::uint64_t>());
+  if (record.contains("scenario_seed"))
+    command += " --scenario-seed " + std::to_string(record["scenario_seed"].get<std::uint64_t>());
   const json options = record.value("options", json::object());
   if (options.contains("scenario_set") && !options["scenario_set"].get<std::string>().empty())
     command += " --scenarios " + options["scenario_set"].get<std::string>();
@@ -230,7 +232,9 @@ PreparedRunReport prepare(const fs::path& dir) {
   }
   md += "Overrides (`--set`): " +
         (run.record["overrides"].empty() ? std::string("none") : run.record["overrides"].dump()) + "; seed " +
-        std::to_string(run.study.seed) + ".\n\n";
+        std::to_string(run.study.search_seed) +
+        (run.study.seed != run.study.search_seed ? ", scenario seed " + std::to_string(run.study.seed) : std::string()) +
+        ".\n\n";
   md += std::string(report_provenance_marker) + "\n\n## Provenance\n\n";
   std::vector<std::vector<std::string>> rows;
   flatten(run.record["provenance"], "", rows);

@@ -249,8 +249,10 @@ ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::s
           refuse(set.at, path, "at most 1000000 scenarios per set", number_text(size));
         spec.sets.push_back(std::move(set));
       }
+    } else if (key == "seed") {
+      // The problem seed: read (and checked) by parse_study, before the noise terms.
     } else {
-      refuse(where(origin, v), "scenarios." + key, "known keys: default, disturbances, rigs, sets", node_text(v));
+      refuse(where(origin, v), "scenarios." + key, "known keys: seed, default, disturbances, rigs, sets", node_text(v));
     }
   }
   // Profile names used by the sets must exist.

@@ -463,6 +463,19 @@ Study parse_study(std::string_view text, const std::string& origin) {
     apply(study, *find_spec("study", "seed"), to_value(*s, ValueType::integer, where(origin, s->source()), "study.seed"),
           where(origin, s->source()));
   }
+  // Then the problem's and the optimisers' own seeds, [scenarios] seed and [tune] seed
+  // (same rule as [study] seed), before any noise term derives its stream from the first
+  // (the section readers pass over the key).
+  for (const std::string section : {"scenarios", "tune"}) {
+    const toml::table* table = doc[section].as_table();
+    const toml::node* s = table ? table->get("seed") : nullptr;
+    if (!s) continue;
+    const std::string key = section + ".seed", at = where(origin, s->source());
+    const auto value = std::get<std::int64_t>(to_value(*s, ValueType::integer, at, key));
+    if (value < 0) refuse(at, key, "seed >= 0", node_text(*s));
+    if (section == "scenarios") set_scenario_seed(study, static_cast<std::uint64_t>(value));
+    else set_search_seed(study, static_cast<std::uint64_t>(value));
+  }
   bool x1_seen = false;
   for (const auto& [section_key, section_node] : doc) {
     const std::string section(section_key.str());
@@ -694,10 +707,17 @@ std::optional<std::string> real_parameter_rule_violation(std::string_view name, 
 }
 
 void set_study_seed(Study& study, std::uint64_t seed) {
+  set_scenario_seed(study, seed);
+  set_search_seed(study, seed);
+}
+
+void set_scenario_seed(Study& study, std::uint64_t seed) {
   study.seed = seed;
   for (std::size_t i = 0; i < study.disturbance.size(); ++i)
     if (study.disturbance[i].seed_from_study) study.disturbance[i].seed = disturbance_seed(seed, i);
 }
+
+void set_search_seed(Study& study, std::uint64_t seed) { study.search_seed = seed; }
 
 std::vector<std::string> overridable_parameters() {
   std::vector<std::string> out;

@@ -59,7 +59,14 @@ struct Study {
   std::string description;
   std::filesystem::path source;  // the file it was read from (empty: built in code)
   std::vector<StudySourceFile> files;  // that file, then every study it extends (in order)
+  // Two seeds, so that a search can be repeated on the same problem (docs/study-files.md
+  // "Seeds"): `seed` is the problem's, every random draw that defines what is simulated
+  // (random scenario axes without their own seed, noise terms and measurement noise
+  // streams); `search_seed` is the optimisers' (pagmo, NLopt, the surrogate's gain
+  // samples). [study] seed sets both; [scenarios] seed (or --scenario-seed) the first,
+  // [tune] seed (or --seed) the second.
   std::uint64_t seed = 1;
+  std::uint64_t search_seed = 1;
 
   PlantParams plant;
   PlantState<double> x0{};                  // rad, rad/s, m, m/s
@@ -117,10 +124,17 @@ void apply_overrides(Study& study, const std::vector<std::string>& assignments);
 /// apply_overrides with one assignment.
 void apply_override(Study& study, std::string_view assignment);
 
-/// Sets the study seed and re-derives every noise stream that comes from it (the
-/// [[disturbance]] noise terms without their own `seed`): what `--seed` and
-/// `--set seed=` do.
+/// Sets both seeds ([study] seed, `--set seed=`): set_scenario_seed and set_search_seed.
 void set_study_seed(Study& study, std::uint64_t seed);
+
+/// Sets the problem seed and re-derives every noise stream that comes from it (the
+/// [[disturbance]] noise terms without their own `seed`): [scenarios] seed,
+/// `--scenario-seed`.
+void set_scenario_seed(Study& study, std::uint64_t seed);
+
+/// Sets the optimisers' seed only ([tune] seed, `--seed`): the scenarios, the baseline's
+/// numbers and every noise stream stay as they are.
+void set_search_seed(Study& study, std::uint64_t seed);
 
 /// Cross-key rules (continuity constraint, fixed-time condition, ...). Throws StudyError.
 void validate_study(const Study& study);

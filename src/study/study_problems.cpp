@@ -17,7 +17,7 @@ TuneProblem tune_problem(const Study& study, const BackendOptions& backend) {
   }
   EvaluationInputs tuning = evaluation_inputs(study, settings.scenario_set);
   tuning.backend = backend;
-  TuneProblem problem = TuneProblem::build(study.name, study.seed, settings, study.controller, study.fixed_time, tuning,
+  TuneProblem problem = TuneProblem::build(study.name, study.search_seed, settings, study.controller, study.fixed_time, tuning,
                                            heldout, study.requirements);
   // On a rig, the held-out set also without it: what the ideal model would have said.
   const bool on_rig = !study.simulation.rig.ideal() || study.controller.velocity.kind != VelocityEstimate::exact;
@@ -38,7 +38,7 @@ ParetoProblem pareto_problem(const Study& study, const BackendOptions& backend) 
                      ": key 'tune': rule `smctune pareto` searches with the study's [tune] section, got none");
   ParetoProblem p;
   p.study = study.name;
-  p.seed = study.seed;
+  p.seed = study.search_seed;  // the methods' seeds; the scenarios keep study.seed
   p.settings = *study.pareto;
   p.tune = *study.tune;
   p.baseline = study.controller;
@@ -56,7 +56,7 @@ ParetoProblem pareto_problem(const Study& study, const BackendOptions& backend) 
 ReachingFitInputs reaching_fit_inputs(const Study& study) {
   ReachingFitInputs in;
   in.study = study.name;
-  in.seed = study.seed;
+  in.seed = study.search_seed;  // the surrogate's gain samples; the scenarios keep study.seed
   in.settings = study.fit;
   in.laws = study.laws;
   in.closed_loop = study.closed_loop(study.laws.front());

@@ -287,9 +287,11 @@ TuneSettings parse_tune_section(const toml::table& section, const std::string& o
       parse_fixed_table(s, v, origin);
     } else if (key == "stage") {
       stages = &v;
+    } else if (key == "seed") {
+      // The optimisers' seed: read (and checked) by parse_study with the other seeds.
     } else {
       refuse(at, key,
-             "unknown key in [tune] (known: law, constraint, equality_tolerance, fixed_time, max_time, "
+             "unknown key in [tune] (known: seed, law, constraint, equality_tolerance, fixed_time, max_time, "
              "nonfinite_cost, scenario_set, heldout_set, reach_time_max, reach_time_model, reach_time_penalty, free, "
              "fixed, stage)",
              text_of(v));

@@ -55,7 +55,8 @@ TuneProblem TuneProblem::build(std::string study, std::uint64_t seed, const Tune
   p.space = ParameterSpace::build(baseline, study_fixed_time, settings);
   p.tuning = std::make_shared<const Evaluator>(tuning);
   if (heldout) p.heldout = std::make_shared<const Evaluator>(*heldout);
-  p.reach_limit = ReachTimeConstraint::from_settings(settings, p.space.fixed_time(), seed);
+  // The surrogate's training gains are part of the problem: drawn from the problem seed.
+  p.reach_limit = ReachTimeConstraint::from_settings(settings, p.space.fixed_time(), tuning.seed);
   return p;
 }
 

@@ -39,7 +39,7 @@ namespace smctune {
 /// baseline scales computed), so a bad set refuses before anything is written.
 struct TuneProblem {
   std::string study;                            // the study's name
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;                       // the optimisers' (Study::search_seed); the scenarios have their own
   TuneSettings settings;
   ParameterSpace space;                         // settings around the study's controller
   std::shared_ptr<const Evaluator> tuning;      // the [tune].scenario_set
