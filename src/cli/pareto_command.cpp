@@ -1,9 +1,13 @@
-// smctune pareto STUDY [--resume] [--set ...] [--threads N] [--seed S] [--quiet] [--json] [--out DIR]
-//                      [--backend scalar|batch] [--batch-width W] [--no-report]
+// smctune pareto STUDY [--resume] [--set ...] [--threads N] [--seed S] [--scenario-seed P] [--quiet]
+//                      [--json] [--out DIR] [--backend scalar|batch] [--batch-width W] [--no-report]
+//                      [--repeats R]
 // The speed-versus-chattering fronts of every law of the study's [pareto] table by every
 // method (src/tune/pareto_study.hpp): pareto.json, pareto.csv, the figures, and one
 // evaluation log per run (<out>/<law>_<method>.log, the checkpoint `--resume` replays).
 // SIGINT: the evaluation in progress finishes, the runs done so far are written, exit 130.
+// --repeats R: seeds S + 1 ... S + R - 1 into <out>/repeats/seed-<s>/, then repeats.json,
+// repeats.csv and the report's "Repeats" section: each (law, method)'s and each law's
+// hypervolume, mean and 95 % interval, and which methods' intervals separate.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -16,9 +20,12 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "cli/repeats.hpp"
 #include "report/atomic_file.hpp"
 #include "report/evaluation_log.hpp"
 #include "report/pareto_report.hpp"
+#include "report/repeats_report.hpp"
+#include "report/run_report.hpp"
 #include "study/study_problems.hpp"
 
 namespace smctune::cli {
@@ -37,6 +44,7 @@ struct ParetoOptions {
   CommonOptions common;
   BackendChoice backend;
   bool resume = false;
+  int repeats = 1;  // --repeats R: R search seeds on the same problem
 };
 
 std::string upper(std::string_view s) {
@@ -87,7 +95,14 @@ void print_summary(const nlohmann::json& doc, const std::filesystem::path& out_d
               out_dir.string().c_str());
 }
 
-void run_pareto(const ParetoOptions& o) {
+enum class ParetoPrint { summary, line, none };
+
+struct ParetoOutcome {
+  nlohmann::json document;  // pareto.json
+  std::filesystem::path out_dir;
+};
+
+ParetoOutcome run_pareto_once(const ParetoOptions& o, ParetoPrint print) {
   const auto started = std::chrono::steady_clock::now();
   const Study study = load_study_with_overrides(o.common);
   std::optional<tbb::global_control> threads;
@@ -136,10 +151,68 @@ void run_pareto(const ParetoOptions& o) {
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
                       simulator_json(backend_options(o.backend)));
   folder.commit({"pareto.json"});
-  if (o.common.json) std::cout << doc.dump(2) << '\n';
-  else print_summary(doc, out_dir);
+  if (print == ParetoPrint::summary && o.common.json) std::cout << doc.dump(2) << '\n';
+  else if (print == ParetoPrint::summary) print_summary(doc, out_dir);
+  else if (print == ParetoPrint::line)
+    std::printf("repeat with search seed %llu: %zu runs (%s)\n", static_cast<unsigned long long>(study.search_seed),
+                doc["runs"].size(), out_dir.string().c_str());
   std::fflush(stdout);
   if (result->interrupted) throw Interrupted("partial fronts written to " + out_dir.string() + "; continue with --resume");
+  return {doc, out_dir};
+}
+
+// Hypervolume of every (law, method) run and of every law's front ("all") of one repeat.
+void add_repeat(RepeatSummary& summary, const nlohmann::json& doc, std::uint64_t seed, const std::string& folder) {
+  const auto add = [&](const std::string& law, const std::string& method, double hypervolume) {
+    for (RepeatSeries& s : summary.series)
+      if (s.group == law && s.method == method) {
+        s.runs.push_back({seed, folder, "complete", hypervolume});
+        return;
+      }
+    summary.series.push_back({law, method, {{seed, folder, "complete", hypervolume}}, {}});
+  };
+  for (const auto& run : doc["runs"])
+    add(run["law"].get<std::string>(), run["method"].get<std::string>(), run["hypervolume"].get<double>());
+  for (const auto& law : doc["laws"]) add(law["law"].get<std::string>(), "all", law["hypervolume"].get<double>());
+}
+
+void run_pareto(const ParetoOptions& o) {
+  if (o.repeats <= 1) {
+    (void)run_pareto_once(o, ParetoPrint::summary);
+    return;
+  }
+  // --repeats R: this folder's run (the study's search seed S), then S + 1 ... S + R - 1
+  // under repeats/seed-<s>/, the problem unchanged.
+  const ParetoOutcome first = run_pareto_once(o, o.common.json ? ParetoPrint::none : ParetoPrint::summary);
+  const std::uint64_t seed = first.document["seed"].get<std::uint64_t>();
+  RepeatSummary summary;
+  summary.verb = "pareto";
+  summary.measure = "hypervolume";
+  summary.higher_is_better = true;
+  summary.scenario_seed = load_study_with_overrides(o.common).seed;
+  add_repeat(summary, first.document, seed, ".");
+  for (int r = 1; r < o.repeats; ++r) {
+    ParetoOptions repeat = o;
+    repeat.common.seed = seed + static_cast<std::uint64_t>(r);
+    repeat.common.seed_given = true;
+    repeat.common.no_report = true;
+    repeat.common.json = false;
+    const std::string folder = repeat_folder(repeat.common.seed);
+    repeat.common.out_dir = (first.out_dir / folder).string();
+    const ParetoOutcome next = run_pareto_once(repeat, o.common.json ? ParetoPrint::none : ParetoPrint::line);
+    add_repeat(summary, next.document, repeat.common.seed, folder);
+  }
+  summarise_repeats(summary);
+  write_repeats(first.out_dir, summary);
+  if (!o.common.no_report) write_run_report(first.out_dir);
+  if (o.common.json) {
+    nlohmann::json d = first.document;
+    d["repeats"] = repeats_json(summary);
+    std::cout << d.dump(2) << '\n';
+  } else {
+    print_repeats(summary, first.out_dir);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -152,6 +225,7 @@ void add_pareto_command(CLI::App& app) {
   add_report_option(*cmd, options->common);
   add_backend_option(*cmd, options->backend);
   cmd->add_flag("--resume", options->resume, "replay <out>/<law>_<method>.log as a cache and continue the runs");
+  add_repeats_option(*cmd, options->repeats);
   cmd->callback([options] { run_pareto(*options); });
 }
 

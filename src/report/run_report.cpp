@@ -10,6 +10,7 @@
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/markdown_html.hpp"
+#include "report/repeats_report.hpp"
 #include "report/run_report_sections.hpp"
 #include "study/study.hpp"
 #include "util/study_error.hpp"
@@ -223,6 +224,8 @@ PreparedRunReport prepare(const fs::path& dir) {
         "`smctune report DIR`). Everything above the provenance block is the same bytes for the same study and seed "
         "at any thread count.\n\n";
   md += section.markdown;
+  // `--repeats R`: the spread over search seeds (report/repeats_report.hpp).
+  if (fs::exists(dir / "repeats.json")) md += repeats_section(read_run_json(dir / "repeats.json"), dir / "repeats.json");
   md += "## Study\n\n";
   for (std::size_t i = 0; i < run.files.size(); ++i) {
     const StudySourceFile& f = run.files[i];
