@@ -101,6 +101,17 @@ set(SMCTUNE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 # ---- modules ----------------------------------------------------------------------
 set(SMCTUNE_LAYERS ${CMAKE_CURRENT_BINARY_DIR}/layers)
 
+# The layering check of every header, not only those a .cpp of their module reaches: the
+# headers that no file of their own module includes (the roots of the module's include
+# graph: model/plant_model.hpp, control/decoupled_terminal_smc.hpp, ...) are compiled
+# alone, each in a generated translation unit, inside the module's include root. Every
+# other header of the module is included by one of those or by a module .cpp, so it is
+# compiled inside that root too: an include of a module above its own (say
+# "sim/simulation.hpp" in model/cart_pendulum.hpp) fails the build wherever it is. At
+# -O0: only the parse is wanted. The sanitized build, which would only repeat it, turns it
+# off.
+option(SMCTUNE_HEADER_CHECK "compile every module header alone in its module's include root" ON)
+
 # smctune_module(<name> [DEPENDS modules...] [PUBLIC libs...] [PRIVATE libs...]):
 # the target smctune_<name> from src/<name>/*.cpp (objectives/ for objectives), linked
 # PUBLIC to the modules it depends on, with an include root that exposes exactly the
@@ -145,6 +156,32 @@ function(smctune_module name)
     target_link_libraries(smctune_${name} INTERFACE ${deps} ${M_PUBLIC})
   endif()
   add_library(smctune::${name} ALIAS smctune_${name})
+  if(SMCTUNE_HEADER_CHECK)
+    file(GLOB headers CONFIGURE_DEPENDS ${dir}/*.hpp)
+    set(module_text "")
+    foreach(file IN LISTS headers sources)
+      file(READ ${file} text)
+      string(APPEND module_text "${text}")
+    endforeach()
+    # Which headers are roots follows the include lines: an edit re-runs the configure.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${headers} ${sources})
+    set(checks)
+    foreach(header IN LISTS headers)
+      get_filename_component(stem ${header} NAME_WE)
+      string(FIND "${module_text}" "#include \"${name}/${stem}.hpp\"" included)
+      if(NOT included EQUAL -1)
+        continue()  # reached from a root or a .cpp of the module, inside the same root
+      endif()
+      set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}/${stem}.cpp)
+      file(CONFIGURE OUTPUT ${unit} CONTENT "// ${name}/${stem}.hpp alone in the ${name} include root (layering check)\n#include \"${name}/${stem}.hpp\"\n")
+      list(APPEND checks ${unit})
+    endforeach()
+    if(checks)
+      add_library(smctune_${name}_header_check OBJECT ${checks})
+      target_link_libraries(smctune_${name}_header_check PRIVATE smctune_${name})
+      target_compile_options(smctune_${name}_header_check PRIVATE ${SMCTUNE_WARNINGS} -O0)
+    endif()
+  endif()
   # Installed as smctune::<name> (lib/libsmctune_<name>.a, include/smctune/<name>/*.hpp).
   set_target_properties(smctune_${name} PROPERTIES EXPORT_NAME ${name})
   install(TARGETS smctune_${name} EXPORT smctuneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
