@@ -18,7 +18,7 @@
 #include "report/evaluation_log.hpp"
 #include "study/study.hpp"
 #include "study/study_bounds.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "support/child_process.hpp"
 #include "support/cli_runner.hpp"
 #include "support/small_tune_study.hpp"

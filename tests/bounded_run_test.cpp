@@ -12,7 +12,7 @@
 
 #include "sim/simulation_types.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
 #include "support/study_text.hpp"
 

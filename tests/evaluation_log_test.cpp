@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
 #include "report/evaluation_log.hpp"
 

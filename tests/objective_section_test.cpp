@@ -8,7 +8,7 @@
 #include "evaluate/objective_spec.hpp"
 #include "objectives/objective_catalog.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;

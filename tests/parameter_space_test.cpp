@@ -9,7 +9,7 @@
 #include <string>
 
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "tune/constraint_residuals.hpp"
 #include "tune/parameter_space.hpp"
 #include "tune/tune_settings.hpp"

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/reaching_time.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "study/study.hpp"
 #include "support/cli_runner.hpp"
 #include "tune/reach_time_constraint.hpp"

@@ -11,7 +11,7 @@
 #include "evaluate/requirements.hpp"
 #include "study/study.hpp"
 #include "study/study_problems.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;

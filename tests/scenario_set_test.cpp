@@ -10,7 +10,7 @@
 
 #include "scenario/scenario_set.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "support/study_text.hpp"
 
 using namespace smctune;

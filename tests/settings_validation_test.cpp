@@ -10,7 +10,7 @@
 #include "sim/disturbance.hpp"
 #include "sim/reach_settings.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "tune/pareto_settings.hpp"
 #include "tune/tune_settings.hpp"
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
 
 using namespace smctune;

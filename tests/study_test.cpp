@@ -7,7 +7,7 @@
 #include <string>
 
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
 #include "support/study_text.hpp"
 

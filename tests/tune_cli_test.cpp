@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/tiny_tune_study.hpp"
 #include "report/evaluation_log.hpp"
 #include "support/study_text.hpp"
 
@@ -29,60 +30,6 @@ using Catch::Matchers::Contains;
 using smctune::test::slurp;
 
 namespace {
-
-std::string tiny_study(const std::string& stages) {
-  return R"([study]
-name = "tiny-tune"
-seed = 4
-[plant]
-type = "cart_pendulum"
-[initial]
-x1_deg = -30.0
-[simulation]
-Ts = 1e-3
-horizon = 3.0
-[controller]
-laws = ["pdprl"]
-k = 2.0
-k1 = 2.0
-k2 = 6.0
-eps1 = 5.0
-eps2 = 5.0
-alpha1 = 0.3
-alpha2 = 1.7
-beta1 = 1.6
-beta2 = 0.4
-lambda1 = 5.0
-lambda2 = 0.8
-gamma1 = 1.05
-gamma2 = 1.05
-p = 0.6
-phi_s = 3.0
-[scenarios]
-default = "small"
-[scenarios.disturbances]
-none = []
-sine = [{ type = "sine", amplitude = 0.2, omega = 1.0 }]
-[[scenarios.sets.small]]
-x1_deg = [-30.0, 20.0]
-disturbance = ["none", "sine"]
-[[scenarios.sets.other]]
-samples = 2
-seed = 9
-x1_deg = { uniform = [-40.0, 40.0] }
-[objective.terms]
-settling_time_x1 = { weight = 1.0, aggregate = "mean", scale = "baseline" }
-chattering_tv = { weight = 0.5, aggregate = "mean", scale = "baseline" }
-[tune]
-scenario_set = "small"
-heldout_set = "other"
-[tune.free]
-k2 = { lower = 1.0, upper = 20.0, log = true }
-eps1_share = { lower = 0.1, upper = 0.9 }
-beta2 = { lower = 0.2, upper = 0.9 }
-lambda1 = { lower = 1.0, upper = 10.0, log = true }
-)" + stages;
-}
 
 const std::string kSmallStages = R"([[tune.stage]]
 algorithm = "GN_CRS2_LM"
@@ -114,7 +61,7 @@ void expect_same_results(const std::string& a, const std::string& b) {
 
 TEST_CASE("tune: same seed, 1 and 2 threads, byte-identical results", "[tune][cli]") {
   const std::string dir = test::temporary_directory("tune-threads");
-  test::write_text(dir + "/s.toml", tiny_study(kSmallStages));
+  test::write_text(dir + "/s.toml", test::tiny_study(kSmallStages));
   const auto one = test::run_cli("tune '" + dir + "/s.toml' --threads 1 --quiet --out '" + dir + "/one'");
   const auto two = test::run_cli("tune '" + dir + "/s.toml' --threads 2 --quiet --out '" + dir + "/two'");
   INFO(one.err << two.err);
@@ -135,7 +82,7 @@ TEST_CASE("tune: same seed, 1 and 2 threads, byte-identical results", "[tune][cl
 
 TEST_CASE("tune: --resume after a cut log equals the uninterrupted run, byte for byte", "[tune][cli][resume]") {
   const std::string dir = test::temporary_directory("tune-resume");
-  test::write_text(dir + "/s.toml", tiny_study(kSmallStages));
+  test::write_text(dir + "/s.toml", test::tiny_study(kSmallStages));
   const auto full = test::run_cli("tune '" + dir + "/s.toml' --quiet --out '" + dir + "/full'");
   REQUIRE(full.exit_code == 0);
   // The log of a run killed after 23 records, in the middle of writing the 24th.
@@ -160,7 +107,7 @@ TEST_CASE("tune: --resume after a cut log equals the uninterrupted run, byte for
 
 TEST_CASE("tune: SIGINT to a running child leaves a valid log, a partial result and exit 130", "[tune][cli][sigint]") {
   const std::string dir = test::temporary_directory("tune-sigint");
-  test::write_text(dir + "/s.toml", tiny_study("[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 100000\n"));
+  test::write_text(dir + "/s.toml", test::tiny_study("[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 100000\n"));
   const std::string out = dir + "/out";
   const pid_t child = ::fork();
   REQUIRE(child >= 0);
@@ -203,7 +150,7 @@ TEST_CASE("tune: SIGINT to a running child leaves a valid log, a partial result 
 
 TEST_CASE("tune: a refused study writes nothing", "[tune][cli]") {
   const std::string dir = test::temporary_directory("tune-refused");
-  std::string text = tiny_study("[[tune.stage]]\nalgorithm = \"LN_NELDERMEAD\"\n");
+  std::string text = test::tiny_study("[[tune.stage]]\nalgorithm = \"LN_NELDERMEAD\"\n");
   text.replace(text.find("[tune]\n"), 7, "[tune]\nconstraint = \"equality\"\n");
   text.replace(text.find("eps1_share = { lower = 0.1, upper = 0.9 }"), 41,
                "eps1 = { lower = 1.0, upper = 9.0 }\neps2 = { lower = 1.0, upper = 9.0 }");

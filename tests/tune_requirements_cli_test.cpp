@@ -14,65 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/tiny_tune_study.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
 
 namespace {
-
-std::string tiny_study(const std::string& stages) {
-  return R"([study]
-name = "tiny-tune"
-seed = 4
-[plant]
-type = "cart_pendulum"
-[initial]
-x1_deg = -30.0
-[simulation]
-Ts = 1e-3
-horizon = 3.0
-[controller]
-laws = ["pdprl"]
-k = 2.0
-k1 = 2.0
-k2 = 6.0
-eps1 = 5.0
-eps2 = 5.0
-alpha1 = 0.3
-alpha2 = 1.7
-beta1 = 1.6
-beta2 = 0.4
-lambda1 = 5.0
-lambda2 = 0.8
-gamma1 = 1.05
-gamma2 = 1.05
-p = 0.6
-phi_s = 3.0
-[scenarios]
-default = "small"
-[scenarios.disturbances]
-none = []
-sine = [{ type = "sine", amplitude = 0.2, omega = 1.0 }]
-[[scenarios.sets.small]]
-x1_deg = [-30.0, 20.0]
-disturbance = ["none", "sine"]
-[[scenarios.sets.other]]
-samples = 2
-seed = 9
-x1_deg = { uniform = [-40.0, 40.0] }
-[objective.terms]
-settling_time_x1 = { weight = 1.0, aggregate = "mean", scale = "baseline" }
-chattering_tv = { weight = 0.5, aggregate = "mean", scale = "baseline" }
-[tune]
-scenario_set = "small"
-heldout_set = "other"
-[tune.free]
-k2 = { lower = 1.0, upper = 20.0, log = true }
-eps1_share = { lower = 0.1, upper = 0.9 }
-beta2 = { lower = 0.2, upper = 0.9 }
-lambda1 = { lower = 1.0, upper = 10.0, log = true }
-)" + stages;
-}
 
 const std::string kStages = R"([[tune.stage]]
 algorithm = "GN_CRS2_LM"
@@ -89,7 +36,7 @@ settling_time_x3 = { aggregate = "mean", max = { baseline = 1.0 } }
 )";
 
 std::string with_requirements(const std::string& requirements) {
-  std::string text = tiny_study(kStages);
+  std::string text = test::tiny_study(kStages);
   text.replace(text.find("[tune]\n"), 7, requirements + "[tune]\n");
   return text;
 }

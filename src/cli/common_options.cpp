@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "study/study_bounds.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune::cli {
 

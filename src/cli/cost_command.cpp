@@ -39,7 +39,7 @@
 
 #include "cli/commands.hpp"
 #include "report/cost_input.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "study/study_problems.hpp"
 #include "tune/feasibility_ranking.hpp"
 #include "tune/tune_study.hpp"

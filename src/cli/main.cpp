@@ -10,7 +10,7 @@
 #include "cli/provenance.hpp"
 #include "evaluate/evaluator.hpp"
 #include "evaluate/rank_distribution.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 int main(int argc, char** argv) {
   // Lives until main returns: on rank 0 its destructor stops the workers, on every path.

@@ -15,7 +15,7 @@
 #include "cli/commands.hpp"
 #include "sim/reach_settings.hpp"
 #include "sim/reaching_time.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune::cli {
 namespace {

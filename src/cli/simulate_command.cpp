@@ -13,7 +13,7 @@
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/simulation_report.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune::cli {
 namespace {

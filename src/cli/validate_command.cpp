@@ -25,7 +25,7 @@
 #include "report/run_record.hpp"
 #include "report/validation_report.hpp"
 #include "sim/controller_parameters.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "study/study_problems.hpp"
 
 namespace smctune::cli {

@@ -16,7 +16,7 @@
 // conserved when u = 0, d = 0 (see energy()).
 //
 // The parameter scalar S is double for one plant, or an xsimd batch for a batch of
-// scenarios whose lanes carry their own m1, L, ... (sim/batch_closed_loop.hpp); terms<T>
+// scenarios whose lanes carry their own m1, L, ... (sim/batch_kernel.hpp); terms<T>
 // is the same maths for both.
 #include <cmath>
 #include <string_view>

@@ -5,7 +5,7 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_text.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 namespace {

@@ -35,7 +35,7 @@
 //
 // run_closed_loop is that loop written once for a lane type T: double (one scenario,
 // simulate_closed_loop below) or an xsimd batch (W scenarios in lock-step, one per lane,
-// sim/batch_closed_loop.hpp). The stops are masks: a lane that stops keeps its status,
+// sim/batch_kernel.hpp). The stops are masks: a lane that stops keeps its status,
 // t_end, final state and metrics from that instant, exactly as the scalar run that breaks
 // there, while the other lanes go on; the batch ends when no lane is left running.
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // Reading study sections (the core ones and the modules' [reach], [fit], [scenarios],
-// [objective], [tune]) with one refusal format (study/study_error.hpp):
+// [objective], [tune]) with one refusal format (util/study_error.hpp):
 //   file:line:col: key 'section.key': rule <rule>, got <value>
 #include <cmath>
 #include <optional>
@@ -10,7 +10,7 @@
 #include <toml++/toml.h>
 
 #include "objectives/objective_catalog.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "util/rule_violation.hpp"
 
 namespace smctune::section_input {

@@ -14,7 +14,7 @@
 #include "study/section_input.hpp"
 #include "study/sections.hpp"
 #include "study/study_bounds.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "study/study_inheritance.hpp"
 
 namespace smctune {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "util/bounded_file.hpp"
 
 namespace smctune {

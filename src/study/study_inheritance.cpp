@@ -6,7 +6,7 @@
 
 #include "study/section_input.hpp"
 #include "study/study_bounds.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "util/bounded_file.hpp"
 
 namespace smctune {

@@ -2,7 +2,7 @@
 
 #include <toml++/toml.h>
 
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 

@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune::test {
 
