@@ -15,7 +15,7 @@
 #include "evaluate/evaluator.hpp"
 #include "sim/simulation.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

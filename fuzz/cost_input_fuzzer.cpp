@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "report/cost_input.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace {
 

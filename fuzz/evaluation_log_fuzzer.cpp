@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 #include "report/evaluation_log.hpp"
 
 namespace {

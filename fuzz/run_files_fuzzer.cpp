@@ -28,7 +28,7 @@
 #include "report/run_record.hpp"
 #include "report/run_report_sections.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include "study_property.hpp"
 #include "scenario/scenario_set.hpp"
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace {
 

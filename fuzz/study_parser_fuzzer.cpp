@@ -30,7 +30,7 @@
 #include "scenario/scenario_set.hpp"
 #include "study/study.hpp"
 #include "study/study_bounds.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "study/study.hpp"
-#include "study/study_error.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune::fuzz {
 
