@@ -161,7 +161,8 @@ ParetoOutcome run_pareto_once(const ParetoOptions& o, ParetoPrint print) {
   return {doc, out_dir};
 }
 
-// Hypervolume of every (law, method) run and of every law's front ("all") of one repeat.
+// Hypervolume of every (law, method) run and of every law's front (group "laws", the
+// law as method: the laws are ranked against each other as the methods of one law are).
 void add_repeat(RepeatSummary& summary, const nlohmann::json& doc, std::uint64_t seed, const std::string& folder) {
   const auto add = [&](const std::string& law, const std::string& method, double hypervolume) {
     for (RepeatSeries& s : summary.series)
@@ -169,11 +170,11 @@ void add_repeat(RepeatSummary& summary, const nlohmann::json& doc, std::uint64_t
         s.runs.push_back({seed, folder, "complete", hypervolume});
         return;
       }
-    summary.series.push_back({law, method, {{seed, folder, "complete", hypervolume}}, {}});
+    summary.series.push_back({law, method, {{seed, folder, "complete", hypervolume}}, {}, true});
   };
   for (const auto& run : doc["runs"])
     add(run["law"].get<std::string>(), run["method"].get<std::string>(), run["hypervolume"].get<double>());
-  for (const auto& law : doc["laws"]) add(law["law"].get<std::string>(), "all", law["hypervolume"].get<double>());
+  for (const auto& law : doc["laws"]) add("laws", law["law"].get<std::string>(), law["hypervolume"].get<double>());
 }
 
 void run_pareto(const ParetoOptions& o) {

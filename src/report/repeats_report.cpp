@@ -40,7 +40,8 @@ nlohmann::json repeats_json(const RepeatSummary& summary) {
     nlohmann::json runs = nlohmann::json::array();
     for (const RepeatRun& r : s.runs)
       runs.push_back({{"search_seed", r.search_seed}, {"folder", r.folder}, {"status", r.status}, {"value", r.value}});
-    series.push_back({{"group", s.group}, {"method", s.method}, {"runs", runs}, {"interval", interval_json(s.interval)}});
+    series.push_back({{"group", s.group}, {"method", s.method}, {"ranked", s.compared}, {"runs", runs},
+                      {"interval", interval_json(s.interval)}});
   }
   nlohmann::json comparisons = nlohmann::json::array();
   for (const RepeatComparison& c : summary.comparisons)
@@ -90,7 +91,10 @@ std::string repeats_section(const nlohmann::json& doc, const std::filesystem::pa
                      std::to_string(doc.at("scenario_seed").get<std::uint64_t>()) + "): the " + measure + " of each " +
                      "method, its mean over the repeats and the 95 % Student t interval of that mean (" +
                      (higher ? "higher" : "lower") + " is better). The first repeat is this folder's run; the others " +
-                     "are complete run folders under `repeats/` (repeats.json, repeats.csv).\n\n";
+                     "are complete run folders under `repeats/` (repeats.json, repeats.csv). A method whose repeats all " +
+                     "give one value (a deterministic search from the study's gains) has a zero-width interval: ranked " +
+                     "exactly for this problem, not for other scenario draws. Group `laws` (pareto) holds each law's " +
+                     "front, the union of its methods' fronts: the laws ranked by the same rule.\n\n";
     md += markdown_table({"group", "method", "repeats", "mean", "standard deviation", "95 % interval", "search seeds"}, rows);
     std::vector<std::string> separated, overlapping;
     for (const auto& c : doc.at("comparisons")) {

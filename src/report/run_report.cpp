@@ -51,7 +51,13 @@ std::string regenerate_command(const json& record, const fs::path& dir) {
     command += " --scenarios " + options["scenario_set"].get<std::string>();
   if (options.contains("laws"))
     for (const auto& l : options["laws"]) command += " --law " + l.get<std::string>();
-  (void)dir;
+  // A --repeats run: as many search seeds as its repeats.json has runs per series.
+  if (fs::exists(dir / "repeats.json")) {
+    const json repeats = read_run_json(dir / "repeats.json");
+    if (repeats.contains("series") && repeats["series"].is_array() && !repeats["series"].empty() &&
+        repeats["series"][0].contains("runs") && repeats["series"][0]["runs"].is_array())
+      command += " --repeats " + std::to_string(repeats["series"][0]["runs"].size());
+  }
   return command + " --out DIR";
 }
 

@@ -22,9 +22,10 @@ struct RepeatRun {
 
 struct RepeatSeries {
   std::string group;       // a law ("pdprl"), or the study's law for tune
-  std::string method;      // "stages" (tune), "nsga2", "moead", "epsilon", "weighted", "all" (the law's front)
+  std::string method;      // "stages" (tune); "nsga2", "moead", "epsilon", "weighted"; in group "laws" a law
   std::vector<RepeatRun> runs;
   MeanInterval interval;   // over runs[].value
+  bool compared = true;    // false: shown, not ranked against the others of its group
 };
 
 struct RepeatComparison {
@@ -41,7 +42,10 @@ struct RepeatSummary {
   std::vector<RepeatComparison> comparisons;  // every pair of one group, a < b
 };
 
-/// Fills each series' interval and the pairwise comparisons within each group.
+/// Fills each series' interval and the pairwise comparisons within each group (of the
+/// series with `compared`). A method whose repeats all give the same value (a
+/// deterministic search) has a zero-width interval: it is then ranked exactly, for this
+/// problem.
 void summarise_repeats(RepeatSummary& summary);
 
 }  // namespace smctune

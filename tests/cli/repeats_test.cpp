@@ -69,7 +69,8 @@ TEST_CASE("tune --repeats 3: repeats are the runs of seeds S, S + 1, S + 2 and t
   CHECK(interval["mean"].get<double>() == Approx(mean).epsilon(1e-14));
   CHECK(interval["lower_95"].get<double>() == Approx(mean - half).epsilon(1e-12));
   CHECK(interval["upper_95"].get<double>() == Approx(mean + half).epsilon(1e-12));
-  CHECK_THAT(slurp(dir + "/rep/report.md"), Contains("## Repeats") && Contains("| pdprl | stages | 3 |"));
+  CHECK_THAT(slurp(dir + "/rep/report.md"), Contains("## Repeats") && Contains("| pdprl | stages | 3 |") &&
+                                                 Contains("--seed 3 --repeats 3 --out DIR"));
   CHECK_THAT(slurp(dir + "/rep/repeats.csv"), Contains("pdprl,stages,4,repeats/seed-4,"));
 
   const auto zero = test::run_cli("tune '" + dir + "/s.toml' --repeats 0 --quiet --out '" + dir + "/zero'");
@@ -78,7 +79,7 @@ TEST_CASE("tune --repeats 3: repeats are the runs of seeds S, S + 1, S + 2 and t
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("pareto --repeats 2: every (law, method) hypervolume of both seeds, comparisons within a law",
+TEST_CASE("pareto --repeats 2: every (law, method) and law-front hypervolume of both seeds, comparisons within a group",
           "[pareto][cli][repeats]") {
   const std::string dir = test::temporary_directory("pareto-repeats");
   test::write_text(dir + "/p.toml", test::small_tune_study(30, 20) + R"(
@@ -101,7 +102,8 @@ reference = [3.0, 100000.0]
   CHECK(second["seed"] == 4);
   for (const auto& s : rep["series"]) {
     REQUIRE(s["runs"].size() == 2);
-    const std::string law = s["group"], method = s["method"];
+    const bool law_front = s["group"] == "laws";
+    const std::string law = law_front ? s["method"] : s["group"], method = law_front ? "all" : s["method"];
     for (int i = 0; i < 2; ++i) {
       const nlohmann::json& doc = i == 0 ? first : second;
       double expected = -1.0;
@@ -115,7 +117,7 @@ reference = [3.0, 100000.0]
       CHECK(s["runs"][i]["value"].get<double>() == expected);
     }
   }
-  CHECK(rep["comparisons"].size() == 2 * 3);  // 3 pairs in each law
+  CHECK(rep["comparisons"].size() == 2 * 1 + 1);  // nsga2 / weighted in each law, fprl / pdprl
   for (const auto& c : rep["comparisons"]) CHECK((c["a_against_b"] == "better" || c["a_against_b"] == "worse" ||
                                                   c["a_against_b"] == "overlapping"));
   std::filesystem::remove_all(dir);
