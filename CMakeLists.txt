@@ -259,10 +259,12 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/smctuneConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
 
-# Hand-written reference loop of the paper scenario (tests/bench/): the yardstick that
-# `smctune bench` measures the library against.
-add_library(smctune_tight_loop STATIC tests/bench/tight_loop.cpp)
-target_include_directories(smctune_tight_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/bench)
+# Hand-written reference loop of the paper scenario (src/cli/tight_loop.*): the yardstick
+# that `smctune bench` measures the library against, and that tests/tight_loop_test.cpp
+# checks against the library. Its own small library (plain C++, no module), shared by the
+# executable and the tests; not part of the CLI's glob below.
+add_library(smctune_tight_loop STATIC src/cli/tight_loop.cpp)
+target_include_directories(smctune_tight_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 
 # The command-line tool (the cli module): sees every module.
 set(SMCTUNE_CLI_ROOT ${SMCTUNE_LAYERS}/cli)
@@ -270,6 +272,7 @@ file(REMOVE_RECURSE ${SMCTUNE_CLI_ROOT})
 file(MAKE_DIRECTORY ${SMCTUNE_CLI_ROOT})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${SMCTUNE_CLI_ROOT}/cli SYMBOLIC)
 file(GLOB_RECURSE SMCTUNE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+list(FILTER SMCTUNE_CLI_SOURCES EXCLUDE REGEX "/src/cli/tight_loop\\.cpp$")  # smctune_tight_loop above
 add_executable(smctune ${SMCTUNE_CLI_SOURCES})
 target_include_directories(smctune PRIVATE ${SMCTUNE_CLI_ROOT})
 # The git commit the binary is built from, for the provenance of every run (cli/provenance.cpp).

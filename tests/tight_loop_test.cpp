@@ -1,4 +1,4 @@
-// The hand-written loop of tests/bench/tight_loop.cpp simulates the same model as the
+// The hand-written loop of src/cli/tight_loop.cpp simulates the same model as the
 // library, so `smctune bench` compares equal work.
 #include <catch2/catch.hpp>
 

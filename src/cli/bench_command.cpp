@@ -1,7 +1,7 @@
 // smctune bench [--json] [--min-time SECONDS]
 // Times one simulation of the paper scenario (cart-pendulum, PDPRL, standard observer,
 // z' neglected, d = 0.2 sin t, 10 s, substeps = 1) at Ts = 1e-3 and 1e-4 on one thread,
-// and the hand-written loop of tests/bench/tight_loop.cpp on the same model, in the same
+// and the hand-written loop of cli/tight_loop.cpp on the same model, in the same
 // run, interleaved; reports ns per RK4 step, simulations per second and the ratio
 // library / tight loop (best of repeated runs, so background load inflates neither).
 // Next to them, the batch backend (docs/batch-backend.md): W copies of the same scenario
@@ -322,7 +322,7 @@ void run_bench(const BenchOptions& o) {
                   r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
                   r["ratio_to_tight_loop"].get<double>(), r["batch_simulations_per_second"].get<double>(),
                   r["batch_speedup_over_scalar"].get<double>(), r["batch_speedup_over_tight_loop"].get<double>());
-    std::printf("ratio = smctune / tight loop (tests/bench/tight_loop.cpp), same model, measured in this run\n");
+    std::printf("ratio = smctune / tight loop (src/cli/tight_loop.cpp), same model, measured in this run\n");
     std::printf("batch = %d lanes of the same scenario per batch on one core (0: no batch width on this CPU);\n"
                 "x scalar, x tight = batch simulations per second over the scalar path's and the tight loop's\n",
                 rows.front()["batch_width"].get<int>());

@@ -72,6 +72,65 @@ struct TuneOutcome {
 
 enum class TunePrint { table, line, none };
 
+// SIGINT (and, under mpirun with several ranks, SIGTERM and SIGUSR1) set g_interrupted
+// while it lives; the previous actions come back when it goes.
+class InterruptGuard {
+ public:
+  InterruptGuard() : ranks_(rank_count() > 1) {
+    g_interrupted = false;
+    struct sigaction action {};
+    action.sa_handler = on_sigint;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_);
+    if (ranks_) {
+      sigaction(SIGTERM, &action, &previous_term_);
+      sigaction(SIGUSR1, &action, &previous_usr1_);
+    }
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &previous_, nullptr);
+    if (ranks_) {
+      sigaction(SIGTERM, &previous_term_, nullptr);
+      sigaction(SIGUSR1, &previous_usr1_, nullptr);
+    }
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  bool ranks_;
+  struct sigaction previous_ {};
+  struct sigaction previous_term_ {};
+  struct sigaction previous_usr1_ {};
+};
+
+void print_tune_result(TunePrint print, bool json, const Study& study, const TuneStudyResult& result,
+                       const nlohmann::json& d, const std::filesystem::path& out_dir) {
+  if (print == TunePrint::table && json) {
+    std::cout << d.dump(2) << '\n';
+  } else if (print == TunePrint::table) {
+    std::printf("tune %s: law %s, %zu evaluations (%s), best cost %.6g, wall time %.1f s\n", study.name.c_str(),
+                d["law"].get<std::string>().c_str(), result.summary.history.size(),
+                result.summary.termination.text().c_str(), result.summary.best_cost, result.summary.wall_time);
+    if (result.status != TuneStatus::unconstrained)
+      std::printf("requirements on the tuning set: %s%s\n", std::string(to_string(result.status)).c_str(),
+                  result.status == TuneStatus::infeasible
+                      ? " (no evaluated point met them all: these are the least-violating gains)"
+                      : " (every requirement holds)");
+    std::printf("tuned gains:");
+    for (const auto& [name, value] : d["searched"].items()) std::printf(" %s=%.6g", name.c_str(), value.get<double>());
+    std::printf("\ncontinuity residual k + k1 + k2 - eps1 - eps2 = %.3g\n\n%s\nwrote %s/tuned.json, history.csv, "
+                "comparison.csv, evaluations.log\n",
+                d["residuals"]["continuity_k_k1_k2_minus_eps1_eps2"].get<double>(), tune_comparison_table(result).c_str(),
+                out_dir.string().c_str());
+  } else if (print == TunePrint::line) {
+    std::printf("repeat with search seed %llu: %s, best cost %.6g after %zu evaluations (%s)\n",
+                static_cast<unsigned long long>(study.search_seed), std::string(to_string(result.status)).c_str(),
+                result.summary.best_cost, result.summary.history.size(), out_dir.string().c_str());
+  }
+  std::fflush(stdout);
+}
+
 TuneOutcome run_tune_once(const TuneOptions& o, TunePrint print, bool validate_after) {
   const Study study = load_study_with_overrides(o.common);
   std::optional<tbb::global_control> threads;
@@ -89,34 +148,11 @@ TuneOutcome run_tune_once(const TuneOptions& o, TunePrint print, bool validate_a
   options.interrupt = &g_interrupted;
   options.progress = default_progress_mode(o.common.quiet);
 
-  g_interrupted = false;
-  struct sigaction action {};
-  action.sa_handler = on_sigint;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous {};
-  struct sigaction previous_term {};
-  struct sigaction previous_usr1 {};
-  const bool ranks = rank_count() > 1;
-  sigaction(SIGINT, &action, &previous);
-  if (ranks) {
-    sigaction(SIGTERM, &action, &previous_term);
-    sigaction(SIGUSR1, &action, &previous_usr1);
-  }
-  const auto restore = [&] {
-    sigaction(SIGINT, &previous, nullptr);
-    if (ranks) {
-      sigaction(SIGTERM, &previous_term, nullptr);
-      sigaction(SIGUSR1, &previous_usr1, nullptr);
-    }
-  };
   std::optional<TuneStudyResult> tuned;
-  try {
+  {
+    const InterruptGuard guard;
     tuned = tune_study(problem, options);
-  } catch (...) {
-    restore();
-    throw;
   }
-  restore();
   const TuneStudyResult& result = *tuned;
   Provenance provenance = gather_provenance(o.common.threads, o.resume);
   provenance.backend = to_string(problem.tuning->backend());
@@ -150,29 +186,7 @@ TuneOutcome run_tune_once(const TuneOptions& o, TunePrint print, bool validate_a
     std::filesystem::remove(out_dir / "validate.md");
   }
 
-  if (print == TunePrint::table && o.common.json) {
-    std::cout << d.dump(2) << '\n';
-  } else if (print == TunePrint::table) {
-    std::printf("tune %s: law %s, %zu evaluations (%s), best cost %.6g, wall time %.1f s\n", study.name.c_str(),
-                d["law"].get<std::string>().c_str(), result.summary.history.size(),
-                result.summary.termination.text().c_str(), result.summary.best_cost, result.summary.wall_time);
-    if (result.status != TuneStatus::unconstrained)
-      std::printf("requirements on the tuning set: %s%s\n", std::string(to_string(result.status)).c_str(),
-                  result.status == TuneStatus::infeasible
-                      ? " (no evaluated point met them all: these are the least-violating gains)"
-                      : " (every requirement holds)");
-    std::printf("tuned gains:");
-    for (const auto& [name, value] : d["searched"].items()) std::printf(" %s=%.6g", name.c_str(), value.get<double>());
-    std::printf("\ncontinuity residual k + k1 + k2 - eps1 - eps2 = %.3g\n\n%s\nwrote %s/tuned.json, history.csv, "
-                "comparison.csv, evaluations.log\n",
-                d["residuals"]["continuity_k_k1_k2_minus_eps1_eps2"].get<double>(), tune_comparison_table(result).c_str(),
-                out_dir.string().c_str());
-  } else if (print == TunePrint::line) {
-    std::printf("repeat with search seed %llu: %s, best cost %.6g after %zu evaluations (%s)\n",
-                static_cast<unsigned long long>(study.search_seed), std::string(to_string(result.status)).c_str(),
-                result.summary.best_cost, result.summary.history.size(), out_dir.string().c_str());
-  }
-  std::fflush(stdout);
+  print_tune_result(print, o.common.json, study, result, d, out_dir);
   if (result.summary.interrupted)
     throw Interrupted("partial result written to " + out_dir.string() + "; continue with --resume");
   outcome.infeasible = result.status == TuneStatus::infeasible;

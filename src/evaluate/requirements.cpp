@@ -5,18 +5,12 @@
 #include <stdexcept>
 
 #include "objectives/objective_catalog.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
 
 constexpr double kScaleFloor = 1e-12;
-
-std::string number_text(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 Validation check_limit(const std::optional<RequirementLimit>& limit, const std::string& key) {
   if (!limit) return std::nullopt;

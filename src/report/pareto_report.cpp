@@ -6,15 +6,10 @@
 #include "report/gnuplot.hpp"
 #include "report/tune_report.hpp"
 #include "sim/controller_parameters.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
-
-std::string number(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 nlohmann::json margins_json(const std::vector<std::string>& labels, const std::vector<double>& g) {
   nlohmann::json m = nlohmann::json::object();
@@ -93,7 +88,7 @@ std::string gain_header() {
 
 std::string gain_row(const ControllerSpec& c) {
   std::string row;
-  for (auto name : tunable_controller_parameters()) row += "," + number(controller_parameter(c, name));
+  for (auto name : tunable_controller_parameters()) row += "," + number_text(controller_parameter(c, name));
   return row;
 }
 
@@ -105,13 +100,13 @@ std::string pareto_csv(const ParetoResult& r) {
     for (const ParetoFrontPoint& fp : run.front) {
       const ParetoSample& s = run.samples[fp.sample];
       csv += std::string(to_string(run.law)) + "," + std::string(to_string(run.method)) + "," + std::to_string(s.index) +
-             "," + number(s.objectives[0]) + "," + number(s.objectives[1]) + "," + (s.feasible() ? "1" : "0") + "," +
-             number(s.violation);
-      for (double g : s.g) csv += "," + number(-g);
+             "," + number_text(s.objectives[0]) + "," + number_text(s.objectives[1]) + "," + (s.feasible() ? "1" : "0") + "," +
+             number_text(s.violation);
+      for (double g : s.g) csv += "," + number_text(-g);
       csv += std::string(",") + (fp.knee ? "1" : "0") + "," + (fp.on_law_front ? "1" : "0");
       if (fp.heldout)
-        csv += "," + number(fp.heldout->objectives[0]) + "," + number(fp.heldout->objectives[1]) + "," +
-               (fp.heldout->feasible() ? "1" : "0") + "," + number(fp.heldout->violation);
+        csv += "," + number_text(fp.heldout->objectives[0]) + "," + number_text(fp.heldout->objectives[1]) + "," +
+               (fp.heldout->feasible() ? "1" : "0") + "," + number_text(fp.heldout->violation);
       else
         csv += ",,,,";
       csv += gain_row(fp.gains) + "\n";
@@ -122,10 +117,10 @@ std::string pareto_csv(const ParetoResult& r) {
 std::string paper_csv(const ParetoResult& r) {
   std::string csv = "law,speed,chattering,feasible,heldout_speed,heldout_chattering,heldout_feasible\n";
   for (const LawFront& lf : r.laws) {
-    csv += std::string(to_string(lf.law)) + "," + number(lf.paper.objectives[0]) + "," + number(lf.paper.objectives[1]) +
+    csv += std::string(to_string(lf.law)) + "," + number_text(lf.paper.objectives[0]) + "," + number_text(lf.paper.objectives[1]) +
            "," + (lf.paper.violation <= 0.0 ? "1" : "0");
     if (lf.paper.heldout)
-      csv += "," + number(lf.paper.heldout->objectives[0]) + "," + number(lf.paper.heldout->objectives[1]) + "," +
+      csv += "," + number_text(lf.paper.heldout->objectives[0]) + "," + number_text(lf.paper.heldout->objectives[1]) + "," +
              (lf.paper.heldout->feasible() ? "1" : "0");
     else
       csv += ",,,";
@@ -139,7 +134,7 @@ std::string hypervolume_csv(const ParetoResult& r) {
   for (const ParetoRun& run : r.runs)
     for (const auto& c : run.curve)
       csv += std::string(to_string(run.law)) + "," + std::string(to_string(run.method)) + "," +
-             std::to_string(c.evaluations) + "," + number(c.hypervolume) + "\n";
+             std::to_string(c.evaluations) + "," + number_text(c.hypervolume) + "\n";
   return csv;
 }
 
@@ -151,14 +146,14 @@ std::string fronts_dat(const ParetoResult& r) {
     dat += "# " + std::string(to_string(lf.law)) + " front: speed chattering\n";
     for (const auto& m : lf.points) {
       const ParetoSample& s = sample_of(r, m);
-      dat += number(s.objectives[0]) + " " + number(s.objectives[1]) + "\n";
+      dat += number_text(s.objectives[0]) + " " + number_text(s.objectives[1]) + "\n";
     }
     if (lf.points.empty()) dat += "NaN NaN\n";
     dat += "\n\n";
   }
   for (const LawFront& lf : r.laws)
-    dat += "# " + std::string(to_string(lf.law)) + " paper gains\n" + number(lf.paper.objectives[0]) + " " +
-           number(lf.paper.objectives[1]) + "\n\n\n";
+    dat += "# " + std::string(to_string(lf.law)) + " paper gains\n" + number_text(lf.paper.objectives[0]) + " " +
+           number_text(lf.paper.objectives[1]) + "\n\n\n";
   return dat;
 }
 
@@ -166,7 +161,7 @@ std::string hypervolume_dat(const ParetoResult& r) {
   std::string dat;
   for (const ParetoRun& run : r.runs) {
     dat += "# " + std::string(to_string(run.law)) + " " + std::string(to_string(run.method)) + "\n";
-    for (const auto& c : run.curve) dat += std::to_string(c.evaluations) + " " + number(c.hypervolume) + "\n";
+    for (const auto& c : run.curve) dat += std::to_string(c.evaluations) + " " + number_text(c.hypervolume) + "\n";
     dat += "\n\n";
   }
   return dat;

@@ -4,18 +4,13 @@
 #include <cstdio>
 
 #include "report/gnuplot.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
 
 nlohmann::json optional_json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 nlohmann::json law_fit_json(const LawFit& f, bool robust_loss) {
@@ -166,10 +161,10 @@ std::string reaching_time_csv_name(const LawFit& fit, bool simulated) {
 std::string reaching_time_csv(const LawFit& fit) {
   std::string out = "# s0,exact,model,staged_bound\n";
   for (std::size_t i = 0; i < fit.curve.s0.size(); ++i) {
-    out += number(fit.curve.s0[i]) + "," + number(fit.curve.exact[i]) + ",";
-    if (fit.model_curve[i]) out += number(*fit.model_curve[i]);
+    out += number_text(fit.curve.s0[i]) + "," + number_text(fit.curve.exact[i]) + ",";
+    if (fit.model_curve[i]) out += number_text(*fit.model_curve[i]);
     out += ",";
-    if (i < fit.staged_bound_curve.size()) out += number(fit.staged_bound_curve[i]);
+    if (i < fit.staged_bound_curve.size()) out += number_text(fit.staged_bound_curve[i]);
     out += "\n";
   }
   return out;
@@ -178,7 +173,7 @@ std::string reaching_time_csv(const LawFit& fit) {
 std::string simulated_reaching_time_csv(const LawFit& fit) {
   std::string out = "# s0,simulated\n";
   for (std::size_t i = 0; i < fit.simulated_s0.size(); ++i)
-    out += number(fit.simulated_s0[i]) + "," + number(fit.simulated[i]) + "\n";
+    out += number_text(fit.simulated_s0[i]) + "," + number_text(fit.simulated[i]) + "\n";
   return out;
 }
 
@@ -206,14 +201,14 @@ std::string reaching_time_plot_script(const ReachingFitReport& report, const std
     add("'" + reaching_time_csv_name(f, true) + "' using 1:2 with points pt 7 ps 0.8" + lc + " title '" + name +
         " rk4'");
     if (f.bound)
-      add(number(*f.bound) + " with lines lw 1 dt 3" + lc + " title '" + name + " bound " +
+      add(number_text(*f.bound) + " with lines lw 1 dt 3" + lc + " title '" + name + " bound " +
           (f.law == LawKind::pdprl ? "corrected (22)" : "1/(k1(r-1))+1/(k2(1-r1))") + " = " +
           std::to_string(*f.bound).substr(0, 6) + " s'");
     if (!f.staged_bound_curve.empty())
       add("'" + reaching_time_csv_name(f, false) + "' using 1:4 with lines lw 1.5 dt 5" + lc + " title '" + name +
           " (15)+(17)+(19)'");
     if (f.printed_bound)
-      add(number(*f.printed_bound) + " with lines lw 1 dt 4" + lc + " title '" + name + " (22) as printed = " +
+      add(number_text(*f.printed_bound) + " with lines lw 1 dt 4" + lc + " title '" + name + " (22) as printed = " +
           std::to_string(*f.printed_bound).substr(0, 5) + " s'");
   }
   // Bottom panel: the fit's relative residual model/exact - 1 in percent, per law.
@@ -226,7 +221,7 @@ std::string reaching_time_plot_script(const ReachingFitReport& report, const std
   }
   std::string body;
   body += "set datafile separator ','\nset grid\nset format x '%.0e'\n";
-  body += "set xrange [" + number(report.settings.s0_min) + ":" + number(report.settings.s0_max) + "]\n";
+  body += "set xrange [" + number_text(report.settings.s0_min) + ":" + number_text(report.settings.s0_max) + "]\n";
   body += "set multiplot title " + std::string("'Reaching time of s'' = -R(s): ") + report.study + "'\n";
   body += "set lmargin at screen 0.08\nset rmargin at screen 0.62\n";
   body += "set tmargin at screen 0.93\nset bmargin at screen 0.36\n";

@@ -6,6 +6,7 @@
 #include "report/atomic_file.hpp"
 #include "report/report_text.hpp"
 #include "util/study_error.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
@@ -17,12 +18,6 @@ nlohmann::json interval_json(const MeanInterval& m) {
           {"lower_95", m.lower},
           {"upper_95", m.upper},
           {"spread_known", m.spread_known}};
-}
-
-std::string full_number(double v) {  // round-trips a double
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
 }
 
 std::string csv_field(const std::string& s) {
@@ -63,7 +58,7 @@ void write_repeats(const std::filesystem::path& directory, const RepeatSummary& 
   for (const RepeatSeries& s : summary.series)
     for (const RepeatRun& r : s.runs)
       csv += csv_field(s.group) + "," + csv_field(s.method) + "," + std::to_string(r.search_seed) + "," +
-             csv_field(r.folder) + "," + csv_field(r.status) + "," + full_number(r.value) + "\n";
+             csv_field(r.folder) + "," + csv_field(r.status) + "," + number_text(r.value) + "\n";
   write_file_atomic(directory / "repeats.csv", csv);
   write_file_atomic(directory / "repeats.json", repeats_json(summary).dump(2) + "\n");
 }

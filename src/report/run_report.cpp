@@ -73,7 +73,7 @@ std::vector<std::vector<std::string>> read_run_csv(const fs::path& file) {
 }
 
 std::optional<RunCsvLayout> run_csv_layout(std::string_view name) {
-  // As the writers write them: src/report/tune_report.cpp, src/tune/tune_comparison.cpp,
+  // As the writers write them: src/report/tune_report.cpp, src/report/tune_comparison_report.cpp,
   // src/report/evaluation_report.cpp, src/report/pareto_report.cpp.
   if (name == "history.csv")
     return RunCsvLayout{{"evaluation", "stage", "algorithm", "cost", "violation", "best_cost"}, false, {"algorithm"}};

@@ -8,20 +8,16 @@
 #include "report/atomic_file.hpp"
 #include "report/evaluation_report.hpp"
 #include "report/provenance_json.hpp"
+#include "report/tune_comparison_report.hpp"
 #include "sim/controller_parameters.hpp"
 #include "tune/constraint_residuals.hpp"
 #include "tune/feasibility_ranking.hpp"
 #include "tune/requirement_constraints.hpp"
 #include "tune/tune_comparison.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
-
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 nlohmann::json residuals_json(const ControllerSpec& c, const ParameterSpace& space) {
   return {{"continuity_k_k1_k2_minus_eps1_eps2", continuity_residual(c.gains)},
@@ -162,7 +158,7 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& prov
                         {"baseline_residuals", residuals_json(baseline, r.space)},
                         {"settings", settings_json(r.settings)},
                         {"stages", stages_json(summary)},
-                        {"comparison", compare_with_baseline(r).json}};
+                        {"comparison", comparison_json(compare_with_baseline(r))}};
   if (r.status != TuneStatus::unconstrained) doc["requirements"] = requirements_json(r);
   doc["tuning_set"] = set_json(r.tuning, true);
   doc["tuning_set"]["per_scenario"] = per_scenario_json(r.tuning.tuned);
@@ -197,18 +193,18 @@ std::string tune_history_csv(const TuneStudyResult& r) {
     const RankedCandidate here{e.cost, record_violation(e, r.constraint_names.size())};
     if (e.index == 0 || ranks_before(here, best)) best = here;
     history += std::to_string(e.index) + "," + std::to_string(e.stage) + "," +
-               r.settings.stages[static_cast<std::size_t>(e.stage)].algorithm + "," + number(e.cost) + "," +
-               number(here.violation) + "," + number(best.cost);
-    for (double v : r.space.values(e.decision)) history += "," + number(v);
-    for (double v : e.objectives) history += "," + number(v);
+               r.settings.stages[static_cast<std::size_t>(e.stage)].algorithm + "," + number_text(e.cost) + "," +
+               number_text(here.violation) + "," + number_text(best.cost);
+    for (double v : r.space.values(e.decision)) history += "," + number_text(v);
+    for (double v : e.objectives) history += "," + number_text(v);
     history += "\n";
   }
   return history;
 }
 
-std::string tune_comparison_csv(const TuneStudyResult& r) { return compare_with_baseline(r).csv; }
+std::string tune_comparison_csv(const TuneStudyResult& r) { return comparison_csv(compare_with_baseline(r)); }
 
-std::string tune_comparison_table(const TuneStudyResult& r) { return compare_with_baseline(r).table; }
+std::string tune_comparison_table(const TuneStudyResult& r) { return comparison_table(compare_with_baseline(r)); }
 
 std::string robustness_csv(const RobustnessCurves& curves) {
   std::string csv = "axis,value,gains,chattering_energy,chattering_tv,settling_time_x1,overshoot_x1,failures\n";
@@ -216,8 +212,8 @@ std::string robustness_csv(const RobustnessCurves& curves) {
   // connect consecutive rows of one curve).
   for (const bool tuned : {true, false})
     for (const RobustnessPoint& p : curves.points) {
-      csv += p.axis + "," + number(p.value) + "," + (tuned ? "tuned" : "baseline");
-      for (int m = 0; m < 4; ++m) csv += "," + number(tuned ? p.tuned[m] : p.baseline[m]);
+      csv += p.axis + "," + number_text(p.value) + "," + (tuned ? "tuned" : "baseline");
+      for (int m = 0; m < 4; ++m) csv += "," + number_text(tuned ? p.tuned[m] : p.baseline[m]);
       csv += "," + std::to_string(tuned ? p.tuned_failures : p.baseline_failures) + "\n";
     }
   return csv;

@@ -9,17 +9,13 @@
 
 #include "util/seed_mixing.hpp"
 #include "util/study_error.hpp"
+#include "util/number_text.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
 
 using Stream = SplitMix64;
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 double nominal_of(const Scenario& base, FactorKey key) {
   switch (key) {
@@ -34,7 +30,7 @@ double nominal_of(const Scenario& base, FactorKey key) {
 
 void set_number(Scenario& s, FactorKey key, double v) {
   switch (key) {
-    case FactorKey::x1_deg: s.x0[0] = v * std::numbers::pi / 180.0; break;
+    case FactorKey::x1_deg: s.x0[0] = radians_from_degrees(v); break;
     case FactorKey::x1: s.x0[0] = v; break;
     case FactorKey::x2: s.x0[1] = v; break;
     case FactorKey::x3: s.x0[2] = v; break;
@@ -192,7 +188,7 @@ std::string scenarios_csv(const ScenarioSet& set) {
   char line[640];
   for (const Scenario& s : set.scenarios) {
     std::snprintf(line, sizeof line, "%zu,%.15g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%s\n",
-                  s.id, s.x0[0] * 180.0 / std::numbers::pi, s.x0[0], s.x0[1], s.x0[2], s.x0[3], s.plant.g, s.plant.L,
+                  s.id, degrees_from_radians(s.x0[0]), s.x0[0], s.x0[1], s.x0[2], s.x0[3], s.plant.g, s.plant.L,
                   s.plant.m1, s.plant.m2, s.Ts, s.disturbance_name.c_str(), s.disturbance_scale, s.rig_name.c_str());
     out += line;
   }

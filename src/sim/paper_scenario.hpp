@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "sim/simulation.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 
@@ -16,7 +17,7 @@ inline ClosedLoopSpec paper_disturbed_scenario(double Ts, LawKind law = LawKind:
   spec.controller.law = law;
   spec.controller.observer = ObserverKind::standard;
   spec.controller.zdot = ZdotMode::neglect;
-  spec.x0 = {-60.0 * std::numbers::pi / 180.0, 0.0, 0.0, 0.0};
+  spec.x0 = {radians_from_degrees(-60.0), 0.0, 0.0, 0.0};
   DisturbanceTerm sine;
   sine.kind = DisturbanceTerm::Kind::sine;
   sine.amplitude = 0.2;  // rad/s^2

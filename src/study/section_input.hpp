@@ -12,6 +12,7 @@
 #include "objectives/objective_catalog.hpp"
 #include "util/study_error.hpp"
 #include "util/rule_violation.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune::section_input {
 
@@ -61,12 +62,7 @@ inline std::string known_objectives() {
   return s + ")";
 }
 
-inline std::string number_text(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+using smctune::number_text;  // util/number_text.hpp
 
 /// A TOML integer or float as double; nothing for any other node.
 inline std::optional<double> number_of(const toml::node& node) {

@@ -16,6 +16,7 @@
 #include "study/study_bounds.hpp"
 #include "util/study_error.hpp"
 #include "study/study_inheritance.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
@@ -219,7 +220,7 @@ const std::vector<ParameterSpec>& parameter_specs() {
     real("plant", "m2", positive("m2"), REAL_FIELD(plant.m2));
     // [initial]
     real("initial", "x1_deg", open_interval("x1_deg", -90.0, 90.0),
-         [](Study& s, const Value& v) { s.x0[0] = as_real(v) * std::numbers::pi / 180.0; });
+         [](Study& s, const Value& v) { s.x0[0] = radians_from_degrees(as_real(v)); });
     real("initial", "x1", open_interval("x1", -std::numbers::pi / 2, std::numbers::pi / 2), REAL_FIELD(x0[0]));
     real("initial", "x2", finite_number("x2"), REAL_FIELD(x0[1]));
     real("initial", "x3", finite_number("x3"), REAL_FIELD(x0[2]));

@@ -9,19 +9,13 @@
 #include "study/sections.hpp"
 #include "study/study.hpp"
 #include "tune/nlopt_algorithm.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
 
 using section_input::where;
 inline std::string text_of(const toml::node& node) { return section_input::node_text(node); }
-
-std::string number_text(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 [[noreturn]] void refuse(const std::string& at, const std::string& key, const std::string& rule, const std::string& got) {
   throw StudyError(at + ": key 'tune." + key + "': rule " + rule + ", got " + got);

@@ -4,16 +4,10 @@
 #include <sstream>
 
 #include "objectives/objective_catalog.hpp"
+#include "util/number_text.hpp"
 
 namespace smctune {
 namespace {
-
-std::string number_text(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 template <class T>
 bool has_duplicates(std::vector<T> v) {

@@ -4,6 +4,7 @@
 
 #include "evaluate/evaluator.hpp"
 #include "objectives/objective_catalog.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
@@ -45,7 +46,7 @@ RobustnessCurves robustness_curves(const EvaluationInputs& inputs, const Control
   }
   for (double deg : {0.0, 0.01, 0.02, 0.05, 0.1}) {
     EvaluationInputs in = inputs;
-    const double rad = deg * std::numbers::pi / 180.0;
+    const double rad = radians_from_degrees(deg);
     in.base.rig.measurement.x1.noise_std = rad;
     in.base.rig.measurement.x3.noise_std = 0.1 * rad;
     curves.points.push_back(point_on(in, "noise", deg, tuned, baseline, law));

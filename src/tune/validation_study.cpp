@@ -10,6 +10,7 @@
 #include "objectives/failure_penalty.hpp"
 #include "tune/worst_case_search.hpp"
 #include "util/seed_mixing.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
@@ -103,7 +104,7 @@ ClosedLoopSpec box_closed_loop(const ClosedLoopSpec& base, const ControllerSpec&
   spec.model = base.model.value_or(base.plant);  // the controller keeps the nominal model
   spec.plant.m1 = p.values[1];
   spec.plant.L = p.values[2];
-  spec.x0[0] = p.values[0] * std::numbers::pi / 180.0;
+  spec.x0[0] = radians_from_degrees(p.values[0]);
   DisturbanceTerm sine;
   sine.kind = DisturbanceTerm::Kind::sine;
   sine.amplitude = p.values[3];
