@@ -24,8 +24,6 @@
 #include "report/atomic_file.hpp"
 #include "report/evaluation_log.hpp"
 #include "report/pareto_report.hpp"
-#include "report/repeats_report.hpp"
-#include "report/run_report.hpp"
 #include "study/study_problems.hpp"
 
 namespace smctune::cli {
@@ -100,6 +98,7 @@ enum class ParetoPrint { summary, line, none };
 struct ParetoOutcome {
   nlohmann::json document;  // pareto.json
   std::filesystem::path out_dir;
+  std::uint64_t scenario_seed = 0;  // the problem seed (the same for every repeat)
 };
 
 ParetoOutcome run_pareto_once(const ParetoOptions& o, ParetoPrint print) {
@@ -158,7 +157,7 @@ ParetoOutcome run_pareto_once(const ParetoOptions& o, ParetoPrint print) {
                 doc["runs"].size(), out_dir.string().c_str());
   std::fflush(stdout);
   if (result->interrupted) throw Interrupted("partial fronts written to " + out_dir.string() + "; continue with --resume");
-  return {doc, out_dir};
+  return {doc, out_dir, study.seed};
 }
 
 // Hypervolume of every (law, method) run and of every law's front (group "laws", the
@@ -170,7 +169,7 @@ void add_repeat(RepeatSummary& summary, const nlohmann::json& doc, std::uint64_t
         s.runs.push_back({seed, folder, "complete", hypervolume});
         return;
       }
-    summary.series.push_back({law, method, {{seed, folder, "complete", hypervolume}}, {}, true});
+    summary.series.push_back({law, method, {{seed, folder, "complete", hypervolume}}, {}});
   };
   for (const auto& run : doc["runs"])
     add(run["law"].get<std::string>(), run["method"].get<std::string>(), run["hypervolume"].get<double>());
@@ -190,30 +189,15 @@ void run_pareto(const ParetoOptions& o) {
   summary.verb = "pareto";
   summary.measure = "hypervolume";
   summary.higher_is_better = true;
-  summary.scenario_seed = load_study_with_overrides(o.common).seed;
+  summary.scenario_seed = first.scenario_seed;
   add_repeat(summary, first.document, seed, ".");
   for (int r = 1; r < o.repeats; ++r) {
     ParetoOptions repeat = o;
-    repeat.common.seed = seed + static_cast<std::uint64_t>(r);
-    repeat.common.seed_given = true;
-    repeat.common.no_report = true;
-    repeat.common.json = false;
-    const std::string folder = repeat_folder(repeat.common.seed);
-    repeat.common.out_dir = (first.out_dir / folder).string();
+    repeat.common = repeat_options(o.common, first.out_dir, seed, r);
     const ParetoOutcome next = run_pareto_once(repeat, o.common.json ? ParetoPrint::none : ParetoPrint::line);
-    add_repeat(summary, next.document, repeat.common.seed, folder);
+    add_repeat(summary, next.document, repeat.common.seed, repeat_folder(repeat.common.seed));
   }
-  summarise_repeats(summary);
-  write_repeats(first.out_dir, summary);
-  if (!o.common.no_report) write_run_report(first.out_dir);
-  if (o.common.json) {
-    nlohmann::json d = first.document;
-    d["repeats"] = repeats_json(summary);
-    std::cout << d.dump(2) << '\n';
-  } else {
-    print_repeats(summary, first.out_dir);
-  }
-  std::fflush(stdout);
+  finish_repeats(summary, o.common, first.out_dir, first.document);
 }
 
 }  // namespace

@@ -45,8 +45,10 @@ std::string command_line() {
   return line;
 }
 
-Provenance gather_provenance(int threads, bool resumed) {
+Provenance gather_provenance(int threads, bool resumed, const Study& study) {
   Provenance p;
+  p.search_seed = study.search_seed;
+  p.scenario_seed = study.seed;
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
   p.git_commit = SMCTUNE_GIT_COMMIT;

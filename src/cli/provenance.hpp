@@ -7,10 +7,12 @@
 #include <string>
 
 #include "report/provenance.hpp"
+#include "study/study.hpp"
 
 namespace smctune::cli {
 
-Provenance gather_provenance(int threads, bool resumed);
+/// Also the run's two seeds (Study::search_seed, Study::seed).
+Provenance gather_provenance(int threads, bool resumed, const Study& study);
 
 /// Kept by main() for the provenance of the run reports: argv as given.
 void remember_command_line(int argc, char** argv);

@@ -1,6 +1,10 @@
 #include "cli/repeats.hpp"
 
 #include <cstdio>
+#include <iostream>
+
+#include "report/repeats_report.hpp"
+#include "report/run_report.hpp"
 
 namespace smctune::cli {
 
@@ -15,6 +19,8 @@ void add_repeats_option(CLI::App& command, int& repeats) {
 }
 
 std::string repeat_folder(std::uint64_t search_seed) { return "repeats/seed-" + std::to_string(search_seed); }
+
+namespace {
 
 void print_repeats(const RepeatSummary& summary, const std::filesystem::path& out_dir) {
   std::printf("\n%s over %zu search seeds (problem seed %llu; %s is better; 95 %% Student t interval of the mean)\n",
@@ -36,6 +42,34 @@ void print_repeats(const RepeatSummary& summary, const std::filesystem::path& ou
                   (a_better ? b : a).method.c_str());
     }
   std::printf("wrote %s/repeats.json, repeats.csv\n", out_dir.string().c_str());
+}
+
+}  // namespace
+
+CommonOptions repeat_options(const CommonOptions& common, const std::filesystem::path& main_dir, std::uint64_t seed,
+                             int r) {
+  CommonOptions repeat = common;
+  repeat.seed = seed + static_cast<std::uint64_t>(r);
+  repeat.seed_given = true;
+  repeat.no_report = true;
+  repeat.json = false;
+  repeat.out_dir = (main_dir / repeat_folder(repeat.seed)).string();
+  return repeat;
+}
+
+void finish_repeats(RepeatSummary& summary, const CommonOptions& common, const std::filesystem::path& main_dir,
+                    const nlohmann::json& first_document) {
+  summarise_repeats(summary);
+  write_repeats(main_dir, summary);
+  if (!common.no_report) write_run_report(main_dir);
+  if (common.json) {
+    nlohmann::json d = first_document;
+    d["repeats"] = repeats_json(summary);
+    std::cout << d.dump(2) << '\n';
+  } else {
+    print_repeats(summary, main_dir);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace smctune::cli

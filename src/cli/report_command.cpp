@@ -38,10 +38,7 @@ void finish_run_folder(const std::string& verb, const CommonOptions& common, con
   record.verb = verb;
   record.overrides = common.overrides;
   record.options = options;
-  Provenance gathered = gather_provenance(common.threads, false);
-  gathered.search_seed = study.search_seed;
-  gathered.scenario_seed = study.seed;
-  nlohmann::json provenance = provenance_json(gathered);
+  nlohmann::json provenance = provenance_json(gather_provenance(common.threads, false, study));
   provenance.erase("resumed");
   provenance.erase("backend");
   provenance.erase("batch_width");

@@ -15,10 +15,7 @@ nlohmann::json run_provenance(const CommonOptions& options, const Study& study) 
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(f.bytes)));
     files.push_back({{"path", f.path.string()}, {"bytes", f.bytes.size()}, {"fnv1a64", hash}});
   }
-  Provenance gathered = gather_provenance(options.threads, false);
-  gathered.search_seed = study.search_seed;
-  gathered.scenario_seed = study.seed;
-  nlohmann::json provenance = provenance_json(gathered);
+  nlohmann::json provenance = provenance_json(gather_provenance(options.threads, false, study));
   provenance.erase("resumed");  // simulate and evaluate never resume
   provenance["study_files"] = files;
   provenance["overrides"] = options.overrides;

@@ -38,8 +38,6 @@
 #include "evaluate/rank_distribution.hpp"
 #include "report/atomic_file.hpp"
 #include "report/evaluation_log.hpp"
-#include "report/repeats_report.hpp"
-#include "report/run_report.hpp"
 #include "report/tune_report.hpp"
 #include "study/study_problems.hpp"
 
@@ -66,6 +64,7 @@ struct TuneOptions {
 struct TuneOutcome {
   nlohmann::json document;           // tuned.json
   std::filesystem::path out_dir;
+  std::uint64_t scenario_seed = 0;   // the problem seed (the same for every repeat)
   bool infeasible = false;
   bool worst_case_violates = false;
 };
@@ -154,17 +153,16 @@ TuneOutcome run_tune_once(const TuneOptions& o, TunePrint print, bool validate_a
     tuned = tune_study(problem, options);
   }
   const TuneStudyResult& result = *tuned;
-  Provenance provenance = gather_provenance(o.common.threads, o.resume);
+  Provenance provenance = gather_provenance(o.common.threads, o.resume, study);
   provenance.backend = to_string(problem.tuning->backend());
   provenance.batch_width = problem.tuning->batch_width();
-  provenance.search_seed = study.search_seed;
-  provenance.scenario_seed = study.seed;
   // One result set, staged beside out_dir (which holds the checkpoint log), then moved
   // in entry by entry with tuned.json last, every move undone on a failure
   // (report/atomic_file.hpp): never a tuned.json without its history.csv.
   ResultFolder folder(out_dir);
   TuneOutcome outcome;
   outcome.out_dir = out_dir;
+  outcome.scenario_seed = study.seed;
   outcome.document = write_tune_result(folder.staging(), result, provenance);
   const nlohmann::json& d = outcome.document;
   // [validate] run_after_tune: the worst cases of these gains, in the same set (and so in
@@ -222,33 +220,19 @@ void run_tune(const TuneOptions& o) {
   summary.verb = "tune";
   summary.measure = "best cost";
   summary.higher_is_better = false;
-  summary.scenario_seed = first.document["provenance"]["scenario_seed"].get<std::uint64_t>();
+  summary.scenario_seed = first.scenario_seed;
   RepeatSeries series;
   series.group = first.document["law"].get<std::string>();
   series.method = "stages";
   series.runs.push_back(repeat_run(first, "."));
   for (int r = 1; r < o.repeats; ++r) {
     TuneOptions repeat = o;
-    repeat.common.seed = seed + static_cast<std::uint64_t>(r);
-    repeat.common.seed_given = true;
-    repeat.common.no_report = true;
-    repeat.common.json = false;
-    const std::string folder = repeat_folder(repeat.common.seed);
-    repeat.common.out_dir = (first.out_dir / folder).string();
-    series.runs.push_back(repeat_run(run_tune_once(repeat, o.common.json ? TunePrint::none : TunePrint::line, false), folder));
+    repeat.common = repeat_options(o.common, first.out_dir, seed, r);
+    series.runs.push_back(repeat_run(run_tune_once(repeat, o.common.json ? TunePrint::none : TunePrint::line, false),
+                                     repeat_folder(repeat.common.seed)));
   }
   summary.series.push_back(series);
-  summarise_repeats(summary);
-  write_repeats(first.out_dir, summary);
-  if (!o.common.no_report) write_run_report(first.out_dir);
-  if (o.common.json) {
-    nlohmann::json d = first.document;
-    d["repeats"] = repeats_json(summary);
-    std::cout << d.dump(2) << '\n';
-  } else {
-    print_repeats(summary, first.out_dir);
-  }
-  std::fflush(stdout);
+  finish_repeats(summary, o.common, first.out_dir, first.document);
   finish_tune(first);
 }
 

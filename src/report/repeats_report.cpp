@@ -1,12 +1,11 @@
 #include "report/repeats_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "report/atomic_file.hpp"
 #include "report/report_text.hpp"
-#include "util/study_error.hpp"
 #include "util/number_text.hpp"
+#include "util/study_error.hpp"
 
 namespace smctune {
 namespace {
@@ -20,13 +19,6 @@ nlohmann::json interval_json(const MeanInterval& m) {
           {"spread_known", m.spread_known}};
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 }  // namespace
 
 nlohmann::json repeats_json(const RepeatSummary& summary) {
@@ -35,7 +27,7 @@ nlohmann::json repeats_json(const RepeatSummary& summary) {
     nlohmann::json runs = nlohmann::json::array();
     for (const RepeatRun& r : s.runs)
       runs.push_back({{"search_seed", r.search_seed}, {"folder", r.folder}, {"status", r.status}, {"value", r.value}});
-    series.push_back({{"group", s.group}, {"method", s.method}, {"ranked", s.compared}, {"runs", runs},
+    series.push_back({{"group", s.group}, {"method", s.method}, {"runs", runs},
                       {"interval", interval_json(s.interval)}});
   }
   nlohmann::json comparisons = nlohmann::json::array();
@@ -57,8 +49,8 @@ void write_repeats(const std::filesystem::path& directory, const RepeatSummary& 
   std::string csv = "group,method,search_seed,folder,status,value\n";
   for (const RepeatSeries& s : summary.series)
     for (const RepeatRun& r : s.runs)
-      csv += csv_field(s.group) + "," + csv_field(s.method) + "," + std::to_string(r.search_seed) + "," +
-             csv_field(r.folder) + "," + csv_field(r.status) + "," + number_text(r.value) + "\n";
+      csv += s.group + "," + s.method + "," + std::to_string(r.search_seed) + "," + r.folder + "," + r.status + "," +
+             number_text(r.value) + "\n";  // identifiers and folder names of our own: no quoting needed
   write_file_atomic(directory / "repeats.csv", csv);
   write_file_atomic(directory / "repeats.json", repeats_json(summary).dump(2) + "\n");
 }

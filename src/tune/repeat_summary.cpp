@@ -11,7 +11,7 @@ void summarise_repeats(RepeatSummary& summary) {
   summary.comparisons.clear();
   for (std::size_t a = 0; a < summary.series.size(); ++a)
     for (std::size_t b = a + 1; b < summary.series.size(); ++b)
-      if (summary.series[a].group == summary.series[b].group && summary.series[a].compared && summary.series[b].compared)
+      if (summary.series[a].group == summary.series[b].group)
         summary.comparisons.push_back(
             {a, b, compare_intervals(summary.series[a].interval, summary.series[b].interval, summary.higher_is_better)});
 }

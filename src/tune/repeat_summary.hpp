@@ -3,7 +3,8 @@
 // (S, S + 1, ..., S + R - 1; the problem seed stays), and for each method the mean and 95 %
 // interval of its figure over the repeats (tune: the best cost J, lower is better; pareto:
 // the hypervolume of each law's and each (law, method)'s front, higher is better).
-// Methods of one group (one law) are compared pairwise by compare_intervals: "better" only
+// The series of one group (the methods of one law; pareto's group "laws": the laws' fronts)
+// are compared pairwise by compare_intervals: "better" only
 // where the intervals separate (tune/mean_interval.hpp).
 #include <cstdint>
 #include <string>
@@ -25,7 +26,6 @@ struct RepeatSeries {
   std::string method;      // "stages" (tune); "nsga2", "moead", "epsilon", "weighted"; in group "laws" a law
   std::vector<RepeatRun> runs;
   MeanInterval interval;   // over runs[].value
-  bool compared = true;    // false: shown, not ranked against the others of its group
 };
 
 struct RepeatComparison {
@@ -42,8 +42,7 @@ struct RepeatSummary {
   std::vector<RepeatComparison> comparisons;  // every pair of one group, a < b
 };
 
-/// Fills each series' interval and the pairwise comparisons within each group (of the
-/// series with `compared`). A method whose repeats all give the same value (a
+/// Fills each series' interval and the pairwise comparisons within each group. A method whose repeats all give the same value (a
 /// deterministic search) has a zero-width interval: it is then ranked exactly, for this
 /// problem.
 void summarise_repeats(RepeatSummary& summary);

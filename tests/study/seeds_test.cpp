@@ -14,6 +14,7 @@
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
+#include "support/paper_controller_section.hpp"
 #include "support/study_text.hpp"
 
 using namespace smctune;
@@ -39,24 +40,7 @@ type = "cart_pendulum"
 [simulation]
 Ts = 1e-3
 horizon = 1.0
-[controller]
-laws = ["pdprl"]
-k = 2.0
-k1 = 2.0
-k2 = 6.0
-eps1 = 5.0
-eps2 = 5.0
-alpha1 = 0.3
-alpha2 = 1.7
-beta1 = 1.6
-beta2 = 0.4
-lambda1 = 5.0
-lambda2 = 0.8
-gamma1 = 1.05
-gamma2 = 1.05
-p = 0.6
-phi_s = 3.0
-[scenarios]
+)" + test::paper_controller_section() + R"([scenarios]
 default = "drawn"
 [scenarios.disturbances]
 noise = [{ type = "noise", rms = 0.5, omega_c = 10.0, components = 4 }]

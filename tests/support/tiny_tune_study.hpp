@@ -4,6 +4,8 @@
 // `stages` are the [[tune.stage]] tables appended to it.
 #include <string>
 
+#include "support/paper_controller_section.hpp"
+
 namespace smctune::test {
 
 inline std::string tiny_study(const std::string& stages) {
@@ -17,24 +19,7 @@ x1_deg = -30.0
 [simulation]
 Ts = 1e-3
 horizon = 3.0
-[controller]
-laws = ["pdprl"]
-k = 2.0
-k1 = 2.0
-k2 = 6.0
-eps1 = 5.0
-eps2 = 5.0
-alpha1 = 0.3
-alpha2 = 1.7
-beta1 = 1.6
-beta2 = 0.4
-lambda1 = 5.0
-lambda2 = 0.8
-gamma1 = 1.05
-gamma2 = 1.05
-p = 0.6
-phi_s = 3.0
-[scenarios]
+)" + paper_controller_section() + R"([scenarios]
 default = "small"
 [scenarios.disturbances]
 none = []
