@@ -207,12 +207,12 @@ foreach(width 8 4 2)
     target_compile_definitions(smctune_sim PRIVATE SMCTUNE_WITHOUT_WIDTH_${width}=1)
   endif()
 endforeach()
+# The built-in plants' batch kernels, by the function users call for theirs.
+include(cmake/SmctunePlantKernels.cmake)
+smctune_add_plant_kernels(smctune_sim HEADER model/cart_pendulum.hpp PLANT smctune::BasicCartPendulum)
+smctune_add_plant_kernels(smctune_sim HEADER model/overhead_crane.hpp PLANT smctune::BasicOverheadCrane)
+smctune_add_plant_kernels(smctune_sim HEADER model/furuta_pendulum.hpp PLANT smctune::BasicFurutaPendulum)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  set_source_files_properties(src/sim/batch_kernel_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-ffp-contract=off")
-  set_source_files_properties(src/sim/batch_kernel_avx2.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
-  set_source_files_properties(src/sim/batch_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   # glibc's libmvec (part of libc6-dev): the kernels' sin, cos, exp, log
   # (util/vector_math.hpp; without it, xsimd's own).
   find_library(SMCTUNE_LIBMVEC NAMES mvec)
@@ -257,24 +257,27 @@ configure_package_config_file(cmake/smctuneConfig.cmake.in ${CMAKE_CURRENT_BINAR
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/smctuneConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
+  cmake/SmctunePlantKernels.cmake cmake/plant_batch_kernel.cpp.in DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
 
 # Hand-written reference loop of the paper scenario (src/cli/tight_loop.*): the yardstick
 # that `smctune bench` measures the library against, and that tests/tight_loop_test.cpp
 # checks against the library. Its own small library (plain C++, no module), shared by the
 # executable and the tests; not part of the CLI's glob below.
 add_library(smctune_tight_loop STATIC src/cli/tight_loop.cpp)
-target_include_directories(smctune_tight_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+target_include_directories(smctune_tight_loop PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/cli>)
 
-# The command-line tool (the cli module): sees every module.
+# The command line (the cli module): sees every module. A library, smctune_cli, whose
+# run_cli (cli/run_cli.hpp) is the whole tool, so that a program registering its own
+# plants gets every verb (docs/user-plants.md); the smctune executable is its main().
 set(SMCTUNE_CLI_ROOT ${SMCTUNE_LAYERS}/cli)
 file(REMOVE_RECURSE ${SMCTUNE_CLI_ROOT})
 file(MAKE_DIRECTORY ${SMCTUNE_CLI_ROOT})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/cli ${SMCTUNE_CLI_ROOT}/cli SYMBOLIC)
 file(GLOB_RECURSE SMCTUNE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-list(FILTER SMCTUNE_CLI_SOURCES EXCLUDE REGEX "/src/cli/tight_loop\\.cpp$")  # smctune_tight_loop above
-add_executable(smctune ${SMCTUNE_CLI_SOURCES})
-target_include_directories(smctune PRIVATE ${SMCTUNE_CLI_ROOT})
+list(FILTER SMCTUNE_CLI_SOURCES EXCLUDE REGEX "/src/cli/(tight_loop|main)\\.cpp$")  # smctune_tight_loop above; main below
+add_library(smctune_cli STATIC ${SMCTUNE_CLI_SOURCES})
+target_include_directories(smctune_cli PUBLIC $<BUILD_INTERFACE:${SMCTUNE_CLI_ROOT}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/smctune>)
 # The git commit the binary is built from, for the provenance of every run (cli/provenance.cpp).
 set(SMCTUNE_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(smctune_git_revision
@@ -283,12 +286,19 @@ add_custom_target(smctune_git_revision
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
   BYPRODUCTS ${SMCTUNE_GENERATED_DIR}/smctune_git_revision.hpp
   COMMENT "git revision of the source tree")
-add_dependencies(smctune smctune_git_revision)
-target_include_directories(smctune PRIVATE ${SMCTUNE_GENERATED_DIR})
-target_compile_options(smctune PRIVATE ${SMCTUNE_WARNINGS})
-target_link_libraries(smctune PRIVATE smctune_lib smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
+add_dependencies(smctune_cli smctune_git_revision)
+target_include_directories(smctune_cli PRIVATE ${SMCTUNE_GENERATED_DIR})
+target_compile_options(smctune_cli PRIVATE ${SMCTUNE_WARNINGS})
+target_link_libraries(smctune_cli PUBLIC smctune_lib PRIVATE smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
 # CLI11 and nlohmann-json parsed once for the command files, not once per file.
-target_precompile_headers(smctune PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
+target_precompile_headers(smctune_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
+set_target_properties(smctune_cli PROPERTIES EXPORT_NAME cli)
+add_library(smctune::cli ALIAS smctune_cli)
+install(TARGETS smctune_cli smctune_tight_loop EXPORT smctuneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES src/cli/run_cli.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/smctune/cli)
+add_executable(smctune src/cli/main.cpp)
+target_compile_options(smctune PRIVATE ${SMCTUNE_WARNINGS})
+target_link_libraries(smctune PRIVATE smctune_cli)
 install(TARGETS smctune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Tests: one Catch2 executable, one file per unit, registered test case by test case.
@@ -318,7 +328,7 @@ catch_discover_tests(smctune_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
 # file is instrumented all the same.
 option(SMCTUNE_GLUE_AT_O0 "compile the test and command files at -O0 (sanitized builds)" OFF)
 if(SMCTUNE_GLUE_AT_O0)
-  target_compile_options(smctune PRIVATE -O0)
+  target_compile_options(smctune_cli PRIVATE -O0)
   target_compile_options(smctune_tests PRIVATE -O0)
   set_source_files_properties(tests/batch_simulation_test.cpp tests/closed_loop_test.cpp tests/plant_test.cpp
     tests/rk4_test.cpp tests/vector_math_test.cpp tests/sim/actuator_test.cpp tests/sim/rig_batch_test.cpp

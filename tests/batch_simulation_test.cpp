@@ -25,6 +25,7 @@
 #include "sim/batch_simulation.hpp"
 #include "sim/paper_scenario.hpp"
 #include "study/study.hpp"
+#include "sim/plant_registry.hpp"
 
 using namespace smctune;
 
@@ -242,7 +243,7 @@ TEST_CASE("lanes that stop early get the scalar status, instant and penalty, the
   blast.value = 1e308;
   cases.push_back({paper.plant, paper.x0, Disturbance({blast})});                     // 4 non-finite state later
   PlantParams heavy = paper.plant;
-  heavy.m1 *= 1.2;
+  plant_parameter(heavy, "m1") *= 1.2;
   cases.push_back({heavy, {-0.3, 0.0, 0.0, 0.0}, paper.disturbance});                // 5 completes (mismatch)
 
   const std::vector<std::size_t> failing = {2, 3, 4};

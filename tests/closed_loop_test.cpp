@@ -9,6 +9,8 @@
 #include "control/reaching_gains.hpp"
 #include "sim/rk4.hpp"
 #include "sim/simulation.hpp"
+#include "model/cart_pendulum.hpp"
+#include "sim/plant_registry.hpp"
 
 using namespace smctune;
 
@@ -130,15 +132,15 @@ TEST_CASE("substeps refine the same sampled loop toward one limit", "[closed_loo
 TEST_CASE("a controller with the nominal model on a perturbed plant: the observer estimates the lumped mismatch",
           "[closed_loop][observer][uncertainty]") {
   ClosedLoopSpec spec = paper_spec(LawKind::pdprl);
-  spec.plant.m1 = 0.05 * 1.2;  // true plant: pendulum 20 % heavier, 20 % longer
-  spec.plant.L = 0.5 * 1.2;
+  plant_parameter(spec.plant, "m1") = 0.05 * 1.2;  // true plant: pendulum 20 % heavier, 20 % longer
+  plant_parameter(spec.plant, "L") = 0.5 * 1.2;
   spec.model = PlantParams{};  // the controller believes the paper's nominal values
   spec.options.record_every = 1;
   const SimulationResult r = simulate(spec);
   REQUIRE(r.status == SimulationStatus::completed);
   // d reported in the samples is the lumped disturbance (f1 - f1_model) + (b1 - b1_model) u:
   // recompute it independently from the two plants.
-  const CartPendulum truth({9.8, 0.6, 0.06, 1.0}), nominal;
+  const CartPendulum truth(CartPendulumParams{9.8, 0.6, 0.06, 1.0}), nominal;
   double max_lumped = 0.0, late_sq = 0.0;
   long late = 0;
   for (const Sample& s : r.trajectory) {

@@ -12,6 +12,7 @@
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 #include "support/study_text.hpp"
+#include "sim/plant_registry.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
@@ -77,8 +78,8 @@ m1 = { relative = 0.2 }
   const auto& s0 = set.scenarios[0];
   CHECK(s0.x0[0] == Approx(-60.0 * std::numbers::pi / 180.0));
   CHECK(s0.disturbance_name == "none");
-  CHECK(s0.plant.m1 == Approx(0.05 * 0.8));
-  CHECK(set.scenarios[1].plant.m1 == Approx(0.05 * 1.2));
+  CHECK(plant_parameter(s0.plant, "m1") == Approx(0.05 * 0.8));
+  CHECK(plant_parameter(set.scenarios[1].plant, "m1") == Approx(0.05 * 1.2));
   const auto& s3 = set.scenarios[3];
   CHECK(s3.disturbance_name == "sine");
   CHECK(s3.x0[1] == 0.1);  // zipped with the disturbance
@@ -96,7 +97,7 @@ TEST_CASE("a study without [scenarios] has its single base scenario", "[scenario
   REQUIRE(set.scenarios.size() == 1);
   CHECK(set.name == "base");
   CHECK(set.scenarios[0].x0[0] == study.x0[0]);
-  CHECK(set.scenarios[0].plant.L == study.plant.L);
+  CHECK(plant_parameter(set.scenarios[0].plant, "L") == plant_parameter(study.plant, "L"));
 }
 
 TEST_CASE("random axes are reproducible from the seed and within their ranges", "[scenarios]") {
@@ -121,8 +122,8 @@ disturbance = ["noise", "none"]
   std::set<std::uint64_t> seeds;
   for (const auto& s : sa.scenarios) {
     CHECK(std::abs(s.x0[0]) <= 60.0 * std::numbers::pi / 180.0);
-    CHECK(s.plant.L >= 0.4);
-    CHECK(s.plant.L <= 0.6);
+    CHECK(plant_parameter(s.plant, "L") >= 0.4);
+    CHECK(plant_parameter(s.plant, "L") <= 0.6);
     if (s.disturbance_name == "noise") {
       ++noise;
       seeds.insert(s.disturbance.at(0).seed);
@@ -144,8 +145,8 @@ TEST_CASE("robust-pendulum.toml: at least 64 scenarios over the issue's ranges",
     CHECK(std::abs(deg) <= 60.0 + 1e-9);
     CHECK(std::abs(deg) > 1.0);  // 0 excluded
     disturbances.insert(s.disturbance_name);
-    m1.insert(s.plant.m1 / study.plant.m1);
-    L.insert(s.plant.L / study.plant.L);
+    m1.insert(plant_parameter(s.plant, "m1") / plant_parameter(study.plant, "m1"));
+    L.insert(plant_parameter(s.plant, "L") / plant_parameter(study.plant, "L"));
   }
   CHECK(disturbances == std::set<std::string>{"none", "noise", "sine", "step"});
   CHECK(*m1.begin() == Approx(0.8));

@@ -12,6 +12,7 @@
 #include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
 #include "support/study_text.hpp"
+#include "sim/plant_registry.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
@@ -112,9 +113,9 @@ gamma1 = 1.3
   const Study f = load_study(flat_path);
   CHECK(d.name == "derived");
   CHECK(d.seed == 7);  // inherited
-  CHECK(d.plant.L == 0.7);
-  CHECK(d.plant.g == f.plant.g);
-  CHECK(d.plant.m1 == f.plant.m1);
+  CHECK(plant_parameter(d.plant, "L") == 0.7);
+  CHECK(plant_parameter(d.plant, "g") == plant_parameter(f.plant, "g"));
+  CHECK(plant_parameter(d.plant, "m1") == plant_parameter(f.plant, "m1"));
   CHECK(d.x0 == f.x0);
   CHECK(d.simulation.Ts == f.simulation.Ts);
   CHECK(d.simulation.horizon == f.simulation.horizon);
@@ -197,8 +198,8 @@ TEST_CASE("a chain of extends resolves each path relative to the file that says 
   const std::string a = files.write("root/mid/leaf/a.toml", "[study]\nextends = \"../b.toml\"\n[controller]\ngamma1 = 1.4\n");
   const Study s = load_study(a);
   CHECK(s.controller.surfaces.gamma1 == 1.4);  // a over b
-  CHECK(s.plant.m1 == 0.1);                    // b over c
-  CHECK(s.plant.L == 0.5);                     // c
+  CHECK(plant_parameter(s.plant, "m1") == 0.1);                    // b over c
+  CHECK(plant_parameter(s.plant, "L") == 0.5);                     // c
   REQUIRE(s.files.size() == 3);
   CHECK(s.files[1].path.filename() == "b.toml");
   CHECK(s.files[2].path.filename() == "c.toml");
@@ -306,7 +307,7 @@ TEST_CASE("the shipped studies build on paper-pendulum.toml and keep the paper's
     CHECK(s.controller.gains.beta2 == paper.controller.gains.beta2);
     CHECK(s.controller.surfaces.gamma1 == paper.controller.surfaces.gamma1);
     CHECK(s.controller.surfaces.phi_s == paper.controller.surfaces.phi_s);
-    CHECK(s.plant.L == paper.plant.L);
+    CHECK(plant_parameter(s.plant, "L") == plant_parameter(paper.plant, "L"));
     CHECK(s.x0 == paper.x0);
   }
 }

@@ -10,6 +10,7 @@
 #include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
 #include "support/study_text.hpp"
+#include "sim/plant_registry.hpp"
 
 using namespace smctune;
 using Catch::Matchers::Contains;
@@ -50,8 +51,8 @@ TEST_CASE("paper-pendulum.toml holds the paper's parameters", "[study]") {
   const Study s = load_study(std::string(SMCTUNE_SOURCE_DIR) + "/studies/paper-pendulum.toml");
   CHECK(s.name == "paper-pendulum");
   CHECK(s.x0[0] == Approx(-std::numbers::pi / 3));
-  CHECK(s.plant.L == 0.5);
-  CHECK(s.plant.m1 == 0.05);
+  CHECK(plant_parameter(s.plant, "L") == 0.5);
+  CHECK(plant_parameter(s.plant, "m1") == 0.05);
   CHECK(s.controller.gains.k2 == 6.0);
   CHECK(s.controller.gains.beta1 == 1.6);
   CHECK(s.controller.surfaces.lambda2 == 0.8);

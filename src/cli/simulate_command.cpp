@@ -13,6 +13,7 @@
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/simulation_report.hpp"
+#include "sim/plant_registry.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune::cli {
@@ -59,7 +60,8 @@ void run_simulate(const SimulateOptions& o) {
   write_file_atomic(staging / "simulate.json", document.dump(2) + "\n");
   for (const auto& [file, content] : files) write_file_atomic(staging / file, content);
   bool plotted = false;
-  if (o.plot) plotted = render_gnuplot(staging / "trajectories.gp", trajectory_plot_script(names, "trajectories", study.name));
+  if (o.plot) plotted = render_gnuplot(staging / "trajectories.gp", trajectory_plot_script(names, "trajectories", study.name,
+                                                                                   registered_plant(study.plant.type).coordinates[1].unit));
   folder.commit({"simulate.json"});
 
   if (o.common.json) {

@@ -12,12 +12,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
-#include "control/decoupled_terminal_smc.hpp"
 #include "evaluate/byte_wire.hpp"
 #include "evaluate/rank_distribution.hpp"
 #include "objectives/failure_penalty.hpp"
 #include "sim/batch_simulation.hpp"
-#include "sim/closed_loop.hpp"
+#include "sim/plant_registry.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
@@ -70,36 +69,28 @@ struct Evaluator::Impl {
   Impl& operator=(const Impl&) = delete;
   ~Impl() { release_on_ranks(); }
 
-  // Runs the scenarios of `block` with one statically composed controller and observer;
-  // slots[i - block.begin] receives scenario i. The plant type is fixed by the study; its
+  // Runs the scenarios of `block` with the controller `c` (its law set); slots[i -
+  // block.begin] receives scenario i. The plant type is fixed by the study; its
   // parameters vary.
-  template <class Controller, class Observer>
-  void run_all(const Controller& controller, const Observer& observer, ScenarioBlock block,
-               std::span<ScenarioOutcome> slots) const {
+  void run_all(const ControllerSpec& c, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
     // One scenario per task (each is ~1-3 ms of work): the finest load balance, since
     // scenarios differ in cost (noise terms, early failures).
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(block.begin, block.end, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i)
-            run_one(controller, observer, i, slots[i - block.begin]);
+          for (std::size_t i = range.begin(); i != range.end(); ++i) run_one(c, i, slots[i - block.begin]);
         },
         tbb::simple_partitioner());
   }
 
-  template <class Controller, class Observer>
-  void run_one(const Controller& controller, const Observer& observer, std::size_t i, ScenarioOutcome& slot) const {
+  // The scenario perturbs the true plant; the controller keeps the nominal model, so the
+  // mismatch is part of the lumped disturbance the observer must estimate. The plant
+  // type's scalar kernel (sim/plant_registry.hpp) composes the loop statically.
+  void run_one(const ControllerSpec& c, std::size_t i, ScenarioOutcome& slot) const {
     const Scenario& scenario = set.scenarios[i];
     const SimulationOptions& o = options[i];
-    const SimulationResult r = std::visit(
-        [&](const auto& plant) {
-          // The scenario perturbs the true plant; the controller keeps the nominal model,
-          // so the mismatch is part of the lumped disturbance the observer must estimate.
-          using P = std::decay_t<decltype(plant)>;
-          const P model({nominal.g, nominal.L, nominal.m1, nominal.m2});
-          return simulate_closed_loop(plant, model, controller, observer, disturbances[i], scenario.x0, o);
-        },
-        make_plant(scenario.plant));
+    const SimulationResult r = registered_plant(scenario.plant.type)
+                                   .simulate(scenario.plant, nominal, c, disturbances[i], scenario.x0, o);
     finish_slot(r, o, slot);
   }
 
@@ -111,21 +102,6 @@ struct Evaluator::Impl {
         slot.failed ? penalise_failure(r.metrics, FailureContext{o.horizon, o.fall_limit, r.t_end, o.Ts})
                     : clamp_to_finite(r.metrics);
     slot.values = objective_values(m);
-  }
-
-  // Calls f(controller, observer) with the static types the runtime choices select.
-  template <class Law, class F>
-  static void with_static_controller(const ControllerSpec& c, const Law& law, F&& f) {
-    const auto with_controller = [&](const auto& controller) {
-      switch (c.observer) {
-        case ObserverKind::none: f(controller, NoObserver{}); return;
-        case ObserverKind::printed: f(controller, PrintedSuperTwistingObserver{c.observer_gains}); return;
-        case ObserverKind::standard: break;
-      }
-      f(controller, SuperTwistingObserver{c.observer_gains});
-    };
-    if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity});
-    else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity});
   }
 
   // One batch: its lanes' slots (slots[i - block.begin] for scenario i).
@@ -157,11 +133,9 @@ struct Evaluator::Impl {
               continue;
             }
             const std::size_t i = scalar_only[k - batches.size()];
-            with_reaching_law(law, c.gains, [&](const auto& l) {
-              with_static_controller(c, l, [&](const auto& controller, const auto& observer) {
-                run_one(controller, observer, i, slots[i - block.begin]);
-              });
-            });
+            ControllerSpec spec = c;
+            spec.law = law;
+            run_one(spec, i, slots[i - block.begin]);
           }
         },
         tbb::simple_partitioner());
@@ -173,11 +147,9 @@ struct Evaluator::Impl {
       run_batches(c, law, block, slots);
       return;
     }
-    with_reaching_law(law, c.gains, [&](const auto& l) {
-      with_static_controller(c, l, [&](const auto& controller, const auto& observer) {
-        run_all(controller, observer, block, slots);
-      });
-    });
+    ControllerSpec spec = c;
+    spec.law = law;
+    run_all(spec, block, slots);
   }
 
   // Chooses the width (`requested`: 0 = the widest this CPU runs; none available: the
@@ -194,13 +166,13 @@ struct Evaluator::Impl {
     batched = block;
     std::vector<std::size_t> order;
     std::vector<std::size_t> group_of(set.scenarios.size());
-    std::vector<std::tuple<double, PlantKind, RigSettings>> groups;
+    std::vector<std::tuple<double, std::uint32_t, RigSettings>> groups;
     for (std::size_t i = block.begin; i < block.end; ++i) {
       if (!fits_batch_lane(disturbances[i])) {
         scalar_only.push_back(i);
         continue;
       }
-      const std::tuple<double, PlantKind, RigSettings> key{set.scenarios[i].Ts, set.scenarios[i].plant.kind, options[i].rig};
+      const std::tuple<double, std::uint32_t, RigSettings> key{set.scenarios[i].Ts, set.scenarios[i].plant.type, options[i].rig};
       const auto it = std::find(groups.begin(), groups.end(), key);
       group_of[i] = static_cast<std::size_t>(it - groups.begin());
       if (it == groups.end()) groups.push_back(key);

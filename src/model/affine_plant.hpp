@@ -8,7 +8,6 @@
 // hold parameters only (no hidden state) and are shared read-only across threads.
 #include <array>
 #include <concepts>
-#include <string_view>
 
 namespace smctune {
 
@@ -26,13 +25,12 @@ struct AffineTerms {
   T b2;  // input gain of x4'
 };
 
-/// Valid expressions of an underactuated plant (Odeint-style concept table):
+/// The one valid expression the closed loop needs of a plant (Odeint-style concept table):
 ///   p.terms(x)      -> AffineTerms<double>   (f1, b1, f2, b2) at state x
-///   P::name         -> std::string_view      identifier used in study files
+/// (a plant type of the registry meets PlantType, model/plant_description.hpp).
 template <class P>
 concept UnderactuatedPlant = requires(const P& p, const PlantState<double>& x) {
   { p.terms(x) } -> std::same_as<AffineTerms<double>>;
-  { P::name } -> std::convertible_to<std::string_view>;
 };
 
 }  // namespace smctune

@@ -21,7 +21,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "model/affine_plant.hpp"
+#include "model/plant_description.hpp"
 
 namespace smctune {
 
@@ -38,10 +38,23 @@ using CartPendulumParams = BasicCartPendulumParams<double>;
 template <class S>
 class BasicCartPendulum {
  public:
-  static constexpr std::string_view name = "cart_pendulum";
   using Params = BasicCartPendulumParams<S>;
   template <class S2>
   using with_scalar = BasicCartPendulum<S2>;
+
+  static constexpr std::array<PlantParameter, 4> parameters{{
+      {"g", "m/s^2", 9.8, "gravity"},
+      {"L", "m", 0.5, "half-length of the pendulum: pivot to centre of mass"},
+      {"m1", "kg", 0.05, "pendulum mass"},
+      {"m2", "kg", 1.0, "cart mass"},
+  }};
+  static constexpr std::array<PlantCoordinate, 2> coordinates{{{"pendulum", "rad"}, {"cart", "m"}}};
+  static constexpr PlantCoordinate input{"force", "N"};  // u = -F (header comment)
+
+  /// Parameters in the order of `parameters` (g, L, m1, m2).
+  explicit BasicCartPendulum(const std::array<S, 4>& v) : BasicCartPendulum(Params{v[0], v[1], v[2], v[3]}) {}
+  /// Every positive value is a valid cart-pendulum (den > 0 for any m1, m2 > 0).
+  static Validation Validate(const std::array<double, 4>&) { return std::nullopt; }
 
   explicit BasicCartPendulum(const Params& params = {})
       : p_(params),

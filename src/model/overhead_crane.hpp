@@ -23,7 +23,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "model/affine_plant.hpp"
+#include "model/plant_description.hpp"
 
 namespace smctune {
 
@@ -42,10 +42,23 @@ using OverheadCraneParams = BasicOverheadCraneParams<double>;
 template <class S>
 class BasicOverheadCrane {
  public:
-  static constexpr std::string_view name = "overhead_crane";
   using Params = BasicOverheadCraneParams<S>;
   template <class S2>
   using with_scalar = BasicOverheadCrane<S2>;
+
+  static constexpr std::array<PlantParameter, 4> parameters{{
+      {"g", "m/s^2", 9.8, "gravity"},
+      {"L", "m", 1.0, "rope length"},
+      {"m1", "kg", 1.0, "payload mass"},
+      {"m2", "kg", 5.0, "trolley mass"},
+  }};
+  static constexpr std::array<PlantCoordinate, 2> coordinates{{{"payload", "rad"}, {"trolley", "m"}}};
+  static constexpr PlantCoordinate input{"force", "N"};
+
+  /// Parameters in the order of `parameters` (g, L, m1, m2).
+  explicit BasicOverheadCrane(const std::array<S, 4>& v) : p_{v[0], v[1], v[2], v[3]} {}
+  /// Every positive value is a valid crane (den = m2 + m1 sin^2 x1 > 0).
+  static Validation Validate(const std::array<double, 4>&) { return std::nullopt; }
 
   explicit BasicOverheadCrane(const Params& params = {}) : p_(params) {}
   const Params& params() const { return p_; }

@@ -9,6 +9,7 @@
 #include "objectives/objective_catalog.hpp"
 #include "report/gnuplot.hpp"
 #include "report/run_report_sections.hpp"
+#include "sim/plant_registry.hpp"
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 
@@ -154,6 +155,13 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   const std::size_t rc = column_of(ranking);
   md += "## Worst scenarios\n\nThe five worst scenarios of each law by `" + ranking + "`:\n\n";
   std::vector<std::vector<std::string>> worst_rows;
+  // The plant's uncertain parameters: m1 and L where the type has them, else all of its own.
+  const RegisteredPlant& plant = registered_plant(set.scenarios.empty() ? 0 : set.scenarios.front().plant.type);
+  std::vector<std::size_t> shown;
+  for (std::string_view name : {"m1", "L"})
+    if (auto i = plant.parameter_index(name)) shown.push_back(*i);
+  if (shown.empty())
+    for (std::size_t i = 0; i < plant.parameters.size(); ++i) shown.push_back(i);
   for (const auto& law : laws) {
     std::vector<std::size_t> rows = rows_of[law];
     std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) {
@@ -163,12 +171,18 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
       const std::size_t id = static_cast<std::size_t>(parse_cell(metrics[rows[i]][1], metrics_file, rows[i]));
       if (id >= set.scenarios.size()) throw StudyError(metrics_file.string() + ": corrupt: scenario " + std::to_string(id));
       const Scenario& s = set.scenarios[id];
-      worst_rows.push_back({law, std::to_string(id), metrics[rows[i]][2], report_number(parse_cell(metrics[rows[i]][rc], metrics_file, rows[i])),
-                            report_number(s.x0[0] * 57.29577951308232), report_number(s.plant.m1), report_number(s.plant.L),
-                            s.disturbance_name});
+      std::vector<std::string> row{law, std::to_string(id), metrics[rows[i]][2],
+                                   report_number(parse_cell(metrics[rows[i]][rc], metrics_file, rows[i])),
+                                   report_number(s.x0[0] * 57.29577951308232)};
+      for (std::size_t k : shown) row.push_back(report_number(s.plant.values[k]));
+      row.push_back(s.disturbance_name);
+      worst_rows.push_back(std::move(row));
     }
   }
-  md += markdown_table({"law", "scenario", "status", ranking, "x1(0) (deg)", "m1", "L", "disturbance"}, worst_rows);
+  std::vector<std::string> worst_header{"law", "scenario", "status", ranking, "x1(0) (deg)"};
+  for (std::size_t k : shown) worst_header.emplace_back(plant.parameters[k].name);
+  worst_header.emplace_back("disturbance");
+  md += markdown_table(worst_header, worst_rows);
   md += "## Scenarios\n\nThe set `" + set.name + "` as resolved from the study:\n\n" + scenario_table(set);
   return out;
 }

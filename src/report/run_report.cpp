@@ -12,6 +12,7 @@
 #include "report/markdown_html.hpp"
 #include "report/repeats_report.hpp"
 #include "report/run_report_sections.hpp"
+#include "sim/plant_registry.hpp"
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 
@@ -190,13 +191,20 @@ void check_every_gains_json(const json& document, const fs::path& file) {
 }
 
 std::string scenario_table(const ScenarioSet& set) {
+  // The plant type's parameters by name (g, L, m1, m2 for the cart-pendulum and the crane).
+  const RegisteredPlant& plant = registered_plant(set.scenarios.empty() ? 0 : set.scenarios.front().plant.type);
   std::vector<std::vector<std::string>> rows;
-  for (const Scenario& s : set.scenarios)
-    rows.push_back({std::to_string(s.id), report_number(s.x0[0] * 57.29577951308232), report_number(s.x0[1]),
-                    report_number(s.x0[2]), report_number(s.x0[3]), report_number(s.plant.g), report_number(s.plant.L),
-                    report_number(s.plant.m1), report_number(s.plant.m2), report_number(s.Ts), s.disturbance_name,
-                    report_number(s.disturbance_scale)});
-  return markdown_table({"id", "x1 (deg)", "x2", "x3", "x4", "g", "L", "m1", "m2", "Ts", "disturbance", "scale"}, rows);
+  for (const Scenario& s : set.scenarios) {
+    std::vector<std::string> row{std::to_string(s.id), report_number(s.x0[0] * 57.29577951308232), report_number(s.x0[1]),
+                                 report_number(s.x0[2]), report_number(s.x0[3])};
+    for (std::size_t k = 0; k < plant.parameters.size(); ++k) row.push_back(report_number(s.plant.values[k]));
+    row.insert(row.end(), {report_number(s.Ts), s.disturbance_name, report_number(s.disturbance_scale)});
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::string> header{"id", "x1 (deg)", "x2", "x3", "x4"};
+  for (const PlantParameter& p : plant.parameters) header.emplace_back(p.name);
+  header.insert(header.end(), {"Ts", "disturbance", "scale"});
+  return markdown_table(header, rows);
 }
 
 namespace {

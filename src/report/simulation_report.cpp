@@ -42,7 +42,7 @@ std::string trajectory_csv(const std::vector<Sample>& trajectory) {
 }
 
 std::string trajectory_plot_script(const std::vector<std::string>& laws, const std::string& stem,
-                                   const std::string& title) {
+                                   const std::string& title, std::string_view x3_unit) {
   const auto plot_column = [&](int column, double scale) {
     std::string cmd = "plot ";
     for (std::size_t i = 0; i < laws.size(); ++i) {
@@ -57,7 +57,7 @@ std::string trajectory_plot_script(const std::vector<std::string>& laws, const s
   body += "set datafile separator ','\nset key autotitle columnhead\nset grid\nset xlabel 't (s)'\n";
   body += "set multiplot layout 2,2 title " + gnuplot_quote(title) + "\n";
   body += "set ylabel 'x1 (deg)'\n" + plot_column(2, 57.29577951308232);
-  body += "set ylabel 'x3 (m)'\n" + plot_column(4, 1.0);
+  body += "set ylabel 'x3 (" + std::string(x3_unit) + ")'\n" + plot_column(4, 1.0);
   body += "set ylabel 'u'\n" + plot_column(6, 1.0);
   body += "set ylabel 's1'\n" + plot_column(7, 1.0);
   body += "unset multiplot\n";

@@ -1,6 +1,7 @@
 #pragma once
 // JSON, CSV and figure outputs of `smctune simulate` (library side, so the CLI stays thin).
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,6 @@ std::string trajectory_csv(const std::vector<Sample>& trajectory);
 /// gnuplot script drawing x1, x3, u, s1 (and d, d_hat) for several laws from
 /// trajectory_<law>.csv files in the same directory into <stem>.png and <stem>.svg.
 std::string trajectory_plot_script(const std::vector<std::string>& laws, const std::string& stem,
-                                   const std::string& title);
+                                   const std::string& title, std::string_view x3_unit = "m");
 
 }  // namespace smctune

@@ -14,6 +14,7 @@
 #include "report/validation_report.hpp"
 #include "report/simulation_report.hpp"
 #include "sim/controller_parameters.hpp"
+#include "sim/plant_registry.hpp"
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 
@@ -85,7 +86,8 @@ std::string verdict_of(double improvement) {
   return "same";
 }
 
-std::string responses_script() {
+// x3_label: "x3 (<unit>)" of the plant's actuated coordinate.
+std::string responses_script(const std::string& x3_label) {
   std::string body = "set datafile separator ','\nset grid\nset key top right font ',8'\n";
   body += "set multiplot layout 4,3 title 'tuned (solid) over baseline (dashed): best, median and worst scenario'\n";
   const char* roles[] = {"best", "median", "worst"};
@@ -93,7 +95,7 @@ std::string responses_script() {
     int column;
     double scale;
     const char* label;
-  } rows[] = {{2, 57.29577951308232, "x1 (deg)"}, {3, 1.0, "x3 (m)"}, {4, 1.0, "u"}, {5, 1.0, "s1"}};
+  } rows[] = {{2, 57.29577951308232, "x1 (deg)"}, {3, 1.0, x3_label.c_str()}, {4, 1.0, "u"}, {5, 1.0, "s1"}};
   for (const auto& row : rows) {
     for (const char* role : roles) {
       char buf[512];
@@ -391,7 +393,8 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   md += "## Responses\n\nScenarios of the tuning set `" + set.name + "` ranked by the tuned gains' `" + ranking +
         "` (the first cost term); re-simulated here from tuned.json's gains (every 20 ms plotted). The re-simulated "
         "value must equal tuned.json's.\n\n";
-  ReportFigure responses{"responses", responses_script(), {}};
+  const std::string x3_label = "x3 (" + std::string(registered_plant(study.plant.type).coordinates[1].unit) + ")";
+  ReportFigure responses{"responses", responses_script(x3_label), {}};
   std::vector<std::vector<std::string>> pick_rows;
   for (const auto& [role, index] : picks) {
     const Scenario& scenario = set.scenarios[index];

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "sim/plant_registry.hpp"
 #include "util/seed_mixing.hpp"
 #include "util/study_error.hpp"
 #include "util/number_text.hpp"
@@ -17,28 +18,30 @@ namespace {
 
 using Stream = SplitMix64;
 
-double nominal_of(const Scenario& base, FactorKey key) {
-  switch (key) {
-    case FactorKey::g: return base.plant.g;
-    case FactorKey::L: return base.plant.L;
-    case FactorKey::m1: return base.plant.m1;
-    case FactorKey::m2: return base.plant.m2;
+double nominal_of(const Scenario& base, const ScenarioFactor& f) {
+  switch (f.info->key) {
+    case FactorKey::plant_parameter: return plant_parameter(base.plant, f.name);
     case FactorKey::Ts: return base.Ts;
     default: return 1.0;
   }
 }
 
-void set_number(Scenario& s, FactorKey key, double v) {
-  switch (key) {
+struct Assignment {
+  FactorKey key;
+  std::string parameter;  // plant_parameter: its name
+  double number = 0.0;
+  std::string name;       // disturbance, rig: the profile's name
+};
+
+void set_number(Scenario& s, const Assignment& a) {
+  const double v = a.number;
+  switch (a.key) {
     case FactorKey::x1_deg: s.x0[0] = radians_from_degrees(v); break;
     case FactorKey::x1: s.x0[0] = v; break;
     case FactorKey::x2: s.x0[1] = v; break;
     case FactorKey::x3: s.x0[2] = v; break;
     case FactorKey::x4: s.x0[3] = v; break;
-    case FactorKey::g: s.plant.g = v; break;
-    case FactorKey::L: s.plant.L = v; break;
-    case FactorKey::m1: s.plant.m1 = v; break;
-    case FactorKey::m2: s.plant.m2 = v; break;
+    case FactorKey::plant_parameter: plant_parameter(s.plant, a.parameter) = v; break;
     case FactorKey::Ts: s.Ts = v; break;
     case FactorKey::disturbance_scale: s.disturbance_scale = v; break;
     case FactorKey::disturbance:
@@ -48,11 +51,6 @@ void set_number(Scenario& s, FactorKey key, double v) {
 
 // Per-axis resolved values, one entry per position along the axis.
 struct AxisValues {
-  struct Assignment {
-    FactorKey key;
-    double number = 0.0;
-    std::string name;
-  };
   std::vector<std::vector<Assignment>> at;  // at[position][factor]
 };
 
@@ -61,10 +59,15 @@ AxisValues resolve_axis(const ScenarioAxis& axis, const Scenario& base, std::uin
   AxisValues out;
   out.at.resize(axis.length);
   for (const ScenarioFactor& f : axis.factors) {
-    const double nominal = nominal_of(base, f.info->key);
-    Stream stream{stream_seed(axis.seed.value_or(seed), fnv1a64(set_name) + axis_index, fnv1a64(f.info->name))};
+    if (f.info->key == FactorKey::plant_parameter && !registered_plant(base.plant.type).parameter_index(f.name)) {
+      const RegisteredPlant& plant = registered_plant(base.plant.type);
+      throw StudyError(f.at + ": key '" + f.path + "': rule a parameter of the study's plant '" + plant.name + "' (" +
+                       plant.parameter_names() + "), got " + f.name);
+    }
+    const double nominal = nominal_of(base, f);
+    Stream stream{stream_seed(axis.seed.value_or(seed), fnv1a64(set_name) + axis_index, fnv1a64(f.name))};
     for (std::size_t j = 0; j < axis.length; ++j) {
-      AxisValues::Assignment a{f.info->key, 0.0, {}};
+      Assignment a{f.info->key, f.name, 0.0, {}};
       if (!axis.random) {
         if (f.takes_names()) a.name = f.names[j];
         else a.number = f.relative ? nominal * f.numbers[j] : f.numbers[j];
@@ -138,7 +141,7 @@ ScenarioSet resolve_scenario_set(const ScenarioSetSpec& spec, const ScenarioBase
   for (std::size_t a = 0; a < chosen->axes.size(); ++a) {
     axes.push_back(resolve_axis(chosen->axes[a], base, seed, chosen->name, a));
     total *= chosen->axes[a].length;
-    for (const ScenarioFactor& f : chosen->axes[a].factors) out.factors.emplace_back(f.info->name);
+    for (const ScenarioFactor& f : chosen->axes[a].factors) out.factors.emplace_back(f.name);
   }
   out.scenarios.reserve(total);
   for (std::size_t i = 0; i < total; ++i) {
@@ -155,7 +158,7 @@ ScenarioSet resolve_scenario_set(const ScenarioSetSpec& spec, const ScenarioBase
       for (const auto& assignment : axes[a].at[digit[a]]) {
         if (assignment.key == FactorKey::disturbance) s.disturbance_name = assignment.name;
         else if (assignment.key == FactorKey::rig) s.rig_name = assignment.name;
-        else set_number(s, assignment.key, assignment.number);
+        else set_number(s, assignment);
       }
     if (s.Ts > study.horizon)
       throw StudyError(chosen->at + ": key 'scenarios.sets." + chosen->name + ".Ts': rule Ts <= horizon (" +
@@ -184,12 +187,19 @@ ClosedLoopSpec scenario_closed_loop(ClosedLoopSpec base, const Scenario& scenari
 }
 
 std::string scenarios_csv(const ScenarioSet& set) {
-  std::string out = "id,x1_deg,x1,x2,x3,x4,g,L,m1,m2,Ts,disturbance,disturbance_scale,rig\n";
+  // The plant's parameters by their names (g, L, m1, m2 for the cart-pendulum and the crane).
+  const RegisteredPlant& plant = registered_plant(set.scenarios.empty() ? 0 : set.scenarios.front().plant.type);
+  std::string out = "id,x1_deg,x1,x2,x3,x4,";
+  for (const PlantParameter& p : plant.parameters) out += std::string(p.name) + ",";
+  out += "Ts,disturbance,disturbance_scale,rig\n";
   char line[640];
   for (const Scenario& s : set.scenarios) {
-    std::snprintf(line, sizeof line, "%zu,%.15g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%s\n",
-                  s.id, degrees_from_radians(s.x0[0]), s.x0[0], s.x0[1], s.x0[2], s.x0[3], s.plant.g, s.plant.L,
-                  s.plant.m1, s.plant.m2, s.Ts, s.disturbance_name.c_str(), s.disturbance_scale, s.rig_name.c_str());
+    std::snprintf(line, sizeof line, "%zu,%.15g,%.17g,%.17g,%.17g,%.17g,", s.id, degrees_from_radians(s.x0[0]), s.x0[0],
+                  s.x0[1], s.x0[2], s.x0[3]);
+    out += line;
+    for (std::size_t k = 0; k < plant.parameters.size(); ++k) out += number_text(s.plant.values[k]) + ",";
+    std::snprintf(line, sizeof line, "%.17g,%s,%.17g,%s\n", s.Ts, s.disturbance_name.c_str(), s.disturbance_scale,
+                  s.rig_name.c_str());
     out += line;
   }
   return out;

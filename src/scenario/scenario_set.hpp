@@ -24,7 +24,7 @@
 //   m1 = { relative = 0.2 }                  # uniform in m1 [0.8, 1.2]
 //   disturbance = ["none", "sine"]           # uniform choice
 //
-// Factors: x1_deg, x1, x2, x3, x4 (initial state; x1 in rad), g, L, m1, m2 (plant,
+// Factors: x1_deg, x1, x2, x3, x4 (initial state; x1 in rad), the plant type's parameters by name, e.g. g, L, m1, m2 (plant,
 // absolute), Ts (s), disturbance (a profile name, replacing the study's
 // [[disturbance]]), disturbance_scale (multiplies every term's amplitude, value and rms),
 // rig (a rig name of [scenarios.rigs], "study" for the study's [rig], "ideal" for none).
@@ -43,7 +43,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/plant_model.hpp"
+#include "model/plant_params.hpp"
 #include "scenario/scenario_set_spec.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/simulation.hpp"

@@ -1,19 +1,32 @@
 #include "scenario/scenario_set_spec.hpp"
 
+#include "sim/plant_registry.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace smctune {
 
 std::string known_factors() {
+  // The state factors, the plant parameters of every registered type, then the others.
+  std::vector<std::string> names;
+  for (const auto& f : kFactors) {
+    if (f.key == FactorKey::Ts)
+      for (const std::string& type : plant_type_names())
+        for (const PlantParameter& p : registered_plant(*find_plant_type(type)).parameters)
+          if (std::find(names.begin(), names.end(), p.name) == names.end()) names.emplace_back(p.name);
+    names.emplace_back(f.name);
+  }
   std::string s = "one of {";
-  for (std::size_t i = 0; i < std::size(kFactors); ++i) s += (i ? ", " : "") + std::string(kFactors[i].name);
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
   return s + ", samples, seed}";
 }
 
 const FactorInfo* find_factor(std::string_view name) {
   for (const auto& f : kFactors)
     if (f.name == name) return &f;
+  if (is_plant_parameter_of_any_type(name)) return &kPlantParameterFactor;
   return nullptr;
 }
 
@@ -31,10 +44,7 @@ std::optional<std::string> domain_problem(FactorKey key, double v) {
     case FactorKey::x4:
       if (!std::isfinite(v)) return "finite";
       break;
-    case FactorKey::g:
-    case FactorKey::L:
-    case FactorKey::m1:
-    case FactorKey::m2:
+    case FactorKey::plant_parameter:  // a positive parameter: the plant type checks the others
     case FactorKey::Ts:
       if (!(v > 0.0) || !std::isfinite(v)) return "> 0";
       break;

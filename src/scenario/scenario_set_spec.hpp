@@ -20,7 +20,9 @@ namespace smctune {
 /// Most scenarios a set (or a grid, or a random axis) may hold.
 inline constexpr std::size_t max_scenarios = 1'000'000;
 
-enum class FactorKey { x1_deg, x1, x2, x3, x4, g, L, m1, m2, Ts, disturbance, disturbance_scale, rig };
+// plant_parameter: a parameter of the study's plant type, by its name (g, L, m1, ...:
+// sim/plant_registry.hpp).
+enum class FactorKey { x1_deg, x1, x2, x3, x4, plant_parameter, Ts, disturbance, disturbance_scale, rig };
 
 struct FactorInfo {
   std::string_view name;
@@ -31,15 +33,17 @@ struct FactorInfo {
 inline constexpr FactorInfo kFactors[] = {
     {"x1_deg", FactorKey::x1_deg, false}, {"x1", FactorKey::x1, false},
     {"x2", FactorKey::x2, false},         {"x3", FactorKey::x3, false},
-    {"x4", FactorKey::x4, false},         {"g", FactorKey::g, true},
-    {"L", FactorKey::L, true},            {"m1", FactorKey::m1, true},
-    {"m2", FactorKey::m2, true},          {"Ts", FactorKey::Ts, true},
+    {"x4", FactorKey::x4, false},         {"Ts", FactorKey::Ts, true},
     {"disturbance", FactorKey::disturbance, false}, {"disturbance_scale", FactorKey::disturbance_scale, false},
     {"rig", FactorKey::rig, false},
 };
 
+/// Every parameter of any registered plant type (its name is the factor's own).
+inline constexpr FactorInfo kPlantParameterFactor{"plant parameter", FactorKey::plant_parameter, true};
+
 struct ScenarioFactor {
   const FactorInfo* info = nullptr;
+  std::string name;  // the key as written: x1_deg, m1, Ts, ...
   std::string at;    // location of the factor's value
   std::string path;  // e.g. scenarios.sets.robust[2].m1
   // Deterministic axes: the values (numbers, or multipliers of the nominal when
@@ -83,7 +87,8 @@ struct ScenarioSetSpec {
 
 /// "one of {x1_deg, ..., samples, seed}": the keys an axis accepts.
 std::string known_factors();
-/// The factor named `name`, nullptr for any other.
+/// The factor named `name` (a plant parameter of any registered type included), nullptr
+/// for any other.
 const FactorInfo* find_factor(std::string_view name);
 /// Domain of each numeric factor: the rule text when v breaks it, nothing when it holds.
 std::optional<std::string> domain_problem(FactorKey key, double v);

@@ -5,7 +5,7 @@
 // function compiled with wide instructions is shared with, and could be picked by the
 // linker for, the code every x86-64 runs (checked with nm, docs/batch-backend.md).
 //
-// It loads a ScenarioBatch into xsimd batches (per-lane plant, x0, disturbance terms),
+// It loads a ScenarioBatch into xsimd batches (per-lane plant parameters, x0, disturbance terms),
 // dispatches the runtime controller choices to the static types, runs the one loop of
 // sim/closed_loop.hpp with T = xsimd::batch<double, A>, and stores lane i's outcome.
 #include <xsimd/xsimd.hpp>
@@ -15,10 +15,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "control/decoupled_terminal_smc.hpp"
-#include "control/reaching_gains.hpp"
 #include "sim/batch_simulation.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/controller_dispatch.hpp"
+#include "sim/register_plant.hpp"
 #include "util/vector_math.hpp"
 
 namespace smctune::batch_detail {
@@ -76,35 +76,13 @@ template <class A, class Plant, class Model, class Controller, class Observer>
   }
 }
 
-template <class A, class Plant, class Model, class Law>
-[[gnu::always_inline]] inline void with_modes(const ScenarioBatch& b, const Plant& plant, const Model& model, bool mismatch,
-                                              const ControllerSpec& c, const Law& law,
-                                              const BatchDisturbance<A>& disturbance, const SimulationOptions& options,
-                                              std::span<SimulationResult> out) {
-  const auto with_controller = [&](const auto& controller) {
-    switch (c.observer) {
-      case ObserverKind::none:
-        run_lanes<A>(b, plant, model, mismatch, controller, NoObserver{}, disturbance, options, out);
-        return;
-      case ObserverKind::printed:
-        run_lanes<A>(b, plant, model, mismatch, controller, PrintedSuperTwistingObserver{c.observer_gains}, disturbance,
-                     options, out);
-        return;
-      case ObserverKind::standard: break;
-    }
-    run_lanes<A>(b, plant, model, mismatch, controller, SuperTwistingObserver{c.observer_gains}, disturbance, options,
-                 out);
-  };
-  if (c.zdot == ZdotMode::exact) with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity});
-  else with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity});
-}
-
-/// simulate_batch for instruction set A (b.width == the batch size of A).
-template <class A>
+/// simulate_batch for plant type P and instruction set A (b.width == the batch size of A).
+template <class A, template <class> class P>
 void simulate_batch_kernel(const ScenarioBatch& b, const ControllerSpec& c, const PlantParams& m,
-                                            const SimulationOptions& options, std::span<SimulationResult> out) {
+                           const SimulationOptions& options, std::span<SimulationResult> out) {
   using T = Lanes<A>;
   constexpr std::size_t W = T::size;
+  constexpr std::size_t N = P<double>::parameters.size();
   DisturbanceStepTerm<T> steps[max_batch_steps];
   DisturbanceSineTerm<T> sines[max_batch_sines];
   for (std::size_t j = 0; j < b.step_count; ++j)
@@ -113,21 +91,49 @@ void simulate_batch_kernel(const ScenarioBatch& b, const ControllerSpec& c, cons
     sines[j] = {load<A>(b.sine_amplitude, j * W), load<A>(b.sine_omega, j * W), load<A>(b.sine_phase, j * W),
                 load<A>(b.sine_present, j * W) > T(0.0)};
   const BatchDisturbance<A> disturbance{load<A>(b.constant), {steps, b.step_count}, {sines, b.sine_count}};
+  // The true plant per lane (parameter k of lane i at parameters[k * W + i]); the model shared.
+  std::array<T, N> lane_values;
   bool mismatch = false;
-  for (int lane = 0; lane < b.lanes; ++lane)
-    mismatch = mismatch || b.g[lane] != m.g || b.L[lane] != m.L || b.m1[lane] != m.m1 || b.m2[lane] != m.m2;
-  const auto run_plant = [&](const auto& plant, const auto& model) {
-    with_reaching_law(c.law, c.gains, [&](const auto& law) {
-      with_modes<A>(b, plant, model, mismatch, c, law, disturbance, options, out);
-    });
-  };
-  if (b.kind == PlantKind::overhead_crane) {
-    const BasicOverheadCrane<T> plant({load<A>(b.g), load<A>(b.L), load<A>(b.m1), load<A>(b.m2)});
-    run_plant(plant, OverheadCrane({m.g, m.L, m.m1, m.m2}));
-  } else {
-    const BasicCartPendulum<T> plant({load<A>(b.g), load<A>(b.L), load<A>(b.m1), load<A>(b.m2)});
-    run_plant(plant, CartPendulum({m.g, m.L, m.m1, m.m2}));
+  for (std::size_t k = 0; k < N; ++k) {
+    lane_values[k] = load<A>(b.parameters, k * W);
+    for (int lane = 0; lane < b.lanes; ++lane) mismatch = mismatch || b.parameters[k * W + static_cast<std::size_t>(lane)] != m.values[k];
   }
+  std::array<double, N> model_values;
+  for (std::size_t k = 0; k < N; ++k) model_values[k] = m.values[k];
+  const P<T> plant(lane_values);
+  const P<double> model(model_values);
+  with_static_controller(c, [&](const auto& controller, const auto& observer) {
+    run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
+  });
 }
 
+/// The instruction set of each width (the widths of sim/batch_simulation.hpp).
+template <int W>
+struct ArchOfWidth;
+template <>
+struct ArchOfWidth<8> {
+  using type = xsimd::avx512bw;
+};
+template <>
+struct ArchOfWidth<4> {
+  using type = xsimd::fma3<xsimd::avx2>;
+};
+template <>
+struct ArchOfWidth<2> {
+  using type = xsimd::sse2;
+};
+
 }  // namespace smctune::batch_detail
+
+namespace smctune {
+
+// The definition of register_plant.hpp's declaration, instantiated by each generated
+// per-width translation unit (cmake/plant_batch_kernel.cpp.in) for its plant and width.
+template <template <class> class P, int W>
+void plant_batch_kernel(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
+                        const SimulationOptions& options, std::span<SimulationResult> out) {
+  batch_detail::simulate_batch_kernel<typename batch_detail::ArchOfWidth<W>::type, P>(batch, controller, model, options,
+                                                                                    out);
+}
+
+}  // namespace smctune

@@ -1,17 +1,11 @@
 #include "sim/batch_simulation.hpp"
 
+#include "sim/plant_registry.hpp"
+
 #include <stdexcept>
 #include <string>
 
 namespace smctune {
-
-// Defined in batch_kernel_*.cpp, each compiled for its instruction set.
-void simulate_batch_avx512(const ScenarioBatch&, const ControllerSpec&, const PlantParams&, const SimulationOptions&,
-                           std::span<SimulationResult>);
-void simulate_batch_avx2(const ScenarioBatch&, const ControllerSpec&, const PlantParams&, const SimulationOptions&,
-                         std::span<SimulationResult>);
-void simulate_batch_sse2(const ScenarioBatch&, const ControllerSpec&, const PlantParams&, const SimulationOptions&,
-                         std::span<SimulationResult>);
 
 namespace {
 
@@ -80,16 +74,17 @@ ScenarioBatch::ScenarioBatch(int w, std::span<const BatchLane> lane_specs) : wid
     throw std::invalid_argument("batch: expected 1 to " + std::to_string(w) + " lanes, got " +
                                 std::to_string(lane_specs.size()));
   lanes = static_cast<int>(lane_specs.size());
-  kind = lane_specs.front().plant.kind;
+  type = lane_specs.front().plant.type;
   const std::size_t W = static_cast<std::size_t>(w);
   for (const BatchLane& l : lane_specs) {
-    if (l.plant.kind != kind) throw std::invalid_argument("batch: every lane must have the same plant type");
+    if (l.plant.type != type) throw std::invalid_argument("batch: every lane must have the same plant type");
     if (l.disturbance == nullptr || !fits_batch_lane(*l.disturbance))
       throw std::invalid_argument("batch: a lane's disturbance has too many terms for the batch path");
     step_count = std::max(step_count, l.disturbance->steps().size());
     sine_count = std::max(sine_count, l.disturbance->sines().size());
   }
-  g.assign(W, 0.0), L.assign(W, 0.0), m1.assign(W, 0.0), m2.assign(W, 0.0), constant.assign(W, 0.0);
+  const std::size_t n_parameters = registered_plant(type).parameters.size();
+  parameters.assign(n_parameters * W, 0.0), constant.assign(W, 0.0);
   for (auto& x : x0) x.assign(W, 0.0);
   measurement_stream.assign(W, 0);
   step_t.assign(step_count * W, 0.0), step_value.assign(step_count * W, 0.0), step_present.assign(step_count * W, 0.0);
@@ -98,7 +93,7 @@ ScenarioBatch::ScenarioBatch(int w, std::span<const BatchLane> lane_specs) : wid
   for (std::size_t lane = 0; lane < W; ++lane) {
     // Padding lanes repeat lane 0: a valid scenario, so they stop no earlier than it.
     const BatchLane& l = lane_specs[lane < lane_specs.size() ? lane : 0];
-    g[lane] = l.plant.g, L[lane] = l.plant.L, m1[lane] = l.plant.m1, m2[lane] = l.plant.m2;
+    for (std::size_t k = 0; k < n_parameters; ++k) parameters[k * W + lane] = l.plant.values[k];
     for (std::size_t i = 0; i < 4; ++i) x0[i][lane] = l.x0[i];
     measurement_stream[lane] = l.measurement_stream;
     constant[lane] = l.disturbance->constant();
@@ -123,11 +118,12 @@ void simulate_batch(const ScenarioBatch& batch, const ControllerSpec& controller
   if (out.size() != static_cast<std::size_t>(batch.lanes))
     throw std::invalid_argument("simulate_batch: expected one result slot per lane");
   if (options.record_every != 0) throw std::invalid_argument("simulate_batch: trajectories are not recorded in a batch");
-  if (model.kind != batch.kind) throw std::invalid_argument("model: expected the plant's type, got another plant type");
+  if (model.type != batch.type) throw std::invalid_argument("model: expected the plant's type, got another plant type");
+  const RegisteredPlant& plant = registered_plant(batch.type);
   switch (batch.width) {
-    case 8: simulate_batch_avx512(batch, controller, model, options, out); return;
-    case 4: simulate_batch_avx2(batch, controller, model, options, out); return;
-    case 2: simulate_batch_sse2(batch, controller, model, options, out); return;
+    case 8: plant.batch[0](batch, controller, model, options, out); return;
+    case 4: plant.batch[1](batch, controller, model, options, out); return;
+    case 2: plant.batch[2](batch, controller, model, options, out); return;
     default: throw std::invalid_argument("simulate_batch: unsupported width " + std::to_string(batch.width));
   }
 }

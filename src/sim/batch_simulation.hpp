@@ -3,7 +3,7 @@
 // controller's model, Ts, horizon and metric settings are simulated in lock-step, one
 // per lane of a SIMD register (W = 8 with AVX-512, 4 with AVX2 + FMA, 2 with SSE2),
 // by the same loop as one scenario (sim/closed_loop.hpp run_closed_loop, instantiated
-// with an xsimd batch). Per lane: the true plant's parameters (g, L, m1, m2), x(0) and
+// with an xsimd batch). Per lane: the true plant's parameters, x(0) and
 // the disturbance's terms, in structure-of-arrays form (ScenarioBatch).
 //
 // The vector width is chosen at run time from the CPU (and the OS's saved register
@@ -23,7 +23,7 @@
 #include <span>
 #include <vector>
 
-#include "model/plant_model.hpp"
+#include "model/plant_params.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/simulation.hpp"
 
@@ -58,15 +58,15 @@ struct BatchLane {
 /// of times without allocating. Lanes past `lanes` repeat lane 0 (their results are
 /// discarded). Arrays are indexed [lane] or [term * width + lane].
 struct ScenarioBatch {
-  /// 1 <= lanes.size() <= width; every lane the same plant kind and at most
+  /// 1 <= lanes.size() <= width; every lane the same plant type and at most
   /// max_batch_steps / max_batch_sines terms; width available. Throws
   /// std::invalid_argument otherwise.
   ScenarioBatch(int width, std::span<const BatchLane> lanes);
 
   int width = 0;
   int lanes = 0;
-  PlantKind kind = PlantKind::cart_pendulum;
-  std::vector<double> g, L, m1, m2;
+  std::uint32_t type = 0;         // the lanes' plant type (sim/plant_registry.hpp)
+  std::vector<double> parameters;  // [k * width + lane]: parameter k of the type
   std::array<std::vector<double>, 4> x0;
   std::vector<double> constant;
   std::size_t step_count = 0;   // max over the lanes

@@ -46,6 +46,7 @@
 #include "control/decoupled_terminal_smc.hpp"
 #include "control/observer.hpp"
 #include "model/affine_plant.hpp"
+#include "model/plant_description.hpp"
 #include "objectives/closed_loop_metrics.hpp"
 #include "sim/actuator.hpp"
 #include "sim/disturbance.hpp"
@@ -145,9 +146,9 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
   const auto rhs = [&](double t, const Augmented& a) {
     const PlantState<T> xa = plant_part(a);
     const auto [s, c] = sin_cos(xa[0]);
-    const AffineTerms<T> tm = plant.terms_at(xa, s, c);
+    const AffineTerms<T> tm = plant_terms(plant, xa, s, c);
     if constexpr (no > 0) {
-      if (mismatch) return rhs_with(a, tm, model.terms_at(xa, s, c), disturbance_at(t));
+      if (mismatch) return rhs_with(a, tm, plant_terms(model, xa, s, c), disturbance_at(t));
     }
     return rhs_with(a, tm, tm, disturbance_at(t));
   };
@@ -185,7 +186,7 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     const PlantState<T> xa = plant_part(a);
     const auto [s, c] = sin_cos(xa[0]);
     const int half_step = static_cast<int>(std::lround((t - t_sample) * inv_half_step));
-    return rig_rhs_with(a, plant.terms_at(xa, s, c), disturbance_at(t), half_step);
+    return rig_rhs_with(a, plant_terms(plant, xa, s, c), disturbance_at(t), half_step);
   };
 
   // One sample period of the rig's loop. Not inlined into the (flattened) ideal loop: the
@@ -203,7 +204,7 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     const double t = static_cast<double>(n) * Ts;
     const PlantState<T> x = plant_part(y);
     const auto [sin_x1, cos_x1] = sin_cos(x[0]);
-    const AffineTerms<T> terms = plant.terms_at(x, sin_x1, cos_x1);
+    const AffineTerms<T> terms = plant_terms(plant, x, sin_x1, cos_x1);
     // The controller's view: x itself, or what the rig's sensors give.
     const PlantState<T> seen = rig ? sensor.measure(n, x) : x;
     if (rig && n == 0) {  // the observer starts from the first estimate, as on the rig
@@ -213,9 +214,9 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     AffineTerms<T> model_terms = terms;
     if (rig) {
       const auto [sin_seen, cos_seen] = sin_cos(seen[0]);
-      model_terms = model.terms_at(seen, sin_seen, cos_seen);
+      model_terms = plant_terms(model, seen, sin_seen, cos_seen);
     } else if (mismatch) {
-      model_terms = model.terms_at(x, sin_x1, cos_x1);
+      model_terms = plant_terms(model, x, sin_x1, cos_x1);
     }
     const T d_hat = observer.estimate(observer_part(y), seen[1]);
     const auto out = controller.compute(seen, model_terms, d_hat);
@@ -295,17 +296,19 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
 #else
 #define SMCTUNE_FLATTEN [[gnu::flatten]]
 #endif
+// mismatch: whether model may differ from plant (false: the model's terms are the plant's,
+// computed once).
 template <UnderactuatedPlant Plant, class Controller, class Observer>
 SMCTUNE_FLATTEN SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model, const Controller& controller,
                                       const Observer& observer, const Disturbance& disturbance,
-                                      const PlantState<double>& x0, const SimulationOptions& options) {
+                                      const PlantState<double>& x0, const SimulationOptions& options,
+                                      bool mismatch) {
   SimulationResult result;
   if (options.record_every > 0)
     result.trajectory.reserve(static_cast<std::size_t>(options.sample_count() / options.record_every + 2));
   const auto record = [&](long n, const Sample& sample) {
     if (options.record_every > 0 && n % options.record_every == 0) result.trajectory.push_back(sample);
   };
-  const bool mismatch = !(plant.params() == model.params());
   const LaneRunResult<double> r =
       run_closed_loop<double>(plant, model, mismatch, controller, observer, disturbance, x0, options,
                               LaneStreams<double>{options.measurement_stream}, record);
@@ -315,6 +318,17 @@ SMCTUNE_FLATTEN SimulationResult simulate_closed_loop(const Plant& plant, const 
   result.metrics = r.metrics;
   result.steps = static_cast<long>(r.steps);
   return result;
+}
+
+/// The loop with the mismatch found from the plants' parameters where they have params()
+/// (else assumed: the model's terms are computed, the same bits when they are the plant's).
+template <UnderactuatedPlant Plant, class Controller, class Observer>
+SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model, const Controller& controller,
+                                      const Observer& observer, const Disturbance& disturbance,
+                                      const PlantState<double>& x0, const SimulationOptions& options) {
+  bool mismatch = true;
+  if constexpr (requires { plant.params() == model.params(); }) mismatch = !(plant.params() == model.params());
+  return simulate_closed_loop(plant, model, controller, observer, disturbance, x0, options, mismatch);
 }
 
 /// The loop with a controller that knows the plant exactly (model = plant).

@@ -10,7 +10,7 @@
 #include "control/sliding_surfaces.hpp"
 #include "control/velocity_estimator.hpp"
 #include "control/zdot_mode.hpp"
-#include "model/plant_model.hpp"
+#include "model/plant_params.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/simulation_types.hpp"
 

@@ -167,6 +167,7 @@ ScenarioAxis parse_axis(const toml::node& node, const std::string& origin, const
     if (key == "samples" || key == "seed") continue;
     ScenarioFactor f;
     f.info = find_factor(key);
+    f.name = key;
     f.at = where(origin, v);
     f.path = path + "." + key;
     if (!f.info) refuse(f.at, f.path, "unknown factor: " + known_factors(), node_text(v));
@@ -237,7 +238,7 @@ ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::s
         std::vector<std::string> seen;
         for (const ScenarioAxis& a : set.axes)
           for (const ScenarioFactor& f : a.factors) {
-            std::string n(f.info->name);
+            std::string n = f.name;
             if (n == "x1_deg") n = "x1";
             if (std::find(seen.begin(), seen.end(), n) != seen.end())
               refuse(f.at, f.path, "each factor in one axis of a set only (x1 and x1_deg count as one)", node_text(v));

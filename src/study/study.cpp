@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "sim/controller_parameters.hpp"
+#include "sim/plant_registry.hpp"
 #include "study/section_input.hpp"
 #include "study/sections.hpp"
 #include "study/study_bounds.hpp"
@@ -209,15 +210,17 @@ const std::vector<ParameterSpec>& parameter_specs() {
     p.push_back({"study", "seed", ValueType::integer, integer_at_least("seed", 0),
                  [](Study& s, const Value& v) { set_study_seed(s, static_cast<std::uint64_t>(std::get<std::int64_t>(v))); }});
     // [plant]
-    p.push_back({"plant", "type", ValueType::text, one_of({"cart_pendulum", "overhead_crane"}),
+    // [plant]: the type (the registry's names, read when the rule runs: a program may
+    // register its own plants) resets the parameters to that type's defaults; the
+    // parameters themselves are the type's (plant_parameter_spec).
+    p.push_back({"plant", "type", ValueType::text,
+                 [](const Value& v) -> std::optional<std::string> {
+                   const auto names = plant_type_names();
+                   return one_of(names)(v);
+                 },
                  [](Study& s, const Value& v) {
-                   s.plant.kind = std::get<std::string>(v) == "overhead_crane" ? PlantKind::overhead_crane
-                                                                               : PlantKind::cart_pendulum;
+                   s.plant = default_plant_params(*find_plant_type(std::get<std::string>(v)));
                  }});
-    real("plant", "g", positive("g"), REAL_FIELD(plant.g));
-    real("plant", "L", positive("L"), REAL_FIELD(plant.L));
-    real("plant", "m1", positive("m1"), REAL_FIELD(plant.m1));
-    real("plant", "m2", positive("m2"), REAL_FIELD(plant.m2));
     // [initial]
     real("initial", "x1_deg", open_interval("x1_deg", -90.0, 90.0),
          [](Study& s, const Value& v) { s.x0[0] = radians_from_degrees(as_real(v)); });
@@ -291,6 +294,18 @@ const std::vector<ParameterSpec>& parameter_specs() {
   return specs;
 }
 #undef REAL_FIELD
+
+// A parameter of the study's plant type as a [plant] key and a --set name: a number,
+// finite, > 0 where the type says so (the type's own Validate runs once every key is read).
+std::optional<ParameterSpec> plant_parameter_spec(const Study& study, std::string_view name) {
+  const RegisteredPlant& plant = registered_plant(study.plant.type);
+  const auto index = plant.parameter_index(name);
+  if (!index) return std::nullopt;
+  const PlantParameter& parameter = plant.parameters[*index];
+  Rule rule = parameter.positive ? positive(std::string(name)) : finite_number(std::string(name));
+  return ParameterSpec{"plant", std::string(name), ValueType::real, std::move(rule),
+                       [i = *index](Study& s, const Value& v) { s.plant.values[i] = as_real(v); }};
+}
 
 const ParameterSpec* find_spec(std::string_view section, std::string_view name) {
   for (const auto& s : parameter_specs())
@@ -386,6 +401,29 @@ const ModuleSection* find_module_section(std::string_view name) {
 }
 
 constexpr std::string_view core_sections[] = {"study", "plant", "initial", "simulation", "controller", "rig"};
+
+// [plant]: the type first (it decides which parameters exist and resets them to its
+// defaults), then the type's parameters; the type's own rules once all are read.
+void parse_plant_section(Study& study, const toml::table& table, const std::string& origin) {
+  if (const toml::node* t = table.get("type")) {
+    const std::string at = where(origin, t->source());
+    apply(study, *find_spec("plant", "type"), to_value(*t, ValueType::text, at, "plant.type"), at);
+    study.key_locations["plant.type"] = at;
+  }
+  for (const auto& [k, v] : table) {
+    const std::string key(k.str());
+    if (key == "type") continue;
+    const std::string kat = where(origin, v.source());
+    const std::optional<ParameterSpec> spec = plant_parameter_spec(study, key);
+    if (!spec) {
+      const RegisteredPlant& plant = registered_plant(study.plant.type);
+      refuse(kat, "plant." + key,
+             "a parameter of plant '" + plant.name + "' (type, " + plant.parameter_names() + ")", node_text(v));
+    }
+    apply(study, *spec, to_value(v, ValueType::real, kat, "plant." + key), kat);
+    study.key_locations["plant." + key] = kat;
+  }
+}
 
 }  // namespace
 
@@ -500,6 +538,10 @@ Study parse_study(std::string_view text, const std::string& origin) {
     }
     const auto* table = section_node.as_table();
     if (!table) refuse(at, section, "expected a table", node_text(section_node));
+    if (section == "plant") {
+      parse_plant_section(study, *table, origin);
+      continue;
+    }
     for (const auto& [k, v] : *table) {
       const std::string key(k.str());
       const std::string kat = where(origin, v.source());
@@ -605,6 +647,8 @@ void validate_study(const Study& study) {
       if (auto it = study.key_locations.find(std::string(key)); it != study.key_locations.end()) return it->second;
     return origin;
   };
+  if (auto broken = validate_plant_params(study.plant))
+    refuse(at_keys({"plant." + broken->key, "plant.type"}), "plant." + broken->key, broken->rule, broken->value);
   const ReachingGains& g = study.controller.gains;
   const bool uses_pdprl = std::find(study.laws.begin(), study.laws.end(), LawKind::pdprl) != study.laws.end();
   if (uses_pdprl) {
@@ -661,7 +705,14 @@ void apply_assignment(Study& study, std::string_view assignment) {
     throw StudyError(at + ": expected name=value (e.g. --set gamma1=1.2)");
   const std::string name(assignment.substr(0, eq));
   const std::string text(assignment.substr(eq + 1));
-  const ParameterSpec* spec = find_spec("", name);
+  // A study key of that name, else a parameter of the study's plant (plant.<name> names
+  // the plant's parameter where a study key has the same name).
+  std::optional<ParameterSpec> plant_spec;
+  const ParameterSpec* spec = name.starts_with("plant.") ? nullptr : find_spec("", name);
+  if (!spec) {
+    plant_spec = plant_parameter_spec(study, name.starts_with("plant.") ? std::string_view(name).substr(6) : name);
+    if (plant_spec) spec = &*plant_spec;
+  }
   if (!spec || !spec->overridable) {
     std::string known;
     for (const auto& n : overridable_parameters()) known += (known.empty() ? "" : ", ") + n;
@@ -688,8 +739,8 @@ void apply_assignment(Study& study, std::string_view assignment) {
     throw StudyError(at + ": key '" + name + "': rule a single value (" + type_name(spec->type) + "), got " +
                      echoed_text(text, 256));
   const toml::node& node = *parsed.get("v");
-  apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + name), at);
-  study.overridden[spec->section + "." + name] = at;
+  apply(study, *spec, to_value(node, spec->type, at, spec->section + "." + spec->name), at);
+  study.overridden[spec->section + "." + spec->name] = at;
 }
 
 }  // namespace
@@ -724,6 +775,9 @@ std::vector<std::string> overridable_parameters() {
   std::vector<std::string> out;
   for (const auto& s : parameter_specs())
     if (s.overridable) out.push_back(s.name);
+  for (const std::string& type : plant_type_names())  // the plant parameters of every type
+    for (const PlantParameter& p : registered_plant(*find_plant_type(type)).parameters)
+      if (std::find(out.begin(), out.end(), p.name) == out.end()) out.emplace_back(p.name);
   return out;
 }
 

@@ -4,7 +4,8 @@
 //
 //   [study]        name, description, seed, extends (a base study: study/study_inheritance.hpp,
 //                  docs/study-inheritance.md)
-//   [plant]        type = "cart_pendulum" | "overhead_crane", g, L, m1, m2
+//   [plant]        type = "cart_pendulum" | "overhead_crane" | "furuta_pendulum" | a registered type,
+//                  and the type's parameters (g, L, m1, m2, ...: docs/parameters.md)
 //   [initial]      x1_deg (or x1 in rad), x2, x3, x4
 //   [simulation]   Ts, substeps, horizon, u_max, fall_limit, trajectory_every,
 //                  observer_window_start
@@ -42,7 +43,7 @@
 #include "evaluate/evaluation_inputs.hpp"
 #include "evaluate/requirements.hpp"
 #include "fit/fit_settings.hpp"
-#include "model/plant_model.hpp"
+#include "model/plant_params.hpp"
 #include "scenario/scenario_set.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/reach_settings.hpp"

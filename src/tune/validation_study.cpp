@@ -1,5 +1,7 @@
 #include "tune/validation_study.hpp"
 
+#include "sim/plant_registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -86,10 +88,19 @@ void validate_one(const ValidationProblem& problem, const Mapping& map, const Co
 }  // namespace
 
 std::vector<BoxCoordinate> box_coordinates(const ValidateSettings& s, const PlantParams& nominal) {
+  // m1 and L where the plant type has parameters of those names; a plant without one
+  // keeps it out of the box (a coordinate of zero width, never varied).
+  const RegisteredPlant& plant = registered_plant(nominal.type);
+  const auto relative = [&](std::string_view name, double r) -> BoxCoordinate {
+    const auto i = plant.parameter_index(name);
+    if (!i) return {std::string(name), "-", 0.0, 0.0, false};
+    const double v = nominal.values[*i];
+    return {std::string(name), std::string(plant.parameters[*i].unit), v * (1.0 - r), v * (1.0 + r), false};
+  };
   return {
       {"x1_deg", "deg", s.x1_deg[0], s.x1_deg[1], false},
-      {"m1", "kg", nominal.m1 * (1.0 - s.m1_relative), nominal.m1 * (1.0 + s.m1_relative), false},
-      {"L", "m", nominal.L * (1.0 - s.L_relative), nominal.L * (1.0 + s.L_relative), false},
+      relative("m1", s.m1_relative),
+      relative("L", s.L_relative),
       {"sine_amplitude", "rad/s^2", s.sine_amplitude[0], s.sine_amplitude[1], false},
       {"sine_omega", "rad/s", s.sine_omega[0], s.sine_omega[1], false},
       {"sine_phase", "rad", s.sine_phase[0], s.sine_phase[1], false},
@@ -102,8 +113,9 @@ ClosedLoopSpec box_closed_loop(const ClosedLoopSpec& base, const ControllerSpec&
   ClosedLoopSpec spec = base;
   spec.controller = c;
   spec.model = base.model.value_or(base.plant);  // the controller keeps the nominal model
-  spec.plant.m1 = p.values[1];
-  spec.plant.L = p.values[2];
+  const RegisteredPlant& plant = registered_plant(spec.plant.type);
+  if (const auto i = plant.parameter_index("m1")) spec.plant.values[*i] = p.values[1];
+  if (const auto i = plant.parameter_index("L")) spec.plant.values[*i] = p.values[2];
   spec.x0[0] = radians_from_degrees(p.values[0]);
   DisturbanceTerm sine;
   sine.kind = DisturbanceTerm::Kind::sine;
