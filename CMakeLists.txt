@@ -360,3 +360,14 @@ add_test(NAME installed_package_example
           "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_example.cmake)
 set_tests_properties(installed_package_example PROPERTIES TIMEOUT 900)
+# A plant defined only in examples/user_plant/, built against the installed package and
+# tuned end to end by its own executable (docs/user-plants.md).
+option(SMCTUNE_USER_PLANT_EXAMPLE "test examples/user_plant against the installed package" ON)
+if(SMCTUNE_USER_PLANT_EXAMPLE)
+  add_test(NAME user_plant_example
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/user-plant-example -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/user_plant_example.cmake)
+  set_tests_properties(user_plant_example PROPERTIES TIMEOUT 1500)
+endif()

@@ -391,8 +391,10 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   const ControllerSpec baseline = controller_from_json(study, t["baseline_gains"], *law, file);
 
   md += "## Responses\n\nScenarios of the tuning set `" + set.name + "` ranked by the tuned gains' `" + ranking +
-        "` (the first cost term); re-simulated here from tuned.json's gains (every 20 ms plotted). The re-simulated "
-        "value must equal tuned.json's.\n\n";
+        "` (the first cost term); re-simulated here from tuned.json's gains (every 20 ms plotted) by the scalar "
+        "backend, which records trajectories. tuned.json's value comes from the tuning backend (batch by default): the "
+        "two agree to the backends' tolerance in the ideal loop, and drift apart where a rig quantises the "
+        "measurements, chattering most (docs/batch-backend.md).\n\n";
   const std::string x3_label = "x3 (" + std::string(registered_plant(study.plant.type).coordinates[1].unit) + ")";
   ReportFigure responses{"responses", responses_script(x3_label), {}};
   std::vector<std::vector<std::string>> pick_rows;
