@@ -330,8 +330,9 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
       csv += line + "\n";
     }
     md += "## Robustness\n\nThe tuned and the baseline gains on the held-out set while one property of the rig is "
-          "varied (the others as the study's rig): encoder counts per revolution (the cart's resolution scaled with "
-          "it), white noise on the measured angle (and 0.1 m times it on the cart), measurement delay. "
+          "varied (the others as the study's rig): encoder counts per revolution (x3's resolution scaled with "
+          "it), white noise on the measured angle x1 (and on x3 the same angle where x3 is an angle, 0.1 m times it "
+          "where x3 is a position), measurement delay. "
           "robustness.csv holds the values.\n\n![robustness](report/robustness.png)\n\n";
     out.figures.push_back({"robustness", robustness_script(), {{"robustness.csv", csv}}});
   }

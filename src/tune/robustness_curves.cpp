@@ -4,6 +4,7 @@
 
 #include "evaluate/evaluator.hpp"
 #include "objectives/objective_catalog.hpp"
+#include "sim/plant_registry.hpp"
 #include "util/angle_units.hpp"
 
 namespace smctune {
@@ -44,11 +45,14 @@ RobustnessCurves robustness_curves(const EvaluationInputs& inputs, const Control
     in.base.rig.measurement.x3.resolution = x3_at_study * counts_study / n;
     curves.points.push_back(point_on(in, "encoder", n, tuned, baseline, law));
   }
+  // Noise on x3: the same angle where x3 is an angle (an arm, a wheel), else 0.1 m per rad
+  // of x1's (a cart, a trolley).
+  const bool angular_x3 = registered_plant(inputs.base.plant.type).coordinates[1].unit == "rad";
   for (double deg : {0.0, 0.01, 0.02, 0.05, 0.1}) {
     EvaluationInputs in = inputs;
     const double rad = radians_from_degrees(deg);
     in.base.rig.measurement.x1.noise_std = rad;
-    in.base.rig.measurement.x3.noise_std = 0.1 * rad;
+    in.base.rig.measurement.x3.noise_std = angular_x3 ? rad : 0.1 * rad;
     curves.points.push_back(point_on(in, "noise", deg, tuned, baseline, law));
   }
   for (int d : {0, 1, 2, 3, 4}) {
