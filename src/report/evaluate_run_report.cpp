@@ -183,7 +183,8 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   for (std::size_t k : shown) worst_header.emplace_back(plant.parameters[k].name);
   worst_header.emplace_back("disturbance");
   md += markdown_table(worst_header, worst_rows);
-  md += "## Scenarios\n\nThe set `" + set.name + "` as resolved from the study:\n\n" + scenario_table(set);
+  md += "## Scenarios\n\n" + plant_line(run.study.plant) + "The set `" + set.name + "` as resolved from the study:\n\n" +
+        scenario_table(set);
   return out;
 }
 

@@ -190,6 +190,13 @@ void check_every_gains_json(const json& document, const fs::path& file) {
   }
 }
 
+std::string plant_line(const PlantParams& plant) {
+  const RegisteredPlant& p = registered_plant(plant.type);
+  const auto coordinate = [](const PlantCoordinate& c) { return std::string(c.name) + " (" + std::string(c.unit) + ")"; };
+  return "Plant `" + p.name + "`: x1 = " + coordinate(p.coordinates[0]) + ", x3 = " + coordinate(p.coordinates[1]) +
+         ", u = " + coordinate(p.input) + ".\n\n";
+}
+
 std::string scenario_table(const ScenarioSet& set) {
   // The plant type's parameters by name (g, L, m1, m2 for the cart-pendulum and the crane).
   const RegisteredPlant& plant = registered_plant(set.scenarios.empty() ? 0 : set.scenarios.front().plant.type);

@@ -23,6 +23,9 @@ ReportSection pareto_report_section(const LoadedRun& run, const std::filesystem:
 /// The resolved scenarios as a table (id, x1 in deg, x2, x3, x4, g, L, m1, m2, Ts,
 /// disturbance and its scale).
 std::string scenario_table(const ScenarioSet& set);
+/// "Plant `cart_pendulum`: x1 = pendulum (rad), x3 = cart (m), u = force (N)." and a blank
+/// line: the plant type's names of its coordinates and input.
+std::string plant_line(const PlantParams& plant);
 
 /// json[key] when present, else StudyError "<file>: no '<key>'".
 const nlohmann::json& required_field(const nlohmann::json& json, const std::string& key, const std::filesystem::path& file);

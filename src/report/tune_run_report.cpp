@@ -420,7 +420,8 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   md += "![responses](report/responses.png)\n\n";
   out.figures.push_back(std::move(responses));
 
-  md += "## Scenarios\n\nThe tuning set `" + set.name + "` as resolved from the study:\n\n" + scenario_table(set);
+  md += "## Scenarios\n\n" + plant_line(study.plant) + "The tuning set `" + set.name +
+        "` as resolved from the study:\n\n" + scenario_table(set);
   const std::string heldout = settings.value("heldout_set", std::string());
   if (!heldout.empty() && heldout != set.name) {
     const ScenarioSet held = resolve_scenario_set(study, heldout);
