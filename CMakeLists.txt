@@ -320,7 +320,12 @@ target_compile_definitions(smctune_tests PRIVATE
   SMCTUNE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   SMCTUNE_CLI_PATH="$<TARGET_FILE:smctune>")
 add_dependencies(smctune_tests smctune)
-catch_discover_tests(smctune_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# The longest test first (minutes under the sanitizers, docs/ci.md): a fresh clone's ctest
+# has no cost data and would start it in file order, late, and then run it alone while
+# the other core idles. A COST makes ctest -j start it at once.
+catch_discover_tests(smctune_tests TEST_SPEC "[identification]" WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                     PROPERTIES COST 1000)
+catch_discover_tests(smctune_tests TEST_SPEC "~[identification]" WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
 # `make sanitize` (docs/ci.md): the test and command files are glue around the library and
 # compile a third faster at -O0 under the sanitizers; the test files that instantiate the
@@ -359,7 +364,7 @@ add_test(NAME installed_package_example
           -DWORK_DIR=${CMAKE_BINARY_DIR}/installed-package-example -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
           "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_example.cmake)
-set_tests_properties(installed_package_example PROPERTIES TIMEOUT 900)
+set_tests_properties(installed_package_example PROPERTIES TIMEOUT 900 COST 500)
 # A plant defined only in examples/user_plant/, built against the installed package and
 # tuned end to end by its own executable (docs/user-plants.md).
 option(SMCTUNE_USER_PLANT_EXAMPLE "test examples/user_plant against the installed package" ON)
@@ -369,5 +374,5 @@ if(SMCTUNE_USER_PLANT_EXAMPLE)
             -DWORK_DIR=${CMAKE_BINARY_DIR}/user-plant-example -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
             "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/user_plant_example.cmake)
-  set_tests_properties(user_plant_example PROPERTIES TIMEOUT 1500)
+  set_tests_properties(user_plant_example PROPERTIES TIMEOUT 1500 COST 2000)  # it builds: start it first
 endif()
