@@ -1,7 +1,7 @@
 # ctest `user_plant_example` (CMakeLists.txt): installs smctune into a fresh prefix, builds
 # examples/user_plant/ (a plant defined only there) against it with find_package(smctune)
-# alone, tunes its study end to end (feasible tuned.json, report.md with figures) and
-# evaluates it on both backends, which must give every scenario the same status.
+# alone, tunes its study end to end on both backends (feasible tuned.json, report.md with
+# figures) and evaluates it on both, which must give every scenario the same status.
 # Arguments (-D): BUILD_DIR, SOURCE_DIR, WORK_DIR, and optionally LAUNCHER, CXX_FLAGS,
 # LINKER_FLAGS (as install_example.cmake).
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
@@ -36,18 +36,21 @@ run_step("configure examples/user_plant" "${CMAKE_COMMAND}" ${configure_args})
 run_step("build examples/user_plant" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build" --parallel 2)
 set(program "${WORK_DIR}/build/user_plant")
 
-# Tune end to end: a feasible tuned.json and a report with its figures.
-run_step("user_plant tune" "${program}" tune "${example}/study.toml" --out "${WORK_DIR}/tuned" --quiet)
-file(READ "${WORK_DIR}/tuned/tuned.json" tuned)
-string(JSON feasible GET "${tuned}" requirements tuning_set feasible)
-if(NOT feasible)
-  message(FATAL_ERROR "the user plant's tuned gains are not feasible on the tuning set")
-endif()
-string(JSON plant_type GET "${tuned}" study)
-foreach(file report.md report.html report/responses.png report/convergence.png)
-  if(NOT EXISTS "${WORK_DIR}/tuned/${file}")
-    message(FATAL_ERROR "the user plant's tune wrote no ${file}")
+# Tune end to end on each backend: a feasible tuned.json and a report with its figures.
+foreach(backend batch scalar)
+  set(out "${WORK_DIR}/tuned-${backend}")
+  run_step("user_plant tune --backend ${backend}" "${program}" tune "${example}/study.toml" --backend ${backend}
+           --out "${out}" --quiet)
+  file(READ "${out}/tuned.json" tuned)
+  string(JSON feasible GET "${tuned}" requirements tuning_set feasible)
+  if(NOT feasible)
+    message(FATAL_ERROR "the user plant's tuned gains (${backend}) are not feasible on the tuning set")
   endif()
+  foreach(file report.md report.html report/responses.png report/convergence.png)
+    if(NOT EXISTS "${out}/${file}")
+      message(FATAL_ERROR "the user plant's tune (${backend}) wrote no ${file}")
+    endif()
+  endforeach()
 endforeach()
 
 # Both backends: the same status for every scenario (metrics.csv: law, scenario, status, ...).
@@ -66,5 +69,5 @@ list(LENGTH statuses_scalar n)
 if(n LESS 17 OR NOT statuses_scalar STREQUAL statuses_batch)
   message(FATAL_ERROR "scalar and batch statuses differ (or too few rows: ${n}):\n${statuses_scalar}\n${statuses_batch}")
 endif()
-message(STATUS "user plant: feasible tune, report written, ${n} status rows equal on both backends")
+message(STATUS "user plant: feasible tunes and reports on both backends, ${n} status rows equal on both")
 file(REMOVE_RECURSE "${WORK_DIR}")
