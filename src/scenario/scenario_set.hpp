@@ -24,10 +24,11 @@
 //   m1 = { relative = 0.2 }                  # uniform in m1 [0.8, 1.2]
 //   disturbance = ["none", "sine"]           # uniform choice
 //
-// Factors: x1_deg, x1, x2, x3, x4 (initial state; x1 in rad), the plant type's parameters by name, e.g. g, L, m1, m2 (plant,
-// absolute), Ts (s), disturbance (a profile name, replacing the study's
-// [[disturbance]]), disturbance_scale (multiplies every term's amplitude, value and rms),
-// rig (a rig name of [scenarios.rigs], "study" for the study's [rig], "ideal" for none).
+// Factors: x1_deg, x1, x2, x3, x4 (initial state; x1 in rad), the plant type's
+// parameters by name, e.g. g, L, m1, m2 (plant, absolute), Ts (s), disturbance (a
+// profile name, replacing the study's [[disturbance]]), disturbance_scale (multiplies
+// every term's amplitude, value and rms), rig (a rig name of [scenarios.rigs], "study"
+// for the study's [rig], "ideal" for none).
 // Values: a list [a, b, ...]; a grid {from, to, step | count, exclude = [...]} (count
 // points linspace, or from, from + step, ... <= to + 1e-9 step); {relative = r,
 // points = 2 | odd n} (nominal (1 + r t), t evenly spaced in [-1, 1]; r in [0, 1)). In a
