@@ -190,6 +190,7 @@ endfunction()
 
 smctune_module(util)
 target_compile_definitions(smctune_util PUBLIC SMCTUNE_VERSION="${PROJECT_VERSION}")
+target_compile_features(smctune_util PUBLIC cxx_std_20)  # every module, and a user's program, is C++20
 smctune_module(model DEPENDS util)
 smctune_module(control DEPENDS model)
 smctune_module(objectives DEPENDS util)

@@ -8,10 +8,15 @@
 # PLANT its fully qualified name without template arguments, e.g. user::Furuta. The
 # built-in plants are compiled by this same function (smctune's CMakeLists.txt).
 # -ffp-contract=off: no fused multiply-add, so every width runs the same per-lane
-# arithmetic.
-set(SMCTUNE_PLANT_KERNEL_TEMPLATE ${CMAKE_CURRENT_LIST_DIR}/plant_batch_kernel.cpp.in)
-
+# arithmetic. Build them optimised (the example's Release default): at -O0 a compiler may
+# emit out-of-line copies of inline non-template functions (a plant's constructor, a
+# law's factory) compiled with wide-vector flags, which the linker may then keep for the
+# scalar path too. Never with -ffast-math (it turns isfinite into true).
 function(smctune_add_plant_kernels target)
+  set(template ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/plant_batch_kernel.cpp.in)
+  # xsimd (Debian libxsimd-dev, header-only): the kernels' vector type.
+  find_path(SMCTUNE_XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
+  target_include_directories(${target} PRIVATE ${SMCTUNE_XSIMD_INCLUDE_DIR})
   cmake_parse_arguments(K "" "HEADER;PLANT" "" ${ARGN})
   if(NOT K_HEADER OR NOT K_PLANT)
     message(FATAL_ERROR "smctune_add_plant_kernels(${target} HEADER <file> PLANT <class template>): both are required")
@@ -44,8 +49,8 @@ function(smctune_add_plant_kernels target)
       set(flags)
     endif()
     set(unit ${CMAKE_CURRENT_BINARY_DIR}/smctune_plant_kernels/${SMCTUNE_KERNEL_ID}.cpp)
-    configure_file(${SMCTUNE_PLANT_KERNEL_TEMPLATE} ${unit} @ONLY)
+    configure_file(${template} ${unit} @ONLY)
     target_sources(${target} PRIVATE ${unit})
-    set_source_files_properties(${unit} PROPERTIES COMPILE_OPTIONS "${flags};-ffp-contract=off")
+    set_source_files_properties(${unit} TARGET_DIRECTORY ${target} PROPERTIES COMPILE_OPTIONS "${flags};-ffp-contract=off")
   endforeach()
 endfunction()

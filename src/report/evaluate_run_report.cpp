@@ -73,7 +73,7 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   const auto& header = metrics.front();
   if (header.size() < 4 || header[0] != "law" || header[1] != "scenario")
     throw StudyError(metrics_file.string() + ": corrupt: header must start with law,scenario,status,failed");
-  read_checked_run_csv(dir / "scenarios.csv");
+  parse_run_csv(read_run_text(dir / "scenarios.csv"), dir / "scenarios.csv", scenarios_csv_layout(run.study.plant));
   const ScenarioSet set = resolve_scenario_set(run.study, set_name == "base" ? std::string() : set_name);
 
   // law -> rows of metrics.csv, in file order.

@@ -73,6 +73,13 @@ std::vector<std::vector<std::string>> read_run_csv(const fs::path& file) {
   return parse_run_csv(read_run_text(file), file, RunCsvLayout{{}, false, {}});
 }
 
+RunCsvLayout scenarios_csv_layout(const PlantParams& plant) {
+  RunCsvLayout layout{{"id", "x1_deg", "x1", "x2", "x3", "x4"}, true, {"disturbance", "rig"}};
+  for (const PlantParameter& p : registered_plant(plant.type).parameters) layout.header.emplace_back(p.name);
+  layout.header.insert(layout.header.end(), {"Ts", "disturbance", "disturbance_scale", "rig"});
+  return layout;
+}
+
 std::optional<RunCsvLayout> run_csv_layout(std::string_view name) {
   // As the writers write them: src/report/tune_report.cpp, src/report/tune_comparison_report.cpp,
   // src/report/evaluation_report.cpp, src/report/pareto_report.cpp.
@@ -84,11 +91,7 @@ std::optional<RunCsvLayout> run_csv_layout(std::string_view name) {
                         true,
                         {"set", "role", "kind", "metric", "aggregate", "direction", "unit", "tuned_holds"}};
   if (name == "metrics.csv") return RunCsvLayout{{"law", "scenario", "status", "failed"}, false, {"law", "status"}};
-  if (name == "scenarios.csv")
-    return RunCsvLayout{{"id", "x1_deg", "x1", "x2", "x3", "x4", "g", "L", "m1", "m2", "Ts", "disturbance",
-                         "disturbance_scale", "rig"},
-                        true,
-                        {"disturbance", "rig"}};
+  if (name == "scenarios.csv") return scenarios_csv_layout(PlantParams{});
   if (name == "pareto.csv")
     return RunCsvLayout{{"law", "method", "evaluation", "speed", "chattering", "feasible", "violation"}, false, {"law", "method"}};
   if (name == "pareto_paper.csv")

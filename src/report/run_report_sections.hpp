@@ -47,7 +47,11 @@ struct RunCsvLayout {
 
 /// The layout of `name` (history.csv, comparison.csv, metrics.csv, scenarios.csv,
 /// pareto.csv, pareto_paper.csv, hypervolume.csv); nothing for another name.
+/// scenarios.csv's is the cart-pendulum's: scenarios_csv_layout gives any plant's.
 std::optional<RunCsvLayout> run_csv_layout(std::string_view name);
+/// scenarios.csv of a study of this plant type: id, x1_deg, x1..x4, the type's parameters
+/// by name, Ts, disturbance, disturbance_scale, rig.
+RunCsvLayout scenarios_csv_layout(const PlantParams& plant);
 
 /// `text` (the file `file`) parsed as read_run_csv does and checked against `layout`:
 /// StudyError "<file>:<line>: ..." naming the rule, the column and the cell (at most 64

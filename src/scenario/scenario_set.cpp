@@ -138,10 +138,14 @@ ScenarioSet resolve_scenario_set(const ScenarioSetSpec& spec, const ScenarioBase
   }
   std::vector<AxisValues> axes;
   std::size_t total = 1;
+  bool plant_axes = false;  // some axis varies a plant parameter
   for (std::size_t a = 0; a < chosen->axes.size(); ++a) {
     axes.push_back(resolve_axis(chosen->axes[a], base, seed, chosen->name, a));
     total *= chosen->axes[a].length;
-    for (const ScenarioFactor& f : chosen->axes[a].factors) out.factors.emplace_back(f.name);
+    for (const ScenarioFactor& f : chosen->axes[a].factors) {
+      out.factors.emplace_back(f.name);
+      plant_axes = plant_axes || f.info->key == FactorKey::plant_parameter;
+    }
   }
   out.scenarios.reserve(total);
   for (std::size_t i = 0; i < total; ++i) {
@@ -160,6 +164,16 @@ ScenarioSet resolve_scenario_set(const ScenarioSetSpec& spec, const ScenarioBase
         else if (assignment.key == FactorKey::rig) s.rig_name = assignment.name;
         else set_number(s, assignment);
       }
+    // The scenario's plant by its type's rules (finite, positive where flagged, its own
+    // Validate), refused where the factor of the broken parameter is written.
+    if (auto broken = plant_axes ? validate_plant_params(s.plant) : std::nullopt) {
+      std::string at = chosen->at, path = "scenarios.sets." + chosen->name + "." + broken->key;
+      for (const ScenarioAxis& axis : chosen->axes)
+        for (const ScenarioFactor& f : axis.factors)
+          if (f.name == broken->key) at = f.at, path = f.path;
+      throw StudyError(at + ": key '" + path + "': rule " + broken->rule + ", got " + broken->value + " in scenario " +
+                       std::to_string(i));
+    }
     if (s.Ts > study.horizon)
       throw StudyError(chosen->at + ": key 'scenarios.sets." + chosen->name + ".Ts': rule Ts <= horizon (" +
                        number_text(study.horizon) + " s), got " + number_text(s.Ts) + " in scenario " +

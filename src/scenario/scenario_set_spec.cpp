@@ -44,7 +44,9 @@ std::optional<std::string> domain_problem(FactorKey key, double v) {
     case FactorKey::x4:
       if (!std::isfinite(v)) return "finite";
       break;
-    case FactorKey::plant_parameter:  // a positive parameter: the plant type checks the others
+    case FactorKey::plant_parameter:  // finite here; the type's own rules once a set is resolved
+      if (!std::isfinite(v)) return "finite";
+      break;
     case FactorKey::Ts:
       if (!(v > 0.0) || !std::isfinite(v)) return "> 0";
       break;

@@ -48,8 +48,14 @@ std::uint32_t add_plant_type(RegisteredPlant plant) {
   if (plant.parameters.empty() || plant.parameters.size() > max_plant_parameters)
     refuse("expected 1 to " + std::to_string(max_plant_parameters) + " parameters, got " +
            std::to_string(plant.parameters.size()));
+  // Names a study file or a scenario axis gives another meaning.
+  static constexpr std::string_view reserved[] = {"type", "x1", "x1_deg", "x2", "x3", "x4", "Ts", "disturbance",
+                                                  "disturbance_scale", "rig", "samples", "seed"};
   for (std::size_t i = 0; i < plant.parameters.size(); ++i) {
     if (plant.parameters[i].name.empty()) refuse("parameter " + std::to_string(i) + " has no name");
+    if (std::find(std::begin(reserved), std::end(reserved), plant.parameters[i].name) != std::end(reserved))
+      refuse("parameter name '" + std::string(plant.parameters[i].name) +
+             "' is reserved (type, x1, x1_deg, x2, x3, x4, Ts, disturbance, disturbance_scale, rig, samples, seed)");
     for (std::size_t j = 0; j < i; ++j)
       if (plant.parameters[j].name == plant.parameters[i].name)
         refuse("parameter '" + std::string(plant.parameters[i].name) + "' is named twice");

@@ -52,7 +52,8 @@ SimulationResult simulate_plant(const PlantParams& plant, const PlantParams& mod
                                 const Disturbance& disturbance, const PlantState<double>& x0,
                                 const SimulationOptions& options) {
   const P<double> truth = plant_from_values<P>(plant), believed = plant_from_values<P>(model);
-  const bool mismatch = !(plant.values == model.values);
+  constexpr std::size_t N = P<double>::parameters.size();
+  const bool mismatch = !std::equal(plant.values.begin(), plant.values.begin() + N, model.values.begin());
   return with_static_controller(controller, [&](const auto& c, const auto& observer) {
     return simulate_closed_loop(truth, believed, c, observer, disturbance, x0, options, mismatch);
   });

@@ -72,7 +72,7 @@ void parse_fixed_factor(ScenarioFactor& f, const toml::node& node, const std::st
   } else if (const auto* t = node.as_table(); t && !names) {
     if (const auto* rel = t->get("relative")) {
       if (!f.info->relative_allowed)
-        refuse(where(origin, *rel), f.path + ".relative", "relative uncertainty only for g, L, m1, m2, Ts", node_text(*rel));
+        refuse(where(origin, *rel), f.path + ".relative", "relative uncertainty only for plant parameters and Ts", node_text(*rel));
       for (const auto& [k, v] : *t)
         if (k.str() != "relative" && k.str() != "points")
           refuse(where(origin, v), f.path + "." + std::string(k.str()), "{relative = r, points = n}", node_text(v));
@@ -131,7 +131,7 @@ void parse_random_factor(ScenarioFactor& f, const toml::node& node, const std::s
       if (auto broken = domain_problem(f.info->key, v)) refuse(where(origin, *u), f.path, f.path + " " + *broken, number_text(v));
   } else if (const auto* rel = t->get("relative")) {
     if (!f.info->relative_allowed)
-      refuse(where(origin, *rel), f.path + ".relative", "relative uncertainty only for g, L, m1, m2, Ts", node_text(*rel));
+      refuse(where(origin, *rel), f.path + ".relative", "relative uncertainty only for plant parameters and Ts", node_text(*rel));
     const double r = require_number(*rel, origin, f.path + ".relative");
     if (!(r >= 0.0 && r < 1.0)) refuse(where(origin, *rel), f.path + ".relative", "0 <= relative < 1", node_text(*rel));
     f.relative = true;

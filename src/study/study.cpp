@@ -219,7 +219,15 @@ const std::vector<ParameterSpec>& parameter_specs() {
                    return one_of(names)(v);
                  },
                  [](Study& s, const Value& v) {
-                   s.plant = default_plant_params(*find_plant_type(std::get<std::string>(v)));
+                   const std::uint32_t type = *find_plant_type(std::get<std::string>(v));
+                   if (type == s.plant.type) return;  // the same type keeps its parameters
+                   s.plant = default_plant_params(type);
+                   // Values given for the old type went with it, and so do their records.
+                   const auto old_parameter = [](const auto& entry) {
+                     return entry.first.starts_with("plant.") && entry.first != "plant.type";
+                   };
+                   std::erase_if(s.overridden, old_parameter);
+                   std::erase_if(s.key_locations, old_parameter);
                  }});
     // [initial]
     real("initial", "x1_deg", open_interval("x1_deg", -90.0, 90.0),
@@ -714,8 +722,10 @@ void apply_assignment(Study& study, std::string_view assignment) {
     if (plant_spec) spec = &*plant_spec;
   }
   if (!spec || !spec->overridable) {
-    std::string known;
-    for (const auto& n : overridable_parameters()) known += (known.empty() ? "" : ", ") + n;
+    std::string known;  // the study keys, then the parameters of the study's own plant type
+    for (const auto& s : parameter_specs())
+      if (s.overridable) known += (known.empty() ? "" : ", ") + s.name;
+    for (const PlantParameter& p : registered_plant(study.plant.type).parameters) known += ", " + std::string(p.name);
     throw StudyError(at + ": key '" + echoed_text(name) + "': rule unknown parameter (known: " + known + "), got " +
                      echoed_text(name));
   }

@@ -37,6 +37,15 @@ bool is_standard_table(const toml::node* node) {
 
 // `path`: the dotted path of the tables being merged ("" at the top, "initial", ...).
 void merge_tables(toml::table& base, toml::table&& derived, const std::string& path) {
+  // [plant]: a derived file that changes the type starts from that type's defaults, not
+  // from the base's parameters (another type's, or names the new type does not have).
+  if (path == "plant" && derived.contains("type")) {
+    const auto type_of = [](const toml::table& t) {
+      const auto* v = t.get("type");
+      return v && v->value<std::string>() ? *v->value<std::string>() : std::string("cart_pendulum");
+    };
+    if (type_of(base) != type_of(derived)) base.clear();
+  }
   for (const auto& group : kExclusive) {
     if (group.section != path) continue;
     const bool derived_gives = derived.contains(group.keys[0]) || derived.contains(group.keys[1]);

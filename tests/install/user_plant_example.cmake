@@ -56,7 +56,10 @@ endforeach()
 # Both backends: the same status for every scenario (metrics.csv: law, scenario, status, ...).
 foreach(backend scalar batch)
   run_step("user_plant evaluate --backend ${backend}" "${program}" evaluate "${example}/study.toml" --backend ${backend}
-           --out "${WORK_DIR}/evaluate-${backend}" --quiet --no-report)
+           --out "${WORK_DIR}/evaluate-${backend}" --quiet)  # with its report: scenarios.csv has the plant's columns
+  if(NOT EXISTS "${WORK_DIR}/evaluate-${backend}/report.md")
+    message(FATAL_ERROR "the user plant's evaluate (${backend}) wrote no report.md")
+  endif()
   file(STRINGS "${WORK_DIR}/evaluate-${backend}/metrics.csv" lines)
   set(statuses_${backend})
   foreach(line IN LISTS lines)

@@ -4,6 +4,8 @@
 // built-in runs with the same numbers, and the refusals of names, parameters and axes.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "evaluate/evaluator.hpp"
@@ -113,4 +115,34 @@ TEST_CASE("a scenario axis over a parameter the study's plant lacks is refused w
   REQUIRE(set.scenarios.size() == 3);
   CHECK(plant_parameter(set.scenarios[0].plant, "Jr") == Approx(0.005 * 0.8));
   CHECK(plant_parameter(set.scenarios[2].plant, "Jr") == Approx(0.005 * 1.2));
+}
+
+TEST_CASE("plant types: reserved parameter names, type changes by --set and by extends", "[plant][registry][study]") {
+  RegisteredPlant bad = make_registered_plant<BasicCartPendulum>("reserved_names");
+  bad.parameters[2].name = "Ts";
+  CHECK_THROWS_WITH(add_plant_type(bad), Contains("parameter name 'Ts' is reserved"));
+  // --set type= of the study's own type keeps its values; another type starts from its defaults.
+  Study s = parse_study("[plant]\nm1 = 0.07\n", "f.toml");
+  apply_override(s, "type=cart_pendulum");
+  CHECK(plant_parameter(s.plant, "m1") == 0.07);
+  apply_override(s, "type=furuta_pendulum");
+  CHECK(plant_parameter(s.plant, "m1") == 0.1);
+  CHECK_FALSE(s.key_locations.contains("plant.m1"));
+  // A derived file of another type does not inherit the base's parameters.
+  const auto dir = std::filesystem::temp_directory_path() / "smctune-plant-extends";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.toml") << "[plant]\nm2 = 2.0\nL = 0.6\n";
+  std::ofstream(dir / "derived.toml") << "[study]\nextends = \"base.toml\"\n[plant]\ntype = \"furuta_pendulum\"\nL = 0.2\n";
+  const Study d = load_study(dir / "derived.toml");
+  CHECK(registered_plant(d.plant.type).name == "furuta_pendulum");
+  CHECK(plant_parameter(d.plant, "L") == 0.2);
+  CHECK(plant_parameter(d.plant, "Jr") == 0.005);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a scenario's plant is checked by its type's rules where the axis is written", "[plant][registry][scenarios]") {
+  // m1 = 0.05 (1 - 1.5): negative, refused at the factor with the scenario named.
+  // (parse_study resolves every set to bound its runs, so the study is refused as it is read.)
+  CHECK_THROWS_WITH(parse_study("[scenarios]\ndefault = \"s\"\n[[scenarios.sets.s]]\nm1 = [0.05, -0.01]\n", "f.toml"),
+                    Contains("f.toml:4:6: key 'scenarios.sets.s[0].m1': rule m1 > 0, got -0.01 in scenario 1"));
 }
