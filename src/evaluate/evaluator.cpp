@@ -105,14 +105,12 @@ struct Evaluator::Impl {
   }
 
   // One batch: its lanes' slots (slots[i - block.begin] for scenario i).
-  void run_batch(const ControllerSpec& c, LawKind law, std::size_t b, ScenarioBlock block,
-                 std::span<ScenarioOutcome> slots) const {
+  // c: the controller with its law set (run_block).
+  void run_batch(const ControllerSpec& c, std::size_t b, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
     const std::vector<std::size_t>& members = batch_members[b];
-    ControllerSpec spec = c;
-    spec.law = law;
     std::array<SimulationResult, 8> results;  // widest batch; no allocation (no trajectory)
     const SimulationOptions& o = options[members.front()];  // shared by the batch (same Ts)
-    simulate_batch(batches[b], spec, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
+    simulate_batch(batches[b], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
     for (std::size_t lane = 0; lane < members.size(); ++lane)
       finish_slot(results[lane], o, slots[members[lane] - block.begin]);
   }
@@ -120,7 +118,7 @@ struct Evaluator::Impl {
   // The batch backend over `block` (== batched): one task per batch plus one per
   // scalar_only scenario, the finest load balance (runs differ in cost: noise terms,
   // early failures).
-  void run_batches(const ControllerSpec& c, LawKind law, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
+  void run_batches(const ControllerSpec& c, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
     if (block.begin != batched.begin || block.end != batched.end)
       throw std::logic_error("evaluator: batches were built for another block of scenarios");
     const std::size_t tasks = batches.size() + scalar_only.size();
@@ -129,13 +127,11 @@ struct Evaluator::Impl {
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (k < batches.size()) {
-              run_batch(c, law, k, block, slots);
+              run_batch(c, k, block, slots);
               continue;
             }
             const std::size_t i = scalar_only[k - batches.size()];
-            ControllerSpec spec = c;
-            spec.law = law;
-            run_one(spec, i, slots[i - block.begin]);
+            run_one(c, i, slots[i - block.begin]);
           }
         },
         tbb::simple_partitioner());
@@ -143,13 +139,10 @@ struct Evaluator::Impl {
 
   // The slots of the scenarios in `block` (slots[i - block.begin]: scenario i).
   void run_block(const ControllerSpec& c, LawKind law, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
-    if (width > 0) {
-      run_batches(c, law, block, slots);
-      return;
-    }
-    ControllerSpec spec = c;
+    ControllerSpec spec = c;  // once per evaluation: the backends read the law from it
     spec.law = law;
-    run_all(spec, block, slots);
+    if (width > 0) run_batches(spec, block, slots);
+    else run_all(spec, block, slots);
   }
 
   // Chooses the width (`requested`: 0 = the widest this CPU runs; none available: the

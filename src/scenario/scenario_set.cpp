@@ -18,9 +18,9 @@ namespace {
 
 using Stream = SplitMix64;
 
-double nominal_of(const Scenario& base, const ScenarioFactor& f) {
+double nominal_of(const Scenario& base, const ScenarioFactor& f, std::size_t parameter) {
   switch (f.info->key) {
-    case FactorKey::plant_parameter: return plant_parameter(base.plant, f.name);
+    case FactorKey::plant_parameter: return base.plant.values[parameter];
     case FactorKey::Ts: return base.Ts;
     default: return 1.0;
   }
@@ -28,7 +28,7 @@ double nominal_of(const Scenario& base, const ScenarioFactor& f) {
 
 struct Assignment {
   FactorKey key;
-  std::string parameter;  // plant_parameter: its name
+  std::size_t parameter = 0;  // plant_parameter: its index in the plant type's list
   double number = 0.0;
   std::string name;       // disturbance, rig: the profile's name
 };
@@ -41,7 +41,7 @@ void set_number(Scenario& s, const Assignment& a) {
     case FactorKey::x2: s.x0[1] = v; break;
     case FactorKey::x3: s.x0[2] = v; break;
     case FactorKey::x4: s.x0[3] = v; break;
-    case FactorKey::plant_parameter: plant_parameter(s.plant, a.parameter) = v; break;
+    case FactorKey::plant_parameter: s.plant.values[a.parameter] = v; break;
     case FactorKey::Ts: s.Ts = v; break;
     case FactorKey::disturbance_scale: s.disturbance_scale = v; break;
     case FactorKey::disturbance:
@@ -59,15 +59,19 @@ AxisValues resolve_axis(const ScenarioAxis& axis, const Scenario& base, std::uin
   AxisValues out;
   out.at.resize(axis.length);
   for (const ScenarioFactor& f : axis.factors) {
-    if (f.info->key == FactorKey::plant_parameter && !registered_plant(base.plant.type).parameter_index(f.name)) {
+    std::size_t parameter = 0;  // the index of a plant parameter, found once per factor
+    if (f.info->key == FactorKey::plant_parameter) {
       const RegisteredPlant& plant = registered_plant(base.plant.type);
-      throw StudyError(f.at + ": key '" + f.path + "': rule a parameter of the study's plant '" + plant.name + "' (" +
-                       plant.parameter_names() + "), got " + f.name);
+      const auto index = plant.parameter_index(f.name);
+      if (!index)
+        throw StudyError(f.at + ": key '" + f.path + "': rule a parameter of the study's plant '" + plant.name + "' (" +
+                         plant.parameter_names() + "), got " + f.name);
+      parameter = *index;
     }
-    const double nominal = nominal_of(base, f);
+    const double nominal = nominal_of(base, f, parameter);
     Stream stream{stream_seed(axis.seed.value_or(seed), fnv1a64(set_name) + axis_index, fnv1a64(f.name))};
     for (std::size_t j = 0; j < axis.length; ++j) {
-      Assignment a{f.info->key, f.name, 0.0, {}};
+      Assignment a{f.info->key, parameter, 0.0, {}};
       if (!axis.random) {
         if (f.takes_names()) a.name = f.names[j];
         else a.number = f.relative ? nominal * f.numbers[j] : f.numbers[j];
