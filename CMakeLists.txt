@@ -239,12 +239,14 @@ smctune_module(study DEPENDS tune PRIVATE tomlplusplus::tomlplusplus)
 # report.html: Markdown rendered by cmark-gfm (Debian libcmark-gfm-dev, GitHub tables).
 find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
 find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
+# C code of the discrete controller and its check in the loop (docs/export.md).
+smctune_module(codegen DEPENDS scenario)
 smctune_module(report DEPENDS study PUBLIC nlohmann_json::nlohmann_json
   PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
 
 # The library as one target (what tests, tools and find_package(smctune) users link).
 add_library(smctune_lib INTERFACE)
-target_link_libraries(smctune_lib INTERFACE smctune_report smctune_study smctune_tune smctune_fit smctune_evaluate
+target_link_libraries(smctune_lib INTERFACE smctune_report smctune_codegen smctune_study smctune_tune smctune_fit smctune_evaluate
   smctune_scenario smctune_sim smctune_objectives smctune_control smctune_model smctune_util)
 add_library(smctune::smctune ALIAS smctune_lib)
 set_target_properties(smctune_lib PROPERTIES EXPORT_NAME smctune)
@@ -290,7 +292,7 @@ add_custom_target(smctune_git_revision
 add_dependencies(smctune_cli smctune_git_revision)
 target_include_directories(smctune_cli PRIVATE ${SMCTUNE_GENERATED_DIR})
 target_compile_options(smctune_cli PRIVATE ${SMCTUNE_WARNINGS})
-target_link_libraries(smctune_cli PUBLIC smctune_lib PRIVATE smctune_tight_loop CLI11::CLI11 Eigen3::Eigen)
+target_link_libraries(smctune_cli PUBLIC smctune_lib PRIVATE smctune_tight_loop CLI11::CLI11 Eigen3::Eigen ${CMAKE_DL_LIBS})
 # CLI11 and nlohmann-json parsed once for the command files, not once per file.
 target_precompile_headers(smctune_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 set_target_properties(smctune_cli PROPERTIES EXPORT_NAME cli)
@@ -377,3 +379,9 @@ if(SMCTUNE_USER_PLANT_EXAMPLE)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/user_plant_example.cmake)
   set_tests_properties(user_plant_example PROPERTIES TIMEOUT 1500 COST 2000)  # it builds: start it first
 endif()
+# The exported C controller (docs/export.md): built by gcc and clang, checked bit for bit
+# in the loop, and driven by a plant written apart from smctune's model.
+add_test(NAME export_software_in_the_loop
+         COMMAND ${CMAKE_COMMAND} -DSMCTUNE=$<TARGET_FILE:smctune> -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_sil -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen/export_sil.cmake)
+set_tests_properties(export_software_in_the_loop PROPERTIES TIMEOUT 600)

@@ -89,6 +89,8 @@ void add_reproduce_command(CLI::App& app);
 void add_pareto_command(CLI::App& app);
 void add_cost_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
+void add_export_command(CLI::App& app);
+void add_sil_command(CLI::App& app);
 
 /// `smctune validate` of a study whose tuned gains are in `tuned_file` (the study's own
 /// when it does not exist): writes out/validate.json and validate.md, prints the table

@@ -37,6 +37,8 @@ int run_cli(int argc, char** argv) {
   smctune::cli::add_report_command(app);
   smctune::cli::add_cost_command(app);
   smctune::cli::add_validate_command(app);
+  smctune::cli::add_export_command(app);
+  smctune::cli::add_sil_command(app);
   try {
     smctune::check_debug_failure_option();  // a debug value naming no rank is refused, not ignored
     app.parse(argc, argv);

@@ -15,16 +15,15 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
 #include "cli/run_provenance.hpp"
+#include "cli/tuned_controller.hpp"
 #include "report/atomic_file.hpp"
 #include "report/run_record.hpp"
 #include "report/validation_report.hpp"
-#include "sim/controller_parameters.hpp"
 #include "util/study_error.hpp"
 #include "study/study_problems.hpp"
 
@@ -39,31 +38,6 @@ struct ValidateOptions {
   int samples = -1;
   int max_evaluations = -1;
 };
-
-// The tuned gains of tuned.json applied to the study as --set overrides would be: the
-// same rules (a gain of -5 or a broken continuity constraint is refused, file named).
-ControllerSpec tuned_gains(const Study& study, const fs::path& tuned_json) {
-  const nlohmann::json t = read_run_json(tuned_json);
-  if (!t.contains("gains") || !t["gains"].is_object())
-    throw StudyError(tuned_json.string() + ": key 'gains': rule an object of gains, got none");
-  Study with = study;
-  std::vector<std::string> assignments;
-  for (const auto& [name, value] : t["gains"].items()) {
-    if (!value.is_number()) throw StudyError(tuned_json.string() + ": key 'gains." + name + "': rule a number, got " + value.dump());
-    if (!is_tunable_controller_parameter(name))
-      throw StudyError(tuned_json.string() + ": key 'gains." + name + "': rule a controller parameter, got " + name);
-    std::ostringstream os;
-    os.precision(17);
-    os << name << "=" << value.get<double>();
-    assignments.push_back(os.str());
-  }
-  try {
-    apply_overrides(with, assignments);
-  } catch (const StudyError& e) {
-    throw StudyError(tuned_json.string() + ": " + e.what());
-  }
-  return with.controller;
-}
 
 void run_validate(const ValidateOptions& o) {
   const bool is_run_folder = fs::is_directory(o.common.study_path);

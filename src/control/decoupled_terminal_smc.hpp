@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "control/controller_implementation.hpp"
 #include "control/reaching_law.hpp"
 #include "control/sliding_surfaces.hpp"
 #include "control/velocity_estimator.hpp"
@@ -40,6 +41,7 @@ struct DecoupledTerminalSmc {
   Law law;
   double u_max = std::numeric_limits<double>::infinity();
   VelocityEstimatorSettings velocity;  // how x2, x4 are estimated from measured positions on a rig
+  ControllerImplementation implementation = ControllerImplementation::continuous;  // the observer's update
 
   /// One copy for double and batches: gains are shared, states and plant terms per lane.
   template <class T>

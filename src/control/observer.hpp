@@ -17,6 +17,9 @@
 //   x2_hat' = dx + d_hat,  d_hat' = a |e|^(1/2) sgn e - eps,  eps' = -b sgn e.
 //   The extra integrator makes the error dynamics third order; for a = 0.6, b = 1 and
 //   d = 0.2 sin t they do not converge (shown in tests and in the reproduction study).
+//
+// The discrete controller (control/controller_implementation.hpp) advances any observer
+// by one explicit Euler step per sample: euler_step(o, y, m, dx, Ts) = y + Ts o.derivative(y, m, dx).
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -93,5 +96,17 @@ struct PrintedSuperTwistingObserver {
     return {known + y[1], gains.obs_a * copysign(sqrt(abs(e)), e) - y[2], -gains.obs_b * sign_of(e)};
   }
 };
+
+/// y_k+1 = y_k + Ts y'(y_k, m_k, dx_k): the observer of the discrete controller over one
+/// sample period Ts (s), component by component in that order of operations (the exported
+/// C controller writes the same expressions, so both give the same bits).
+template <class O, class T>
+std::array<T, O::dim> euler_step(const O& observer, const std::array<T, O::dim>& y, const T& m, const T& dx,
+                                 double Ts) {
+  const std::array<T, O::dim> dy = observer.derivative(y, m, dx);
+  std::array<T, O::dim> next;
+  for (std::size_t i = 0; i < O::dim; ++i) next[i] = y[i] + Ts * dy[i];
+  return next;
+}
 
 }  // namespace smctune

@@ -90,7 +90,7 @@ struct Evaluator::Impl {
     const Scenario& scenario = set.scenarios[i];
     const SimulationOptions& o = options[i];
     const SimulationResult r = registered_plant(scenario.plant.type)
-                                   .simulate(scenario.plant, nominal, c, disturbances[i], scenario.x0, o);
+                                   .simulate(scenario.plant, nominal, c, disturbances[i], scenario.x0, o, nullptr);
     finish_slot(r, o, slot);
   }
 

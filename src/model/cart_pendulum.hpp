@@ -50,6 +50,23 @@ class BasicCartPendulum {
   }};
   static constexpr std::array<PlantCoordinate, 2> coordinates{{{"pendulum", "rad"}, {"cart", "m"}}};
   static constexpr PlantCoordinate input{"force", "N"};  // u = -F (header comment)
+  /// terms_at in C for `smctune export` (docs/export.md): the same operations in the same
+  /// order, so the exported controller's model gives the same bits.
+  static constexpr std::string_view c_terms = R"(  const real mt = P_m1 + P_m2;
+  const real four_thirds_mt = (R(4.0) / R(3.0)) * mt;
+  const real mt_g = mt * P_g;
+  const real m1_L = P_m1 * P_L;
+  const real m1_g = P_m1 * P_g;
+  const real minus_four_thirds_m1_L = -(R(4.0) / R(3.0)) * P_m1 * P_L;
+  const real x2sq = x2 * x2;
+  const real den = four_thirds_mt - P_m1 * c * c;
+  const real inv_den = R(1.0) / den;
+  const real inv_Lden = inv_den / P_L;
+  t->f1 = (mt_g * s - m1_L * s * c * x2sq) * inv_Lden;
+  t->b1 = c * inv_Lden;
+  t->f2 = (minus_four_thirds_m1_L * x2sq * s + m1_g * s * c) * inv_den;
+  t->b2 = (R(4.0) / R(3.0)) * inv_den;
+)";
 
   /// Parameters in the order of `parameters` (g, L, m1, m2).
   explicit BasicCartPendulum(const std::array<S, 4>& v) : BasicCartPendulum(Params{v[0], v[1], v[2], v[3]}) {}

@@ -44,6 +44,23 @@ class BasicFurutaPendulum {
   }};
   static constexpr std::array<PlantCoordinate, 2> coordinates{{{"pendulum", "rad"}, {"arm", "rad"}}};
   static constexpr PlantCoordinate input{"torque", "N m"};  // u = -tau (header comment)
+  /// terms_at in C for `smctune export` (docs/export.md), operation for operation (the
+  /// constructor's products included).
+  static constexpr std::string_view c_terms = R"(  const real Jp = (R(4.0) / R(3.0)) * P_m1 * P_L * P_L;
+  const real a = P_m1 * P_Lr * P_L;
+  const real m1_g_L = P_m1 * P_g * P_L;
+  const real arm_inertia = P_Jr + P_m1 * P_Lr * P_Lr;
+  const real ac = a * c;
+  const real m33 = arm_inertia + Jp * s * s;
+  const real inv_D = R(1.0) / (Jp * m33 - ac * ac);
+  const real Jp_s_c = Jp * s * c;
+  const real h1 = Jp_s_c * x4 * x4 + m1_g_L * s;
+  const real h2 = R(2.0) * Jp_s_c * x2 * x4 + a * s * x2 * x2;
+  t->f1 = (m33 * h1 - ac * h2) * inv_D;
+  t->b1 = ac * inv_D;
+  t->f2 = (ac * h1 - Jp * h2) * inv_D;
+  t->b2 = Jp * inv_D;
+)";
 
   /// Parameters in the order of `parameters` (g, L, m1, Lr, Jr).
   explicit BasicFurutaPendulum(const std::array<S, 5>& v = {S(9.8), S(0.15), S(0.1), S(0.2), S(0.005)})

@@ -54,6 +54,15 @@ class BasicOverheadCrane {
   }};
   static constexpr std::array<PlantCoordinate, 2> coordinates{{{"payload", "rad"}, {"trolley", "m"}}};
   static constexpr PlantCoordinate input{"force", "N"};
+  /// terms_at in C for `smctune export` (docs/export.md), operation for operation.
+  static constexpr std::string_view c_terms = R"(  const real x2sq = x2 * x2;
+  const real inv_den = R(1.0) / (P_m2 + P_m1 * s * s);
+  const real inv_Lden = inv_den / P_L;
+  t->f1 = -((P_m1 + P_m2) * P_g * s + P_m1 * P_L * x2sq * s * c) * inv_Lden;
+  t->b1 = -c * inv_Lden;
+  t->f2 = P_m1 * s * (P_g * c + P_L * x2sq) * inv_den;
+  t->b2 = inv_den;
+)";
 
   /// Parameters in the order of `parameters` (g, L, m1, m2).
   explicit BasicOverheadCrane(const std::array<S, 4>& v) : p_{v[0], v[1], v[2], v[3]} {}

@@ -30,6 +30,14 @@
 //     d_lumped(t_n) = f1 + b1 F + d - (f1_m + b1_m u_n): everything the model misses.
 //
 // The ideal loop runs the lines above the rig's, unchanged (same bits as before the rig).
+//
+// A discrete controller (controller.implementation == discrete; control/controller_
+// implementation.hpp) keeps its observer out of the RK4 state: y' = 0 there, and after
+// the period y_obs <- y_obs + Ts y_obs'(y_obs, x_hat2(t_n), f1_m + b1_m u_n), the Euler
+// step an MCU takes (control/observer.hpp euler_step). `external` (T = double only) may
+// replace u_n by another implementation's output for the same measurements
+// (sim/external_controller.hpp: the exported C controller in the loop); the library's
+// controller still runs beside it for the surfaces and d_hat the metrics record.
 // The terms computed at t_n are reused as the first RK4 stage; with model == plant the
 // model terms are not computed twice. Nothing is allocated unless a trajectory is recorded.
 //
@@ -42,6 +50,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "control/decoupled_terminal_smc.hpp"
 #include "control/observer.hpp"
@@ -50,6 +59,7 @@
 #include "objectives/closed_loop_metrics.hpp"
 #include "sim/actuator.hpp"
 #include "sim/disturbance.hpp"
+#include "sim/external_controller.hpp"
 #include "sim/rk4.hpp"
 #include "sim/sensor.hpp"
 #include "sim/simulation_types.hpp"
@@ -61,6 +71,9 @@
 namespace smctune {
 
 /// What run_closed_loop reports per lane (T = double: one run).
+/// The default `external` of run_closed_loop: none, u_n is the library controller's.
+struct NoExternalController {};
+
 template <class T>
 struct LaneRunResult {
   T status;                          // static_cast<double>(SimulationStatus), per lane
@@ -75,12 +88,14 @@ struct LaneRunResult {
 /// differ (false: the model's terms are the plant's). `record(n, sample)` is called for
 /// every sample taken while every lane is running (the scalar path's trajectory).
 /// streams: each lane's measurement-noise stream (used when the rig adds noise).
-template <class T, class Plant, class Model, class Controller, class Observer, class Dist, class Record>
+/// external(n, seen, u_library) -> u_n, when given, is the command applied (header comment).
+template <class T, class Plant, class Model, class Controller, class Observer, class Dist, class Record,
+          class External = NoExternalController>
 LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mismatch,
                                                   const Controller& controller, const Observer& observer,
                                                   const Dist& disturbance, const PlantState<T>& x0,
                                                   const SimulationOptions& options, const LaneStreams<T>& streams,
-                                                  Record&& record) {
+                                                  Record&& record, External&& external = External{}) {
   using std::abs;
   using std::isfinite;
   using Mask = MaskOf<T>;
@@ -107,6 +122,9 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     return o;
   };
   const auto plant_part = [](const Augmented& a) { return PlantState<T>{a[0], a[1], a[2], a[3]}; };
+  bool discrete = false;  // the observer advanced by one Euler step per sample, not by RK4
+  if constexpr (requires { controller.implementation; })
+    discrete = controller.implementation == ControllerImplementation::discrete;
 
   // d(t) of the last two instants asked for. Per sample period the loop asks for t_n
   // (control and k1), t_n + h/2 twice (k2, k3) and t_n + h (k4, and the next t_n when it
@@ -137,8 +155,12 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     dy[2] = a[3];
     dy[3] = tm.f2 + tm.b2 * u;
     if constexpr (no > 0) {
-      const auto dobs = observer.derivative(observer_part(a), a[1], T(model_tm.f1 + model_tm.b1 * u));
-      for (std::size_t i = 0; i < no; ++i) dy[4 + i] = dobs[i];
+      if (discrete) {
+        for (std::size_t i = 0; i < no; ++i) dy[4 + i] = T(0.0);
+      } else {
+        const auto dobs = observer.derivative(observer_part(a), a[1], T(model_tm.f1 + model_tm.b1 * u));
+        for (std::size_t i = 0; i < no; ++i) dy[4 + i] = dobs[i];
+      }
     }
     return dy;
   };
@@ -177,8 +199,12 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
       dy[3] = tm.f2 + tm.b2 * u_a;
     }
     if constexpr (no > 0) {
-      const auto dobs = observer.derivative(observer_part(a), held_velocity, held_known);
-      for (std::size_t i = 0; i < no; ++i) dy[4 + i] = dobs[i];
+      if (discrete) {
+        for (std::size_t i = 0; i < no; ++i) dy[4 + i] = T(0.0);
+      } else {
+        const auto dobs = observer.derivative(observer_part(a), held_velocity, held_known);
+        for (std::size_t i = 0; i < no; ++i) dy[4 + i] = dobs[i];
+      }
     }
     return dy;
   };
@@ -221,6 +247,7 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
     const T d_hat = observer.estimate(observer_part(y), seen[1]);
     const auto out = controller.compute(seen, model_terms, d_hat);
     u = out.u;
+    if constexpr (!std::is_same_v<std::decay_t<External>, NoExternalController>) u = external(n, seen, u);
     assign_where(running, result.t_end, T(t));
     for (std::size_t i = 0; i < 4; ++i) assign_where(running, result.final_state[i], x[i]);
     const Mask singular = running && out.singular;
@@ -258,6 +285,12 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
       // The first RK4 stage of the sample period reuses `terms`.
       next = rk4_step_from(rhs, t, y, h, rhs_with(y, terms, model_terms, d));
       for (int j = 1; j < options.substeps; ++j) next = rk4_step(rhs, t + j * h, next, h);
+    }
+    if constexpr (no > 0) {
+      if (discrete) {
+        const auto obs_next = euler_step(observer, observer_part(y), seen[1], T(model_terms.f1 + model_terms.b1 * u), Ts);
+        for (std::size_t i = 0; i < no; ++i) next[4 + i] = obs_next[i];
+      }
     }
     // A stopped lane keeps its state (no NaN or denormal arithmetic on stale lanes).
     for (std::size_t i = 0; i < n_aug; ++i) assign_where(running, y[i], next[i]);
@@ -297,21 +330,25 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
 #define SMCTUNE_FLATTEN [[gnu::flatten]]
 #endif
 // mismatch: whether model may differ from plant (false: the model's terms are the plant's,
-// computed once).
+// computed once). external: a controller applied in place of `controller` (nullptr: none;
+// sim/external_controller.hpp), a runtime choice so that the loop is instantiated once.
 template <UnderactuatedPlant Plant, class Controller, class Observer>
 SMCTUNE_FLATTEN SimulationResult simulate_closed_loop(const Plant& plant, const Plant& model, const Controller& controller,
                                       const Observer& observer, const Disturbance& disturbance,
                                       const PlantState<double>& x0, const SimulationOptions& options,
-                                      bool mismatch) {
+                                      bool mismatch, ExternalController* external = nullptr) {
   SimulationResult result;
   if (options.record_every > 0)
     result.trajectory.reserve(static_cast<std::size_t>(options.sample_count() / options.record_every + 2));
   const auto record = [&](long n, const Sample& sample) {
     if (options.record_every > 0 && n % options.record_every == 0) result.trajectory.push_back(sample);
   };
+  const auto command = [external](long n, const PlantState<double>& seen, double u_library) {
+    return external ? external->command(n, seen) : u_library;
+  };
   const LaneRunResult<double> r =
       run_closed_loop<double>(plant, model, mismatch, controller, observer, disturbance, x0, options,
-                              LaneStreams<double>{options.measurement_stream}, record);
+                              LaneStreams<double>{options.measurement_stream}, record, command);
   result.status = static_cast<SimulationStatus>(static_cast<int>(r.status));
   result.t_end = r.t_end;
   result.final_state = r.final_state;

@@ -25,8 +25,8 @@ decltype(auto) with_static_controller(const ControllerSpec& c, F&& f) {
       return f(controller, SuperTwistingObserver{c.observer_gains});
     };
     if (c.zdot == ZdotMode::exact)
-      return with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity});
-    return with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity});
+      return with_controller(DecoupledTerminalSmc<Law, ZdotMode::exact>{c.surfaces, law, c.u_max, c.velocity, c.implementation});
+    return with_controller(DecoupledTerminalSmc<Law, ZdotMode::neglect>{c.surfaces, law, c.u_max, c.velocity, c.implementation});
   });
 }
 

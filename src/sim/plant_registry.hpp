@@ -25,10 +25,14 @@ namespace smctune {
 
 struct ScenarioBatch;  // sim/batch_simulation.hpp
 
-/// One closed-loop run of the type: the true plant `plant`, the controller's model `model`.
+class ExternalController;  // sim/external_controller.hpp
+
+/// One closed-loop run of the type: the true plant `plant`, the controller's model `model`;
+/// external: applied in place of `controller` when not null (software in the loop).
 using ScalarPlantKernel = SimulationResult (*)(const PlantParams& plant, const PlantParams& model,
                                                const ControllerSpec& controller, const Disturbance& disturbance,
-                                               const PlantState<double>& x0, const SimulationOptions& options);
+                                               const PlantState<double>& x0, const SimulationOptions& options,
+                                               ExternalController* external);
 /// The batch backend at one width (sim/batch_simulation.hpp simulate_batch).
 using BatchPlantKernel = void (*)(const ScenarioBatch& batch, const ControllerSpec& controller,
                                   const PlantParams& model, const SimulationOptions& options,
@@ -41,6 +45,7 @@ struct RegisteredPlant {
   PlantCoordinate input;                       // u
   Validation (*validate)(std::span<const double> values) = nullptr;  // the type's own rules
   ScalarPlantKernel simulate = nullptr;
+  std::string c_terms;                         // the model's terms in C (export; empty: none)
   std::array<BatchPlantKernel, 3> batch{};     // widths 8, 4, 2
 
   /// Position of the parameter `name`, nothing when the type has none of that name.

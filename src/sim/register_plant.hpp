@@ -50,12 +50,12 @@ template <template <class> class P>
   requires PlantType<P>
 SimulationResult simulate_plant(const PlantParams& plant, const PlantParams& model, const ControllerSpec& controller,
                                 const Disturbance& disturbance, const PlantState<double>& x0,
-                                const SimulationOptions& options) {
+                                const SimulationOptions& options, ExternalController* external) {
   const P<double> truth = plant_from_values<P>(plant), believed = plant_from_values<P>(model);
   constexpr std::size_t N = P<double>::parameters.size();
   const bool mismatch = !std::equal(plant.values.begin(), plant.values.begin() + N, model.values.begin());
   return with_static_controller(controller, [&](const auto& c, const auto& observer) {
-    return simulate_closed_loop(truth, believed, c, observer, disturbance, x0, options, mismatch);
+    return simulate_closed_loop(truth, believed, c, observer, disturbance, x0, options, mismatch, external);
   });
 }
 
@@ -76,6 +76,7 @@ RegisteredPlant make_registered_plant(std::string name) {
     return Plant::Validate(v);
   };
   r.simulate = &simulate_plant<P>;
+  if constexpr (requires { Plant::c_terms; }) r.c_terms = Plant::c_terms;
   r.batch = {&plant_batch_kernel<P, 8>, &plant_batch_kernel<P, 4>, &plant_batch_kernel<P, 2>};
   return r;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "control/controller_implementation.hpp"
 #include "control/observer.hpp"
 #include "control/reaching_gains.hpp"
 #include "control/sliding_surfaces.hpp"
@@ -25,6 +26,7 @@ struct ControllerSpec {
   ObserverGains observer_gains;
   double u_max = std::numeric_limits<double>::infinity();  // actuator limit (units of u)
   VelocityEstimatorSettings velocity;  // x2, x4 from measured positions on a rig ([rig] velocity keys)
+  ControllerImplementation implementation = ControllerImplementation::continuous;  // [controller] implementation
 };
 
 struct ClosedLoopSpec {
@@ -38,5 +40,12 @@ struct ClosedLoopSpec {
 };
 
 SimulationResult simulate(const ClosedLoopSpec& spec);
+
+class ExternalController;  // sim/external_controller.hpp
+
+/// simulate(spec) with `external` applied in place of spec.controller at every sample
+/// (nullptr: simulate(spec)); spec.controller still runs beside it for the metrics'
+/// surfaces and d_hat. The scalar loop, same options otherwise.
+SimulationResult simulate_with_external(const ClosedLoopSpec& spec, ExternalController* external);
 
 }  // namespace smctune

@@ -269,6 +269,12 @@ const std::vector<ParameterSpec>& parameter_specs() {
                                          : o == "printed" ? ObserverKind::printed
                                                           : ObserverKind::standard;
                  }});
+    p.push_back({"controller", "implementation", ValueType::text, one_of({"continuous", "discrete"}),
+                 [](Study& s, const Value& v) {
+                   s.controller.implementation = std::get<std::string>(v) == "discrete"
+                                                     ? ControllerImplementation::discrete
+                                                     : ControllerImplementation::continuous;
+                 }});
     p.push_back({"controller", "fixed_time", ValueType::boolean, any(),
                  [](Study& s, const Value& v) { s.fixed_time = std::get<bool>(v); }});
     // The controller's real parameters: the field map is sim/controller_parameters.

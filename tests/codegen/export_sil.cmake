@@ -1,0 +1,83 @@
+# ctest export_software_in_the_loop (docs/export.md): `smctune export` of the committed
+# tuned gains, compiled warning-free by gcc and clang, checked in smctune's loop and by a
+# plant smctune never wrote. Run as
+#   cmake -DSMCTUNE=<smctune> -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -P export_sil.cmake
+# 1. export in double and in float precision;
+# 2. each compiler builds the double controller with -std=c99 -Wall -Wextra -Wpedantic
+#    -Werror -fstack-usage; its object may call no allocator and may hold no writable
+#    data (nm: no malloc/calloc/realloc/free, no D/B/d/b symbol); stack use printed;
+# 3. `smctune sil` runs each build in the loop over the study's default scenario set:
+#    bit for bit identical to the library's discrete controller required;
+# 4. the float build in the loop: its deviation printed (max |du|, settling, chattering);
+# 5. examples/export/drive_cart_pendulum.c, a cart-pendulum from its Lagrangian in
+#    physical coordinates, drives the controller through its C API from 5, 20 and -40 deg:
+#    the pendulum must settle in its 1 deg band before the horizon.
+cmake_minimum_required(VERSION 3.20)
+set(tuned ${SOURCE_DIR}/results/tune-pendulum/tuned.json)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+foreach(precision double float)
+  run(${SMCTUNE} export ${tuned} --out ${WORK_DIR}/${precision} --precision ${precision})
+  message(STATUS "${run_output}")
+endforeach()
+
+find_program(GCC NAMES gcc REQUIRED)
+find_program(CLANG NAMES clang-14 clang REQUIRED)
+find_program(NM NAMES nm REQUIRED)
+set(strict -std=c99 -Wall -Wextra -Wpedantic -Werror -O2 -fPIC)
+
+function(build_controller compiler name precision)
+  set(dir ${WORK_DIR}/${precision})
+  run(${compiler} ${strict} -fstack-usage -c ${dir}/smctune_controller.c -o ${dir}/${name}.o)
+  run(${compiler} -shared ${dir}/${name}.o -o ${dir}/${name}.so -lm)
+  run(${NM} ${dir}/${name}.o)
+  string(REGEX MATCHALL "[ \t][DdBb][ \t][^\n]+" writable "${run_output}")
+  if(writable)
+    message(FATAL_ERROR "${name}: writable data in the controller: ${writable}")
+  endif()
+  if(run_output MATCHES "U (malloc|calloc|realloc|free)\n")
+    message(FATAL_ERROR "${name}: the controller calls the allocator:\n${run_output}")
+  endif()
+  file(READ ${dir}/${name}.su stack)
+  message(STATUS "${name} stack use (bytes, -fstack-usage):\n${stack}")
+endfunction()
+
+function(check_in_loop name precision expect_identical)
+  run(${SMCTUNE} sil ${tuned} --controller ${WORK_DIR}/${precision}/${name}.so --json --out ${WORK_DIR}/sil-${name})
+  string(JSON identical GET "${run_output}" identical)
+  string(JSON compared GET "${run_output}" scenarios_compared)
+  string(JSON du GET "${run_output}" max_abs_du)
+  string(JSON settling GET "${run_output}" max_abs_settling_difference_s)
+  string(JSON chattering GET "${run_output}" max_relative_chattering_difference)
+  message(STATUS "${name} in the loop: ${compared} scenarios, identical ${identical}, max |du| ${du}, "
+                 "max |d settling x1| ${settling} s, max relative d chattering energy ${chattering}")
+  if(compared LESS 1)
+    message(FATAL_ERROR "${name}: no scenario compared")
+  endif()
+  if(expect_identical AND NOT identical)
+    message(FATAL_ERROR "${name}: the exported controller differs from the library's discrete controller")
+  endif()
+endfunction()
+
+build_controller(${GCC} gcc double)
+build_controller(${CLANG} clang double)
+build_controller(${GCC} gcc_float float)
+check_in_loop(gcc double TRUE)
+check_in_loop(clang double TRUE)
+check_in_loop(gcc_float float FALSE)
+
+run(${GCC} ${strict} -I${WORK_DIR}/double ${SOURCE_DIR}/examples/export/drive_cart_pendulum.c
+    ${WORK_DIR}/double/smctune_controller.c -o ${WORK_DIR}/drive_cart_pendulum -lm)
+foreach(angle 5 20 -40)
+  run(${WORK_DIR}/drive_cart_pendulum ${angle} 10)
+  message(STATUS "${run_output}")
+endforeach()
