@@ -60,8 +60,10 @@ find_package(Pagmo REQUIRED)       # multi-objective fronts (NSGA-II, MOEA/D, hy
 # pagmo's shared library initialises ~16 MB of benchmark-problem tables (CEC 2013/2014)
 # at load time: about 60 ms of page faults and copies before main(), on every smctune
 # command, which dominates a short `evaluate`. Its static archive (Debian ships
-# libpagmo.a, position-independent) pulls in only the algorithms smctune uses. The
-# installed package still names Pagmo::pagmo.
+# libpagmo.a) pulls in only the algorithms smctune uses. The installed package still
+# names Pagmo::pagmo, and so does a shared object that links the library (a target with
+# the property SMCTUNE_SHARED_PAGMO: the Python module), since libpagmo.a is not
+# position independent.
 option(SMCTUNE_STATIC_PAGMO "link pagmo's static archive when it is available" ON)
 set(SMCTUNE_PAGMO Pagmo::pagmo)
 if(SMCTUNE_STATIC_PAGMO)
@@ -75,7 +77,9 @@ if(SMCTUNE_STATIC_PAGMO)
       INTERFACE_INCLUDE_DIRECTORIES "${_pagmo_includes}"
       INTERFACE_COMPILE_FEATURES cxx_std_17
       INTERFACE_LINK_LIBRARIES "Threads::Threads;Boost::boost;Boost::serialization;Eigen3::Eigen;TBB::tbb")
-    set(SMCTUNE_PAGMO $<BUILD_INTERFACE:smctune_pagmo_static> $<INSTALL_INTERFACE:Pagmo::pagmo>)
+    set(SMCTUNE_PAGMO
+      $<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:SMCTUNE_SHARED_PAGMO>>,Pagmo::pagmo,smctune_pagmo_static>>
+      $<INSTALL_INTERFACE:Pagmo::pagmo>)
   endif()
 endif()
 message(STATUS "smctune: pagmo ${SMCTUNE_PAGMO_ARCHIVE}")
@@ -385,3 +389,6 @@ add_test(NAME export_software_in_the_loop
          COMMAND ${CMAKE_COMMAND} -DSMCTUNE=$<TARGET_FILE:smctune> -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_sil -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen/export_sil.cmake)
 set_tests_properties(export_software_in_the_loop PROPERTIES TIMEOUT 600)
+# The Python module smctune and its tests (docs/python.md): built when pybind11 and
+# Python 3 are found (option SMCTUNE_PYTHON).
+include(cmake/SmctunePython.cmake)

@@ -56,12 +56,14 @@ SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
 # The user-plant example (ctest user_plant_example) is not rebuilt under the sanitizers:
 # it compiles the example plant's batch kernels at every width, minutes each under
 # AddressSanitizer; the registry path it takes is sanitized by tests/sim/plant_registry_test.cpp.
+# The Python module (docs/python.md) is not built either: a sanitized shared module does
+# not load into the uninstrumented python3; the library it calls is sanitized by the suite.
 export ASAN_OPTIONS  ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS ?= halt_on_error=1:print_stacktrace=1
 
 sanitize: setup
 	@cmake -S . -B $(SANITIZE_DIR) $(call generator,$(SANITIZE_DIR)) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSMCTUNE_GLUE_AT_O0=ON -DSMCTUNE_HEADER_CHECK=OFF -DSMCTUNE_USER_PLANT_EXAMPLE=OFF -DSMCTUNE_WITH_MPI=OFF -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSMCTUNE_GLUE_AT_O0=ON -DSMCTUNE_HEADER_CHECK=OFF -DSMCTUNE_USER_PLANT_EXAMPLE=OFF -DSMCTUNE_PYTHON=OFF -DSMCTUNE_WITH_MPI=OFF -DSMCTUNE_BATCH_WIDTHS=2 $(CCACHE_FLAG) \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ctest --output-on-failure -j $(JOBS)

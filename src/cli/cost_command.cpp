@@ -24,8 +24,6 @@
 // underflows (1e-400) is 0 or a subnormal and accepted (report/cost_input.hpp).
 // A study whose [tune] keeps the continuity constraint as an equality (constraint =
 // "equality") is refused: the black box has no equality constraint to hand back.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -39,9 +37,9 @@
 
 #include "cli/commands.hpp"
 #include "report/cost_input.hpp"
-#include "util/study_error.hpp"
+#include "report/cost_output.hpp"
 #include "study/study_problems.hpp"
-#include "tune/feasibility_ranking.hpp"
+#include "tune/cost_point.hpp"
 #include "tune/tune_study.hpp"
 
 namespace smctune::cli {
@@ -52,30 +50,15 @@ struct CostOptions {
   BackendChoice backend;
 };
 
-nlohmann::json problem_header(const TuneProblem& problem, const TuningCost& cost) {
-  nlohmann::json coordinates = nlohmann::json::array();
-  for (const SpaceCoordinate& c : problem.space.coordinates())
-    coordinates.push_back({{"name", c.name}, {"lower", c.lower}, {"upper", c.upper}, {"log", c.log_scale}});
-  return {{"dimension", problem.space.dimension()},
-          {"coordinates", coordinates},
-          {"baseline", problem.space.decision(problem.space.baseline())},
-          {"law", std::string(to_string(problem.settings.law))},
-          {"scenario_set", problem.tuning->scenario_set().name},
-          {"scenarios", problem.tuning->scenario_set().scenarios.size()},
-          {"constraints", cost.constraint_names}};
-}
-
 void run_cost(const CostOptions& o) {
   const Study study = load_study_with_overrides(o.common);
   std::optional<tbb::global_control> threads;
   if (o.common.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.common.threads);
   const TuneProblem problem = tune_problem(study, backend_options(o.backend));
-  if (problem.space.has_equality_constraint())
-    throw StudyError("[tune] constraint = \"equality\": `smctune cost` needs the continuity constraint eliminated "
-                     "(constraint = \"eliminate\")");
+  check_black_box_problem(problem, "`smctune cost`");
   const std::vector<ResolvedLimit> limits = tuning_limits(problem);
   const TuningCost cost = tuning_cost(problem, limits);
-  std::cout << problem_header(problem, cost).dump() << std::endl;
+  std::cout << cost_problem_json(problem, cost).dump() << std::endl;
   long line = 0;
   std::string buffer;
   // Bounded lines, strict numbers (report/cost_input.hpp).
@@ -85,20 +68,7 @@ void run_cost(const CostOptions& o) {
     const std::size_t first = text.find_first_not_of(" \t\r");
     if (first == std::string::npos || text[first] == '#') continue;
     const std::vector<double> y = parse_unit_box_line(text, line, problem.space.dimension());
-    CostSample s = cost.evaluate(problem.space.controller(y));
-    // Non-finite values become [tune].nonfinite_cost, as the tuner records them (a NaN
-    // constraint would otherwise count as met).
-    const double J = std::isfinite(s.cost) ? s.cost : problem.settings.nonfinite_cost;
-    double violation = 0.0;
-    for (double& g : s.constraints) {
-      if (!std::isfinite(g)) g = problem.settings.nonfinite_cost;
-      violation += std::max(0.0, g);
-    }
-    nlohmann::json out = {{"cost", J},
-                          {"violation", violation},
-                          {"feasible", violation <= 0.0},
-                          {"phi", limits.empty() ? J : feasibility_first_value({J, violation})},
-                          {"constraints", s.constraints}};
+    const nlohmann::json out = cost_point_json(evaluate_cost_point(problem, limits, cost, y));
     std::cout << out.dump() << std::endl;
   }
 }

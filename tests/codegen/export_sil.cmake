@@ -13,17 +13,17 @@
 #    physical coordinates, drives the controller through its C API from 5, 20 and -40 deg:
 #    the pendulum must settle in its 1 deg band before the horizon.
 cmake_minimum_required(VERSION 3.20)
+include(${CMAKE_CURRENT_LIST_DIR}/../support/script_steps.cmake)
+require_script_arguments(export_sil.cmake SMCTUNE SOURCE_DIR WORK_DIR)
 set(tuned ${SOURCE_DIR}/results/tune-pendulum/tuned.json)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  set(run_output "${out}" PARENT_SCOPE)
-endfunction()
+# run(<command>...): run_step named by the command line; its stdout in run_output.
+macro(run)
+  run_step("${ARGN}" ${ARGN})
+  set(run_output "${step_output}")
+endmacro()
 
 foreach(precision double float)
   run(${SMCTUNE} export ${tuned} --out ${WORK_DIR}/${precision} --precision ${precision})

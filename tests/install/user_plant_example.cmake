@@ -4,19 +4,9 @@
 # figures) and evaluates it on both, which must give every scenario the same status.
 # Arguments (-D): BUILD_DIR, SOURCE_DIR, WORK_DIR, and optionally LAUNCHER, CXX_FLAGS,
 # LINKER_FLAGS (as install_example.cmake).
-foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
-  if(NOT DEFINED ${var})
-    message(FATAL_ERROR "user_plant_example.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/script_steps.cmake)
+require_script_arguments(user_plant_example.cmake BUILD_DIR SOURCE_DIR WORK_DIR)
 
-function(run_step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(step_output "${out}" PARENT_SCOPE)
-endfunction()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
