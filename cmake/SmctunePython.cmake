@@ -46,8 +46,8 @@ set(_smctune_python_missing)
 if(NOT Python3_Interpreter_FOUND OR NOT Python3_Development.Module_FOUND)
   list(APPEND _smctune_python_missing "Python 3 with its development files (python3-dev)")
 endif()
-if(NOT Python3_NumPy_FOUND)
-  list(APPEND _smctune_python_missing "numpy for ${Python3_EXECUTABLE} (python3-numpy)")
+if(NOT Python3_NumPy_FOUND)  # built all the same: without numpy, columns are lists (src/python/columns.cpp)
+  message(STATUS "smctune: no numpy for ${Python3_EXECUTABLE} (python3-numpy): the module returns lists")
 endif()
 if(NOT pybind11_FOUND)
   list(APPEND _smctune_python_missing "pybind11 (pybind11-dev)")
@@ -89,6 +89,39 @@ set(SMCTUNE_PYTHON_INSTALL_DIR "${_smctune_python_dir}" CACHE STRING
     "where cmake --install puts the module smctune (relative to the prefix, or absolute)")
 install(TARGETS smctune_python LIBRARY DESTINATION ${SMCTUNE_PYTHON_INSTALL_DIR})
 
+# The python3 first on PATH, when it is another interpreter of the same minor version (the
+# same ABI tag): on this project's machines a pyenv Python, without numpy, ahead of
+# Debian's. `cmake --install` to the configured prefix (no --prefix, no DESTDIR) also puts
+# the module where that interpreter finds it, so that `python3 -c "import smctune"` works
+# whichever python3 a user types. SMCTUNE_PYTHON_PATH_INSTALL_DIR= (empty) turns it off.
+find_program(_smctune_path_python NAMES python3 NO_CACHE)
+set(_smctune_path_dir "")
+if(_smctune_path_python)
+  execute_process(COMMAND ${_smctune_path_python} -c
+                  "import sys, sysconfig; print('%d.%d;%s;%s' % (sys.version_info[0], sys.version_info[1], sysconfig.get_path('platlib'), sys.executable))"
+                  OUTPUT_VARIABLE _smctune_path_info OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc ERROR_QUIET)
+  if(_rc EQUAL 0)
+    list(GET _smctune_path_info 0 _path_version)
+    list(GET _smctune_path_info 1 _path_platlib)
+    list(GET _smctune_path_info 2 _path_executable)
+    file(REAL_PATH "${Python3_EXECUTABLE}" _built_for)
+    file(REAL_PATH "${_path_executable}" _path_real)
+    if(_path_version STREQUAL "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}" AND NOT _path_real STREQUAL _built_for)
+      set(_smctune_path_dir "${_path_platlib}")
+      set(SMCTUNE_PATH_PYTHON "${_path_executable}")
+    endif()
+  endif()
+endif()
+set(SMCTUNE_PYTHON_PATH_INSTALL_DIR "${_smctune_path_dir}" CACHE PATH
+    "where cmake --install (to the configured prefix) also puts the module for the python3 first on PATH (empty: nowhere)")
+if(SMCTUNE_PYTHON_PATH_INSTALL_DIR)
+  message(STATUS "smctune: cmake --install also puts the module in ${SMCTUNE_PYTHON_PATH_INSTALL_DIR} (python3 on PATH)")
+  install(CODE "
+    if(CMAKE_INSTALL_PREFIX STREQUAL \"${CMAKE_INSTALL_PREFIX}\" AND \"\$ENV{DESTDIR}\" STREQUAL \"\")
+      file(INSTALL \"$<TARGET_FILE:smctune_python>\" DESTINATION \"${SMCTUNE_PYTHON_PATH_INSTALL_DIR}\")
+    endif()")
+endif()
+
 # Tests (tests/python/): the module against the smctune executable of the same build,
 # number for number; then the installed module from a fresh prefix.
 set(_smctune_python_env
@@ -113,6 +146,7 @@ set_tests_properties(python_example_pareto_front PROPERTIES ENVIRONMENT "${_smct
 add_test(NAME python_installed_module
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_BINARY_DIR}/python-installed -DPYTHON=${Python3_EXECUTABLE}
+          -DPATH_PYTHON=${SMCTUNE_PATH_PYTHON}
           -DINSTALL_DIR=${SMCTUNE_PYTHON_INSTALL_DIR}
           -P ${PROJECT_SOURCE_DIR}/tests/install/python_module.cmake)
 set_tests_properties(python_installed_module PROPERTIES LABELS python TIMEOUT 300)

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <tbb/task_arena.h>
@@ -57,11 +56,11 @@ struct CostFunction {
   // decision_of_gains).
   std::vector<double> decision(const py::handle& point) const {
     if (py::isinstance<py::dict>(point)) return decision_of_gains(point.cast<py::dict>());
-    const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(point);
-    if (!array || array.ndim() != 1)
+    bool one_dimensional = false;
+    std::vector<double> y = numbers_of(point, one_dimensional);
+    if (!one_dimensional)
       throw StudyError("y: rule a 1-D sequence of " + std::to_string(problem.space.dimension()) +
                        " numbers in [0, 1] or a dict of gains");
-    std::vector<double> y(array.data(), array.data() + array.size());
     if (y.size() != problem.space.dimension())
       throw StudyError("y: " + std::to_string(y.size()) + " numbers, expected " +
                        std::to_string(problem.space.dimension()) + " (the dimension of the search space)");
@@ -153,8 +152,7 @@ box), law, scenario_set, scenarios, constraints, header (`smctune cost`'s first 
       .def(
           "decision",
           [](const CostFunction& f, const py::dict& gains) {
-            const std::vector<double> y = f.decision_of_gains(gains);
-            return py::array_t<double>(static_cast<py::ssize_t>(y.size()), y.data());
+            return number_column(f.decision_of_gains(gains));
           },
           py::arg("gains"), "the unit-box point of a dict of gains (as f(gains) reads it)")
       .def(
@@ -176,8 +174,7 @@ box), law, scenario_set, scenarios, constraints, header (`smctune cost`'s first 
       .def_property_readonly("coordinates", [](const CostFunction& f) { return to_python(f.header["coordinates"]); })
       .def_property_readonly("baseline",
                              [](const CostFunction& f) {
-                               const std::vector<double> y = f.header["baseline"].get<std::vector<double>>();
-                               return py::array_t<double>(static_cast<py::ssize_t>(y.size()), y.data());
+                               return number_column(f.header["baseline"].get<std::vector<double>>());
                              })
       .def_property_readonly("law", [](const CostFunction& f) { return f.header["law"].get<std::string>(); })
       .def_property_readonly("scenario_set",

@@ -35,6 +35,16 @@ void bind_cli_verbs(pybind11::module_& m);                   // tune, pareto, ex
 LoadedStudy load_study_as_cli(const std::string& path, const std::vector<std::string>& overrides,
                               std::optional<std::int64_t> seed, std::optional<std::int64_t> scenario_seed);
 
+/// Whether numpy imports in this interpreter (asked once).
+bool numpy_available();
+/// A column of numbers: a 1-D numpy array of float64 (of bool) where numpy imports, else a
+/// list of float (of bool). The same values either way.
+pybind11::object number_column(const std::vector<double>& values);
+pybind11::object flag_column(const std::vector<bool>& values);
+/// The numbers of a 1-D sequence (a numpy array, list or tuple of numbers);
+/// one_dimensional false (and nothing) for anything else.
+std::vector<double> numbers_of(const pybind11::handle& sequence, bool& one_dimensional);
+
 /// The Python value of a JSON document: dict, list, str, int, float, bool, None (every
 /// double the same bits).
 pybind11::object to_python(const nlohmann::json& value);

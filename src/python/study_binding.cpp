@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11_json/pybind11_json.hpp>
@@ -87,44 +86,39 @@ int record_interval(const std::optional<int>& record_every, const Study& study, 
 
 // One numpy column per trajectory_csv column (and u_applied), units of docs/outputs.md.
 py::dict trajectory_arrays(const std::vector<Sample>& trajectory) {
-  const auto n = static_cast<py::ssize_t>(trajectory.size());
   const char* names[] = {"t", "x1", "x2", "x3", "x4", "u", "s1", "s2", "z", "d", "d_hat", "u_applied"};
-  std::vector<py::array_t<double>> columns;
-  for (std::size_t c = 0; c < std::size(names); ++c) columns.emplace_back(n);
-  std::vector<double*> data;
-  for (auto& column : columns) data.push_back(column.mutable_data());
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const Sample& s = trajectory[static_cast<std::size_t>(i)];
+  std::vector<std::vector<double>> columns(std::size(names), std::vector<double>(trajectory.size()));
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const Sample& s = trajectory[i];
     const double row[] = {s.t, s.x[0], s.x[1], s.x[2], s.x[3], s.u, s.s1, s.s2, s.z, s.d, s.d_hat, s.u_applied};
-    for (std::size_t c = 0; c < std::size(names); ++c) data[c][i] = row[c];
+    for (std::size_t c = 0; c < std::size(names); ++c) columns[c][i] = row[c];
   }
   py::dict out;
-  for (std::size_t c = 0; c < std::size(names); ++c) out[names[c]] = columns[c];
+  for (std::size_t c = 0; c < std::size(names); ++c) out[names[c]] = number_column(columns[c]);
   return out;
 }
 
 // Per scenario of an evaluation: status (str), failed (bool), t_end (s) and every
 // objective (catalogue order, penalised when failed), as metrics.csv holds them.
 py::dict per_scenario_arrays(const Evaluation& e) {
-  const auto n = static_cast<py::ssize_t>(e.scenarios.size());
+  const std::size_t n = e.scenarios.size();
   py::list status;
-  py::array_t<bool> failed(n);
-  py::array_t<double> t_end(n);
-  std::vector<py::array_t<double>> values;
-  for (std::size_t k = 0; k < objective_count; ++k) values.emplace_back(n);
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const ScenarioOutcome& s = e.scenarios[static_cast<std::size_t>(i)];
+  std::vector<bool> failed(n);
+  std::vector<double> t_end(n);
+  std::vector<std::vector<double>> values(objective_count, std::vector<double>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const ScenarioOutcome& s = e.scenarios[i];
     status.append(std::string(to_string(s.status)));
-    failed.mutable_data()[i] = s.failed;
-    t_end.mutable_data()[i] = s.t_end;
-    for (std::size_t k = 0; k < objective_count; ++k) values[k].mutable_data()[i] = s.values[k];
+    failed[i] = s.failed;
+    t_end[i] = s.t_end;
+    for (std::size_t k = 0; k < objective_count; ++k) values[k][i] = s.values[k];
   }
   py::dict out;
   out["status"] = status;
-  out["failed"] = failed;
-  out["t_end"] = t_end;
+  out["failed"] = flag_column(failed);
+  out["t_end"] = number_column(t_end);
   const auto catalog = objective_catalog();
-  for (std::size_t k = 0; k < objective_count; ++k) out[py::str(std::string(catalog[k].name))] = values[k];
+  for (std::size_t k = 0; k < objective_count; ++k) out[py::str(std::string(catalog[k].name))] = number_column(values[k]);
   return out;
 }
 

@@ -28,4 +28,12 @@ run_step("the installed module" "${CMAKE_COMMAND}" -E env --unset=PYTHONPATH "PY
          PYTHONDONTWRITEBYTECODE=1 "${PYTHON}" "${SOURCE_DIR}/tests/python/installed_module_check.py"
          "${site}" "${prefix}/bin/smctune" "${SOURCE_DIR}/studies/paper-pendulum.toml" "${WORK_DIR}/evaluate")
 message(STATUS "${step_output}")
+# The other python3 of the machine, first on PATH (PATH_PYTHON, when there is one: a pyenv
+# interpreter without numpy here): the same module, the same numbers.
+if(PATH_PYTHON)
+  run_step("the installed module in ${PATH_PYTHON}" "${CMAKE_COMMAND}" -E env --unset=PYTHONPATH "PYTHONPATH=${site}"
+           PYTHONDONTWRITEBYTECODE=1 "${PATH_PYTHON}" "${SOURCE_DIR}/tests/python/installed_module_check.py"
+           "${site}" "${prefix}/bin/smctune" "${SOURCE_DIR}/studies/paper-pendulum.toml" "${WORK_DIR}/evaluate-path")
+  message(STATUS "${PATH_PYTHON}: ${step_output}")
+endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
