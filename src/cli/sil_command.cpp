@@ -5,8 +5,8 @@
 // smctune_controller_step, smctune_controller_state_bytes), runs it in the library's
 // closed loop in place of the library's discrete controller over a scenario set (default
 // [scenarios].default), and compares the two sample by sample (codegen/
-// software_in_the_loop.hpp). SMCTUNE_MEASURED is read from the controller's behaviour
-// contract: the study's velocity estimator (exact: 4, else 2). Writes <out>/sil.json
+// software_in_the_loop.hpp). The library's SMCTUNE_MEASURED and SMCTUNE_TS must be the
+// study's (its velocity estimator: exact 4, else 2; [simulation] Ts). Writes <out>/sil.json
 // (default <run folder>/sil); prints a table, or with --json the document. Exit 0 either
 // way; sil.json's "identical" says whether every scenario matched bit for bit.
 #include <dlfcn.h>
@@ -34,7 +34,10 @@ struct SilOptions {
 // The shared object, closed when the run ends.
 class SharedObject {
  public:
-  explicit SharedObject(const std::string& path) : handle_(dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+  // A path without a slash is the file in the working directory, not a library searched
+  // for on the library path (dlopen's rule).
+  explicit SharedObject(const std::string& path)
+      : handle_(dlopen((path.find('/') == std::string::npos ? "./" + path : path).c_str(), RTLD_NOW | RTLD_LOCAL)) {
     if (!handle_) throw StudyError("--controller: rule a shared object (.so) built from smctune_controller.c, got " + path + ": " + dlerror());
   }
   ~SharedObject() { dlclose(handle_); }
@@ -59,7 +62,18 @@ void run_sil(const SilOptions& o) {
   api.reset = object.symbol<void (*)(void*, const double*)>(o.library, "smctune_controller_reset");
   api.step = object.symbol<double (*)(void*, const double*)>(o.library, "smctune_controller_step");
   api.state_bytes = object.symbol<unsigned (*)()>(o.library, "smctune_controller_state_bytes");
-  api.measured = selected.controller.velocity.kind == VelocityEstimate::exact ? 4 : 2;
+  api.measured = object.symbol<int (*)()>(o.library, "smctune_controller_measured")();
+  const double controller_Ts = object.symbol<double (*)()>(o.library, "smctune_controller_ts")();
+  // The library built from another study's export would be compared with the wrong
+  // controller: what it measures and its sample period must be the study's.
+  const int study_measured = selected.controller.velocity.kind == VelocityEstimate::exact ? 4 : 2;
+  if (api.measured != study_measured)
+    throw StudyError("--controller: rule SMCTUNE_MEASURED of the study's controller (" + std::to_string(study_measured) +
+                     "), got " + std::to_string(api.measured) + " in " + o.library);
+  if (controller_Ts != study.simulation.Ts)
+    throw StudyError("--controller: rule SMCTUNE_TS of the study (" + std::to_string(study.simulation.Ts) + " s), got " +
+                     std::to_string(controller_Ts) + " s in " + o.library);
+  if (api.state_bytes() == 0) throw StudyError("--controller: rule a state of at least one byte, got 0 in " + o.library);
 
   ClosedLoopSpec base = study.closed_loop(selected.controller.law);
   base.controller = selected.controller;
@@ -84,6 +98,8 @@ void run_sil(const SilOptions& o) {
                                    {"scenarios_compared", sil.scenarios.size()},
                                    {"scenarios_skipped_other_Ts", sil.skipped_other_Ts},
                                    {"identical", sil.all_identical()},
+                                   {"samples_compared", sil.samples()},
+                                   {"scenarios_without_samples", sil.scenarios_without_samples()},
                                    {"max_abs_du", sil.max_abs_du()},
                                    {"max_abs_settling_difference_s", sil.max_abs_settling_difference()},
                                    {"max_relative_chattering_difference", sil.max_relative_chattering_difference()},
@@ -98,7 +114,11 @@ void run_sil(const SilOptions& o) {
   }
   std::printf("%s in the loop of %s, scenario set '%s': %zu scenarios compared (%zu skipped: another Ts)\n",
               o.library.c_str(), study.name.c_str(), set.name.c_str(), sil.scenarios.size(), sil.skipped_other_Ts);
-  std::printf("identical to the library's discrete controller, bit for bit: %s\n", sil.all_identical() ? "yes" : "no");
+  std::printf("identical to the library's discrete controller, bit for bit: %s (%ld samples", sil.all_identical() ? "yes" : "no",
+              sil.samples());
+  if (sil.scenarios_without_samples() > 0)
+    std::printf("; %zu scenarios stopped before their first sample, nothing compared there", sil.scenarios_without_samples());
+  std::printf(")\n");
   std::printf("max |du| = %.3g (units of u), max |d settling x1| = %.3g s, max relative d chattering energy = %.3g\n",
               sil.max_abs_du(), sil.max_abs_settling_difference(), sil.max_relative_chattering_difference());
   std::printf("wrote %s/sil.json\n", out.c_str());

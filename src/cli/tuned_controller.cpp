@@ -50,6 +50,11 @@ SelectedController select_controller(const CommonOptions& options, const std::st
     if (t.contains("law") && t["law"].is_string()) tuned_law = parse_law_kind(t["law"].get<std::string>());
     if (!tuned_law) throw StudyError(tuned_json.string() + ": key 'law': rule one of {fprl, dprl, pdprl}, got none");
     s.controller = tuned_gains(s.study, tuned_json);
+    // A --set of a gain wins over tuned.json's (applied again on top of the tuned gains).
+    Study with_tuned = s.study;
+    with_tuned.controller = s.controller;
+    apply_overrides(with_tuned, options.overrides);
+    s.controller = with_tuned.controller;
     s.gains_from = tuned_json.string();
   } else {
     s.study = load_study_with_overrides(options);

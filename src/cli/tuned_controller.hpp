@@ -21,7 +21,9 @@ struct SelectedController {
   std::filesystem::path folder; // the run folder, or results/<study> for a study file
 };
 
-/// options.study_path: a tuned.json, a run folder holding one, or a study file. law: the
+/// options.study_path: a tuned.json, a run folder holding one, or a study file; its
+/// --set overrides apply to the study and then again over the tuned gains (a gain set
+/// on the command line wins over tuned.json's). law: the
 /// --law choice (empty: tuned.json's law, or the study's first). Throws StudyError for a
 /// law tuned.json was not tuned for, or a law the study does not list.
 SelectedController select_controller(const CommonOptions& options, const std::string& law);

@@ -23,6 +23,14 @@ std::string math_prelude(CPrecision precision) {
          "#define COPYSIGN copysign\n#define SIN sin\n#define COS cos\n";
 }
 
+// pow's exponents are read through a volatile lvalue: a compiler that sees a constant
+// exponent replaces pow(a, 2) by a * a and pow(a, -1) by 1 / a (gcc and clang at -O2),
+// which are not always pow's correctly rounded result, while the library calls pow.
+constexpr const char* exponent_prelude =
+    "/* pow's exponent read at run time, so that no compiler turns pow(a, 2) into a * a (not always\n"
+    "   pow's result, and the library calls pow): a volatile read of the static const. */\n"
+    "#define EXPONENT(e) (*(const volatile real *)&(e))\n";
+
 // One named constant of the generated code, its value in a comment (%.17g) for a reader.
 std::string constant(const std::string& name, double v, CPrecision precision, const std::string& meaning) {
   char decimal[64];
@@ -125,7 +133,9 @@ std::string c_literal(double v, CPrecision precision) {
   if (std::isinf(v)) return v > 0 ? "INFINITY" : "(-INFINITY)";
   char text[64];
   if (precision == CPrecision::single_precision) {
-    std::snprintf(text, sizeof text, "%af", static_cast<double>(static_cast<float>(v)));
+    const float f = static_cast<float>(v);
+    if (std::isinf(f)) return f > 0 ? "INFINITY" : "(-INFINITY)";  // beyond FLT_MAX: float's limit is none
+    std::snprintf(text, sizeof text, "%af", static_cast<double>(f));
   } else {
     std::snprintf(text, sizeof text, "%a", v);
   }
@@ -163,6 +173,33 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   h += " * Law " + std::string(to_string(c.law)) + ", z' " + std::string(to_string(c.zdot)) + ", observer " +
        std::string(to_string(c.observer)) + ", velocities " + std::string(to_string(ve.kind)) + ", arithmetic in " +
        real_name + ".\n *\n";
+  // The equations of one step, with the paper's numbers (docs/model.md, docs/corrections.md).
+  const char* law_text = c.law == LawKind::fprl   ? "FPRL (35): R = k s + k2 |s|^r1 sgn s"
+                         : c.law == LawKind::dprl ? "DPRL (36): R = (k1 |s|^r + k2 |s|^r1) sgn s"
+                                                  : "PDPRL (13)/(37): three pieces in |s|, switching at 1 and 1/e";
+  h += " * One step (the paper's equation numbers):\n";
+  if (positions_only)
+    h += " *   x2, x4 from the measured x1, x3 by the " + std::string(to_string(ve.kind)) + " estimator\n";
+  h += " *   f1, b1, f2, b2 of the nominal model at (x1..x4), form (1)-(4)\n"
+       " *   s2 = lambda2 |x3|^gamma2 sgn x3 + x4 (6); z = p sat(s2 / phi_s) (7)-(8);\n"
+       " *   s1 = lambda1 |x1 - z|^gamma1 sgn(x1 - z) + x2 (5)\n";
+  h += std::string(" *   reaching law ") + law_text + "\n";
+  if (c.observer != ObserverKind::none)
+    h += std::string(" *   d_hat: the ") + (c.observer == ObserverKind::printed ? "printed" : "corrected") +
+         " super-twisting observer (26), one explicit Euler step per sample\n";
+  h += exact_zdot ? " *   u = -[c x2 - c q g2 + f1 + d_hat + R(s1)] / (b1 - c q b2), (29) with its sign corrected, z' exact\n"
+                  : " *   u = -[c x2 + f1 + d_hat + R(s1)] / b1, (29) with its sign corrected, z' neglected\n";
+  h += " *   c = lambda1 gamma1 |x1 - z|^(gamma1 - 1)\n";
+  char saturation[160];
+  if (std::isfinite(c.u_max))
+    std::snprintf(saturation, sizeof saturation, " *   saturation: u clipped to [-%.17g, %.17g] %s\n", c.u_max, c.u_max,
+                  std::string(plant.input.unit).c_str());
+  else
+    std::snprintf(saturation, sizeof saturation, " *   saturation: none (the study sets no u_max)\n");
+  h += saturation;
+  h += " * Units: x1 " + str(plant.coordinates[0].unit) + ", x2 " + str(plant.coordinates[0].unit) + "/s, x3 " +
+       str(plant.coordinates[1].unit) + ", x4 " + str(plant.coordinates[1].unit) + "/s, u " + str(plant.input.unit) +
+       ", time s.\n *\n";
   h += " * Use: at t = 0 call smctune_controller_reset(&s, y0) with the first measurement, then at every\n"
        " * sample k (period SMCTUNE_TS) u = smctune_controller_step(&s, y) with that sample's measurement y\n"
        " * (y0 again at k = 0), and apply u until the next sample. The output is clipped to [-u_max, u_max]\n"
@@ -188,16 +225,19 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
        "/* The command (units of u) for the sample's measurement y, held until the next sample. */\n"
        "double smctune_controller_step(smctune_controller_state *s, const double y[4]);\n"
        "/* sizeof(smctune_controller_state), for a caller that allocates the state itself. */\n"
-       "unsigned smctune_controller_state_bytes(void);\n\n#endif\n";
+       "unsigned smctune_controller_state_bytes(void);\n"
+       "/* SMCTUNE_MEASURED and SMCTUNE_TS, for a caller that loads the code as a shared object. */\n"
+       "int smctune_controller_measured(void);\ndouble smctune_controller_ts(void);\n\n#endif\n";
 
   // ---- source
   std::string src = "/* smctune_controller.c: see smctune_controller.h. Generated; edit the study, not this file. */\n"
                     "#include <math.h>\n\n#include \"smctune_controller.h\"\n\n" +
-                    math_prelude(pr) + "\n";
+                    math_prelude(pr) + exponent_prelude + "\n";
   src += "/* Sample period and the estimator's factors. */\n";
-  src += constant("TS", rq.Ts, pr, "Ts, s");
+  const bool levant = positions_only && ve.kind == VelocityEstimate::levant;
+  if (c.observer != ObserverKind::none || levant) src += constant("TS", rq.Ts, pr, "Ts, s");
   if (positions_only) {
-    src += constant("INV_TS", 1.0 / rq.Ts, pr, "1/Ts, 1/s");
+    if (!levant) src += constant("INV_TS", 1.0 / rq.Ts, pr, "1/Ts, 1/s");
     if (ve.kind == VelocityEstimate::filtered_difference)
       src += constant("FILTER_A", rq.Ts / (ve.tau + rq.Ts), pr, "Ts/(tau + Ts), the low-pass factor");
     if (ve.kind == VelocityEstimate::levant) {
@@ -214,7 +254,7 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   src += "\n/* Surfaces (5)-(8). */\n";
   src += constant("LAMBDA1", c.surfaces.lambda1, pr, "lambda1") + constant("LAMBDA2", c.surfaces.lambda2, pr, "lambda2") +
          constant("GAMMA1", c.surfaces.gamma1, pr, "gamma1") + constant("GAMMA2", c.surfaces.gamma2, pr, "gamma2") +
-         constant("P_AMPL", c.surfaces.p, pr, "p, amplitude of z (rad)") +
+         constant("SURFACE_P", c.surfaces.p, pr, "p, amplitude of z (rad)") +
          constant("PHI_S", c.surfaces.phi_s, pr, "phi_s, boundary layer of s2");
   src += "\n/* Reaching law. */\n" + law_constants(c, pr);
   if (c.observer != ObserverKind::none)
@@ -232,11 +272,15 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   std::string terms_body(plant.c_terms);
   src += "/* Form (1)-(4) of the model: x1' = x2, x2' = f1 + b1 u, x3' = x4, x4' = f2 + b2 u (s = sin x1, c = cos x1). */\n"
          "static void model_terms(const real x[4], real s, real c, terms *t) {\n";
+  bool uses_state = false;
   for (int i = 1; i <= 4; ++i) {
     const std::string name = "x" + std::to_string(i);
-    if (std::regex_search(terms_body, std::regex("\\b" + name + "\\b")))
+    if (std::regex_search(terms_body, std::regex("\\b" + name + "\\b"))) {
       src += "  const real " + name + " = x[" + std::to_string(i - 1) + "];\n";
+      uses_state = true;
+    }
   }
+  if (!uses_state) src += "  (void)x;\n";
   if (!std::regex_search(terms_body, std::regex("\\bs\\b"))) src += "  (void)s;\n";
   if (!std::regex_search(terms_body, std::regex("\\bc\\b"))) src += "  (void)c;\n";
   src += terms_body + "}\n\n" + law_code(c) + "\n";
@@ -251,7 +295,9 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   } else {
     src += "  (void)y0;\n";
   }
-  src += "}\n\nunsigned smctune_controller_state_bytes(void) { return (unsigned)sizeof(smctune_controller_state); }\n\n";
+  src += "}\n\nunsigned smctune_controller_state_bytes(void) { return (unsigned)sizeof(smctune_controller_state); }\n"
+         "int smctune_controller_measured(void) { return SMCTUNE_MEASURED; }\n"
+         "double smctune_controller_ts(void) { return SMCTUNE_TS; }\n\n";
 
   std::string step = "double smctune_controller_step(smctune_controller_state *s, const double y[4]) {\n";
   if (positions_only) {
@@ -272,7 +318,7 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
           "  const real s2 = LAMBDA2 * COPYSIGN(pow_x3, x3) + x4;\n"
           "  const real ratio = s2 / PHI_S;\n"
           "  const int in_layer = FABS(ratio) < R(1.0);\n"
-          "  const real z = in_layer ? P_AMPL * ratio : COPYSIGN(P_AMPL, ratio);\n"
+          "  const real z = in_layer ? SURFACE_P * ratio : COPYSIGN(SURFACE_P, ratio);\n"
           "  const real e = x1 - z;\n"
           "  const real ae = FABS(e);\n"
           "  const real pow_e = ae > R(0.0) ? POW(ae, GAMMA1) : R(0.0);\n"
@@ -282,7 +328,7 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   step += exact_zdot ? ", z' exact: -[... - c q g2] / (b1 - c q b2). */\n" : " (z' neglected). */\n";
   step += "  real numerator = cf * x2 + t.f1 + d_hat + reaching_rate(s1);\n  real denominator = t.b1;\n  int singular = 0;\n";
   if (exact_zdot)
-    step += "  {\n    const real q = in_layer ? P_AMPL / PHI_S : R(0.0);\n"
+    step += "  {\n    const real q = in_layer ? SURFACE_P / PHI_S : R(0.0);\n"
             "    const real pow_x3_m1 = ax3 > R(0.0) ? pow_x3 / ax3 : R(0.0);\n"
             "    const real g2 = LAMBDA2 * GAMMA2 * pow_x3_m1 * x4 + t.f2;\n"
             "    const real cq = cf * q;\n    numerator = numerator - cq * g2;\n    denominator = denominator - cq * t.b2;\n"
@@ -309,7 +355,7 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
          std::to_string(out.sqrt_calls) + " sqrt, " + std::to_string(out.trig_calls) + " sin/cos, " +
          std::to_string(out.arithmetic) + " add, subtract, multiply or divide. */\n";
   out.header = h;
-  out.source = src;
+  out.source = std::regex_replace(src, std::regex("POW\\(([^,]+), ([A-Z][A-Z0-9_]*)\\)"), "POW($1, EXPONENT($2))");
   return out;
 }
 

@@ -46,7 +46,19 @@ LoopComparison compare(std::size_t id, const SimulationResult& lib, const Simula
 }  // namespace
 
 bool SoftwareInTheLoop::all_identical() const {
-  return std::all_of(scenarios.begin(), scenarios.end(), [](const LoopComparison& c) { return c.identical; });
+  return samples() > 0 &&
+         std::all_of(scenarios.begin(), scenarios.end(), [](const LoopComparison& c) { return c.identical; });
+}
+
+long SoftwareInTheLoop::samples() const {
+  long n = 0;
+  for (const auto& c : scenarios) n += c.samples;
+  return n;
+}
+
+std::size_t SoftwareInTheLoop::scenarios_without_samples() const {
+  return static_cast<std::size_t>(
+      std::count_if(scenarios.begin(), scenarios.end(), [](const LoopComparison& c) { return c.samples == 0; }));
 }
 
 double SoftwareInTheLoop::max_abs_du() const {

@@ -36,7 +36,8 @@ struct LoopComparison {
   std::size_t scenario = 0;
   bool identical = false;          // same status, every recorded sample's x and u bit for bit
   std::string library_status, external_status;
-  long samples = 0;                // samples compared (both runs' common length)
+  long samples = 0;                // samples compared (both runs' common length; a sample where the
+                                   // library's controller is singular stops the run unrecorded)
   double max_abs_du = 0.0;         // max_n |u_ext - u_lib| (units of u)
   double settling_library = 0.0, settling_external = 0.0;          // settling time of x1 (s)
   double chattering_library = 0.0, chattering_external = 0.0;      // chattering energy (u^2/s)
@@ -45,7 +46,10 @@ struct LoopComparison {
 struct SoftwareInTheLoop {
   std::vector<LoopComparison> scenarios;
   std::size_t skipped_other_Ts = 0;  // scenarios whose Ts is not the controller's
+  /// Every compared scenario identical, and at least one sample compared in all.
   bool all_identical() const;
+  long samples() const;                       // samples compared, all scenarios
+  std::size_t scenarios_without_samples() const;  // stopped (e.g. singular) before sample 0 was recorded
   double max_abs_du() const;
   double max_abs_settling_difference() const;     // s
   double max_relative_chattering_difference() const;  // |E_ext - E_lib| / E_lib

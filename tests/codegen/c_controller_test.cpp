@@ -5,6 +5,7 @@
 // (tests/codegen/export_sil.cmake, ctest export_software_in_the_loop).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -19,6 +20,10 @@ TEST_CASE("c_literal: hexadecimal literals read back to the same double and floa
     std::string text = c_literal(v, CPrecision::double_precision);
     if (text.front() == '(') text = text.substr(1, text.size() - 2);
     CHECK(std::strtod(text.c_str(), nullptr) == v);
+    if (std::abs(v) > 3.4e38) {  // beyond FLT_MAX: float's value is infinite, and so is the literal
+      CHECK(c_literal(v, CPrecision::single_precision) == "INFINITY");
+      continue;
+    }
     std::string single = c_literal(v, CPrecision::single_precision);
     if (single.front() == '(') single = single.substr(1, single.size() - 2);
     REQUIRE(single.back() == 'f');

@@ -9,7 +9,11 @@
 # 3. `smctune sil` runs each build in the loop over the study's default scenario set:
 #    bit for bit identical to the library's discrete controller required;
 # 4. the float build in the loop: its deviation printed (max |du|, settling, chattering);
-# 5. examples/export/drive_cart_pendulum.c, a cart-pendulum from its Lagrangian in
+# 5. every velocity estimator x observer pair (laws and z' modes in turn), the three
+#    plants, u_max and float: each export compiles with -Werror; the DPRL (r = 2: pow(a, 2),
+#    which a compiler would fold into a * a) and a levant / printed / exact-z' / delayed /
+#    saturated controller bit for bit in the loop too;
+# 6. examples/export/drive_cart_pendulum.c, a cart-pendulum from its Lagrangian in
 #    physical coordinates, drives the controller through its C API from 5, 20 and -40 deg:
 #    the pendulum must settle in its 1 deg band before the horizon.
 cmake_minimum_required(VERSION 3.20)
@@ -74,6 +78,52 @@ build_controller(${GCC} gcc_float float)
 check_in_loop(gcc double TRUE)
 check_in_loop(clang double TRUE)
 check_in_loop(gcc_float float FALSE)
+
+# 5. The combinations. A "set" list per export; compiled by gcc with -Werror (syntax and
+# warnings only: -fsyntax-only reports the unused ones), the ones named in `in_loop` also
+# built and compared in the loop.
+set(study ${SOURCE_DIR}/studies/tune-pendulum.toml)
+set(laws pdprl fprl dprl)
+set(zdots neglect exact)
+set(index 0)
+foreach(velocity exact difference filtered_difference levant)
+  foreach(observer none standard printed)
+    math(EXPR law_index "${index} % 3")
+    math(EXPR zdot_index "${index} % 2")
+    list(GET laws ${law_index} law)
+    list(GET zdots ${zdot_index} zdot)
+    set(dir ${WORK_DIR}/combination-${index})
+    run(${SMCTUNE} export ${study} --law ${law} --set velocity=${velocity} --set observer=${observer}
+        --set zdot=${zdot} --set u_max=40 --out ${dir} --quiet)
+    run(${GCC} ${strict} -fsyntax-only ${dir}/smctune_controller.c)
+    math(EXPR index "${index} + 1")
+  endforeach()
+endforeach()
+foreach(plant_study tune-crane tune-furuta)
+  run(${SMCTUNE} export ${SOURCE_DIR}/studies/${plant_study}.toml --out ${WORK_DIR}/${plant_study} --quiet)
+  run(${GCC} ${strict} -fsyntax-only ${WORK_DIR}/${plant_study}/smctune_controller.c)
+  run(${SMCTUNE} export ${SOURCE_DIR}/studies/${plant_study}.toml --out ${WORK_DIR}/${plant_study}-float
+      --precision float --quiet)
+  run(${CLANG} ${strict} -fsyntax-only ${WORK_DIR}/${plant_study}-float/smctune_controller.c)
+endforeach()
+# In the loop: the DPRL at the study's rig, and a levant / printed / exact-z' / delayed,
+# noisy, saturated PDPRL (each --set given to export and sil alike).
+set(dprl_sets --law dprl)
+set(hard_sets --set velocity=levant --set observer=printed --set zdot=exact --set delay_samples=2
+              --set x1_noise_std=2e-4 --set u_max=20)
+foreach(case dprl hard)
+  set(dir ${WORK_DIR}/loop-${case})
+  run(${SMCTUNE} export ${study} ${${case}_sets} --out ${dir} --quiet)
+  run(${GCC} ${strict} -c ${dir}/smctune_controller.c -o ${dir}/c.o)
+  run(${GCC} -shared ${dir}/c.o -o ${dir}/c.so -lm)
+  run(${SMCTUNE} sil ${study} ${${case}_sets} --controller ${dir}/c.so --json --out ${dir}/sil)
+  string(JSON identical GET "${run_output}" identical)
+  string(JSON samples GET "${run_output}" samples_compared)
+  message(STATUS "${case} in the loop: identical ${identical}, ${samples} samples")
+  if(NOT identical)
+    message(FATAL_ERROR "${case}: the exported controller differs from the library's in the loop:\n${run_output}")
+  endif()
+endforeach()
 
 run(${GCC} ${strict} -I${WORK_DIR}/double ${SOURCE_DIR}/examples/export/drive_cart_pendulum.c
     ${WORK_DIR}/double/smctune_controller.c -o ${WORK_DIR}/drive_cart_pendulum -lm)

@@ -1,5 +1,6 @@
 // Every element of the rig in the batch backend (sim/batch_kernel.hpp) against the scalar
-// path, at every vector width this CPU runs: statuses exactly, objectives within the
+// path, with the continuous and the discrete controller, at every vector width this CPU
+// runs: statuses exactly, objectives within the
 // tolerance of docs/batch-backend.md; each lane its own noise stream (a lane's result
 // equals the scalar run of its scenario, whatever its neighbours).
 #include <catch2/catch.hpp>
@@ -17,13 +18,15 @@ using namespace smctune;
 
 namespace {
 
-std::string study_with(const std::string& rig) {
+// implementation: the controller's ([controller] implementation, continuous or discrete).
+std::string study_with(const std::string& rig, const std::string& implementation) {
   return R"([study]
 name = "rig-batch"
 [simulation]
 horizon = 3.0
 [controller]
 law = "pdprl"
+implementation = ")" + implementation + R"("
 [scenarios]
 default = "s"
 [[scenarios.sets.s]]
@@ -65,8 +68,9 @@ TEST_CASE("rig elements: batch = scalar at every width", "[rig][batch]") {
       "x1_counts_per_rev = 8192\nvelocity = \"levant\"\nlevant_L1 = 100.0\nlevant_L3 = 30.0\n",
       "computation_delay = true\nrate_limit = 2000.0\ndead_zone = 0.05\nlag_tau = 0.002\n",
       "viscous_friction = 0.5\ncoulomb_friction = 0.3\nstatic_friction = 0.4\n");
-  INFO(rig);
-  const Study study = parse_study(study_with(rig), "rig.toml");
+  const std::string implementation = GENERATE(as<std::string>{}, "continuous", "discrete");
+  INFO(rig << "implementation " << implementation);
+  const Study study = parse_study(study_with(rig, implementation), "rig.toml");
   EvaluationInputs scalar_inputs = evaluation_inputs(study);
   scalar_inputs.backend = {EvaluatorBackend::scalar, 0};
   const Evaluator scalar(scalar_inputs);
