@@ -143,24 +143,19 @@ std::string c_literal(double v, CPrecision precision) {
   return s[0] == '-' ? "(" + s + ")" : s;
 }
 
-CControllerSource c_controller_source(const CControllerRequest& rq) {
-  const RegisteredPlant& plant = registered_plant(rq.model.type);
-  if (plant.c_terms.empty())
-    throw std::invalid_argument("plant type '" + plant.name +
-                                "' has no C model (a static c_terms member of the plant type; docs/export.md)");
-  if (!(rq.Ts > 0.0) || !std::isfinite(rq.Ts)) throw std::invalid_argument("Ts: expected a positive sample period");
+namespace {
+
+// The header's comment: what the controller is, its provenance, the plant's coordinates,
+// the step's equations with the paper's numbers, the saturation, the units, the use.
+std::string header_comment(const CControllerRequest& rq, const RegisteredPlant& plant) {
   const ControllerSpec& c = rq.controller;
   const CPrecision pr = rq.precision;
   const bool exact_zdot = c.zdot == ZdotMode::exact;
   const VelocityEstimatorSettings& ve = c.velocity;
   const bool positions_only = ve.kind != VelocityEstimate::exact;
-  CControllerSource out;
-  out.measured = positions_only ? 2 : 4;
-  const ObserverCode obs = observer_code(c.observer);
   const std::string real_name = pr == CPrecision::single_precision ? "float" : "double";
-
-  // ---- header
-  std::string h = "/* smctune_controller.h: the decoupled terminal sliding-mode controller (DTSMC) of\n"
+  std::string h;
+  h = "/* smctune_controller.h: the decoupled terminal sliding-mode controller (DTSMC) of\n"
                   " * \"A decoupled terminal sliding mode control with a piecewise double power reaching law and\n"
                   " * a super-twisting disturbance observer\" for a fourth-order underactuated system, as tuned by\n"
                   " * smctune and written by `smctune export` (docs/export.md). C99, <math.h> only, no heap, no\n"
@@ -204,6 +199,17 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
        " * sample k (period SMCTUNE_TS) u = smctune_controller_step(&s, y) with that sample's measurement y\n"
        " * (y0 again at k = 0), and apply u until the next sample. The output is clipped to [-u_max, u_max]\n"
        " * when the study has an actuator limit, and 0 when the exact z' loop is singular.\n";
+  return h;
+}
+
+// The header's declarations: the macros, the state struct, the functions.
+std::string header_declarations(const CControllerRequest& rq, const ObserverCode& obs) {
+  const ControllerSpec& c = rq.controller;
+  const CPrecision pr = rq.precision;
+  const VelocityEstimatorSettings& ve = c.velocity;
+  const bool positions_only = ve.kind != VelocityEstimate::exact;
+  const std::string real_name = pr == CPrecision::single_precision ? "float" : "double";
+  std::string h;
   h += " */\n#ifndef SMCTUNE_CONTROLLER_H\n#define SMCTUNE_CONTROLLER_H\n\n";
   char ts_text[128];
   std::snprintf(ts_text, sizeof ts_text, "#define SMCTUNE_TS %s /* sample period, s (%.17g) */\n", c_literal(rq.Ts, CPrecision::double_precision).c_str(), rq.Ts);
@@ -228,11 +234,18 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
        "unsigned smctune_controller_state_bytes(void);\n"
        "/* SMCTUNE_MEASURED and SMCTUNE_TS, for a caller that loads the code as a shared object. */\n"
        "int smctune_controller_measured(void);\ndouble smctune_controller_ts(void);\n\n#endif\n";
+  return h;
+}
 
-  // ---- source
-  std::string src = "/* smctune_controller.c: see smctune_controller.h. Generated; edit the study, not this file. */\n"
-                    "#include <math.h>\n\n#include \"smctune_controller.h\"\n\n" +
-                    math_prelude(pr) + exponent_prelude + "\n";
+// Every constant of the source: sample period and estimator factors, the model's
+// parameters, the surfaces', law's and observer's gains, the tolerance and the limit.
+std::string constants_text(const CControllerRequest& rq, const RegisteredPlant& plant) {
+  const ControllerSpec& c = rq.controller;
+  const CPrecision pr = rq.precision;
+  const bool exact_zdot = c.zdot == ZdotMode::exact;
+  const VelocityEstimatorSettings& ve = c.velocity;
+  const bool positions_only = ve.kind != VelocityEstimate::exact;
+  std::string src;
   src += "/* Sample period and the estimator's factors. */\n";
   const bool levant = positions_only && ve.kind == VelocityEstimate::levant;
   if (c.observer != ObserverKind::none || levant) src += constant("TS", rq.Ts, pr, "Ts, s");
@@ -262,7 +275,15 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
            constant("OBS_B", c.observer_gains.obs_b, pr, "b");
   if (exact_zdot) src += constant("SINGULAR_TOL", DecoupledTerminalSmc<PiecewiseDoublePowerLaw, ZdotMode::exact>::singular_tolerance, pr, "the exact loop's singularity tolerance");
   if (std::isfinite(c.u_max)) src += constant("U_MAX", c.u_max, pr, "actuator limit, units of u");
+  return src;
+}
 
+// The sign helpers each step needs and the plant type's terms as a C function (x_i
+// declared only where its text uses them: no unused variable).
+std::string helpers_and_terms_text(const ControllerSpec& c, const RegisteredPlant& plant) {
+  const VelocityEstimatorSettings& ve = c.velocity;
+  const bool positions_only = ve.kind != VelocityEstimate::exact;
+  std::string src;
   src += "\ntypedef struct {\n  real f1, b1, f2, b2;\n} terms;\n\n";
   if (c.observer != ObserverKind::none || (positions_only && ve.kind == VelocityEstimate::levant))
     src += "static real sign_of(real v) { return v > R(0.0) ? R(1.0) : (v < R(0.0) ? R(-1.0) : R(0.0)); }\n";
@@ -284,7 +305,13 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   if (!std::regex_search(terms_body, std::regex("\\bs\\b"))) src += "  (void)s;\n";
   if (!std::regex_search(terms_body, std::regex("\\bc\\b"))) src += "  (void)c;\n";
   src += terms_body + "}\n\n" + law_code(c) + "\n";
+  return src;
+}
 
+// reset() and the three accessors.
+std::string reset_text(const VelocityEstimatorSettings& ve) {
+  const bool positions_only = ve.kind != VelocityEstimate::exact;
+  std::string src;
   src += "void smctune_controller_reset(smctune_controller_state *s, const double y0[4]) {\n  s->started = 0;\n";
   if (positions_only) {
     if (ve.kind == VelocityEstimate::levant)
@@ -298,7 +325,14 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   src += "}\n\nunsigned smctune_controller_state_bytes(void) { return (unsigned)sizeof(smctune_controller_state); }\n"
          "int smctune_controller_measured(void) { return SMCTUNE_MEASURED; }\n"
          "double smctune_controller_ts(void) { return SMCTUNE_TS; }\n\n";
+  return src;
+}
 
+// step(): estimator, terms, observer estimate, surfaces, law, control, observer update.
+std::string step_text(const ControllerSpec& c, const ObserverCode& obs) {
+  const bool exact_zdot = c.zdot == ZdotMode::exact;
+  const VelocityEstimatorSettings& ve = c.velocity;
+  const bool positions_only = ve.kind != VelocityEstimate::exact;
   std::string step = "double smctune_controller_step(smctune_controller_state *s, const double y[4]) {\n";
   if (positions_only) {
     step += "  /* Velocities from the measured positions (" + std::string(to_string(ve.kind)) + "). */\n";
@@ -340,21 +374,43 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
     step += "  /* The observer's Euler step over the period, with the known part f1 + b1 u of x2'. */\n"
             "  const real known = t.f1 + t.b1 * u;\n" + obs.step;
   step += "  return (double)u;\n}\n";
-  src += step;
+  return step;
+}
 
-  // Operation counts over every branch of one step (an upper bound): the step, the law,
-  // the terms. Binary + - * / outside comments; x[i] and -> are not arithmetic.
-  std::string code = step + law_code(c) + terms_body;
+// Operation counts over every branch of one step (an upper bound): the step, the law,
+// the terms. Binary + - * / outside comments; x[i] and -> are not arithmetic.
+void count_operations(std::string code, CControllerSource& out) {
   code = std::regex_replace(code, std::regex("/\\*[^*]*\\*+([^/*][^*]*\\*+)*/"), "");
   code = std::regex_replace(code, std::regex("->"), ".");
   out.pow_calls = count(code, std::regex("\\bPOW\\("));
   out.sqrt_calls = count(code, std::regex("\\bSQRT\\("));
   out.trig_calls = count(code, std::regex("\\b(SIN|COS)\\("));
   out.arithmetic = count(code, std::regex("[A-Za-z0-9_)\\]] [-+*/] "));
-  src += "\n/* One step, over every branch (an upper bound): " + std::to_string(out.pow_calls) + " pow, " +
-         std::to_string(out.sqrt_calls) + " sqrt, " + std::to_string(out.trig_calls) + " sin/cos, " +
-         std::to_string(out.arithmetic) + " add, subtract, multiply or divide. */\n";
-  out.header = h;
+}
+
+}  // namespace
+
+CControllerSource c_controller_source(const CControllerRequest& rq) {
+  const RegisteredPlant& plant = registered_plant(rq.model.type);
+  if (plant.c_terms.empty())
+    throw std::invalid_argument("plant type '" + plant.name +
+                                "' has no C model (a static c_terms member of the plant type; docs/export.md)");
+  if (!(rq.Ts > 0.0) || !std::isfinite(rq.Ts)) throw std::invalid_argument("Ts: expected a positive sample period");
+  const ControllerSpec& c = rq.controller;
+  const ObserverCode obs = observer_code(c.observer);
+  CControllerSource out;
+  out.measured = c.velocity.kind != VelocityEstimate::exact ? 2 : 4;
+  const std::string step = step_text(c, obs);
+  count_operations(step + law_code(c) + std::string(plant.c_terms), out);
+  out.header = header_comment(rq, plant) + header_declarations(rq, obs);
+  const std::string src = "/* smctune_controller.c: see smctune_controller.h. Generated; edit the study, not this file. */\n"
+                          "#include <math.h>\n\n#include \"smctune_controller.h\"\n\n" +
+                          math_prelude(rq.precision) + exponent_prelude + "\n" + constants_text(rq, plant) +
+                          helpers_and_terms_text(c, plant) + reset_text(c.velocity) + step +
+                          "\n/* One step, over every branch (an upper bound): " + std::to_string(out.pow_calls) + " pow, " +
+                          std::to_string(out.sqrt_calls) + " sqrt, " + std::to_string(out.trig_calls) + " sin/cos, " +
+                          std::to_string(out.arithmetic) + " add, subtract, multiply or divide. */\n";
+  // Every POW(x, CONSTANT) reads its exponent at run time (exponent_prelude).
   out.source = std::regex_replace(src, std::regex("POW\\(([^,]+), ([A-Z][A-Z0-9_]*)\\)"), "POW($1, EXPONENT($2))");
   return out;
 }
