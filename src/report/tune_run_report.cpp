@@ -252,55 +252,42 @@ void objectives_tables(const json& comparison, const fs::path& file, std::string
 
 }  // namespace
 
-ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
-  const fs::path file = dir / "tuned.json";
-  const json t = read_run_json(file);
-  for (const char* key : {"law", "status", "termination", "evaluations", "evaluation_budget", "best_evaluation", "cost",
-                          "gains", "baseline_gains", "searched", "settings", "stages", "comparison", "tuning_set",
-                          "residuals"})
-    required_field(t, key, file);
-  // The gains by the rules of a study file (a k of -5 is refused, as in the study).
-  check_gains_json(t["gains"], "gains", file);
-  check_gains_json(t["baseline_gains"], "baseline_gains", file);
-  const fs::path history_file = dir / "history.csv";
-  const auto history = read_checked_run_csv(history_file);
-  read_checked_run_csv(dir / "comparison.csv");  // not shown, but part of the run: checked
-  const std::vector<std::string>& header = history.front();
-  const auto column = [&](const std::string& name) {
+namespace {
+
+// history.csv of a tune folder, its rows checked against tuned.json's evaluation count.
+struct TuneHistory {
+  fs::path file;
+  std::vector<std::vector<std::string>> rows;  // the header first
+  /// The index of column `name`; StudyError when there is none.
+  std::size_t column(const std::string& name) const {
+    const std::vector<std::string>& header = rows.front();
     const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw StudyError(history_file.string() + ": no column '" + name + "'");
+    if (it == header.end()) throw StudyError(file.string() + ": no column '" + name + "'");
     return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t c_eval = column("evaluation"), c_stage = column("stage"), c_cost = column("cost"),
-                    c_best = column("best_cost");
-  if (history.size() < 2) throw StudyError(history_file.string() + ": no evaluation rows");
-  if (history.size() - 1 != t["evaluations"].get<std::size_t>())
-    throw StudyError(history_file.string() + ": " + std::to_string(history.size() - 1) + " rows, but tuned.json says " +
+  }
+};
+
+TuneHistory read_history(const fs::path& dir, const json& t) {
+  TuneHistory h{dir / "history.csv", read_checked_run_csv(dir / "history.csv")};
+  for (const char* name : {"evaluation", "stage", "cost", "best_cost"}) h.column(name);
+  if (h.rows.size() < 2) throw StudyError(h.file.string() + ": no evaluation rows");
+  if (h.rows.size() - 1 != t["evaluations"].get<std::size_t>())
+    throw StudyError(h.file.string() + ": " + std::to_string(h.rows.size() - 1) + " rows, but tuned.json says " +
                      std::to_string(t["evaluations"].get<std::size_t>()) + " evaluations");
+  return h;
+}
 
-  const auto law = parse_law_kind(t["law"].get<std::string>());
-  if (!law) throw StudyError(file.string() + ": unknown law '" + t["law"].get<std::string>() + "'");
-  const Study& study = run.study;
+// ## Gains: the searched coordinates (bounds, baseline, tuned, active bound) and every gain.
+std::string gains_section(const json& t, const TuneHistory& history, const fs::path& file) {
   const json& settings = t["settings"];
-
-  ReportSection out;
-  std::string& md = out.markdown;
-  md += answer_section(t);
-  md += "## Result\n\n";
-  md += markdown_table({"law", "status", "termination", "evaluations", "budget", "best evaluation", "cost J"},
-                       {{t["law"].get<std::string>(), t["status"].get<std::string>(), t["termination"].get<std::string>(),
-                         report_value(t["evaluations"]), report_value(t["evaluation_budget"]),
-                         report_value(t["best_evaluation"]), report_value(t["cost"])}});
-
-  // Gains.
-  md += "## Gains\n\nThe searched coordinates (baseline: the search's start, evaluation 0 of history.csv; active bound: "
-        "within 0.1 % of the range, in log space for a log coordinate):\n\n";
+  std::string md = "## Gains\n\nThe searched coordinates (baseline: the search's start, evaluation 0 of history.csv; active bound: "
+                   "within 0.1 % of the range, in log space for a log coordinate):\n\n";
   std::vector<std::vector<std::string>> free_rows;
   for (const json& f : required_field(settings, "free", file)) {
     const std::string name = f["name"].get<std::string>();
     const double tuned = required_field(t["searched"], name, file).get<double>();
     free_rows.push_back({name, report_value(f["lower"]), report_value(f["upper"]), f.value("log", false) ? "log" : "linear",
-                         report_number(cell_number(history[1][column(name)], history_file, 1, name)),
+                         report_number(cell_number(history.rows[1][history.column(name)], history.file, 1, name)),
                          report_number(tuned), active_bound(f, tuned)});
   }
   md += markdown_table({"coordinate", "lower", "upper", "scale", "baseline", "tuned", "active bound"}, free_rows);
@@ -315,35 +302,30 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   md += markdown_table({"parameter", "baseline", "tuned", "tuned / baseline - 1"}, gain_rows);
   md += "Residuals of the tuned gains: continuity k + k1 + k2 - eps1 - eps2 = " +
         report_value(t["residuals"].value("continuity_k_k1_k2_minus_eps1_eps2", json())) + ".\n\n";
+  return md;
+}
 
-  // Objectives and requirements.
-  md += "## Objectives and requirements\n\n";
-  objectives_tables(t["comparison"], file, md);
-
-  // Robustness curves (a study on a rig: robustness.csv, computed by `tune`).
-  if (fs::exists(dir / "robustness.csv")) {
-    const auto rows = read_checked_run_csv(dir / "robustness.csv");  // header, columns, numbers checked
-    std::string csv;
-    for (const auto& row : rows) {
-      std::string line;
-      for (std::size_t c = 0; c < row.size(); ++c) line += (c ? "," : "") + row[c];
-      csv += line + "\n";
-    }
-    md += "## Robustness\n\nThe tuned and the baseline gains on the held-out set while one property of the rig is "
-          "varied (the others as the study's rig): encoder counts per revolution (x3's resolution scaled with "
-          "it), white noise on the measured angle x1 (and on x3 the same angle where x3 is an angle, 0.1 m times it "
-          "where x3 is a position), measurement delay. "
-          "robustness.csv holds the values.\n\n![robustness](report/robustness.png)\n\n";
-    out.figures.push_back({"robustness", robustness_script(), {{"robustness.csv", csv}}});
+// ## Robustness (a study on a rig: robustness.csv, computed by `tune`), when present.
+void robustness_section(const fs::path& dir, ReportSection& out) {
+  if (!fs::exists(dir / "robustness.csv")) return;
+  const auto rows = read_checked_run_csv(dir / "robustness.csv");  // header, columns, numbers checked
+  std::string csv;
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) line += (c ? "," : "") + row[c];
+    csv += line + "\n";
   }
+  out.markdown += "## Robustness\n\nThe tuned and the baseline gains on the held-out set while one property of the rig is "
+                  "varied (the others as the study's rig): encoder counts per revolution (x3's resolution scaled with "
+                  "it), white noise on the measured angle x1 (and on x3 the same angle where x3 is an angle, 0.1 m times it "
+                  "where x3 is a position), measurement delay. "
+                  "robustness.csv holds the values.\n\n![robustness](report/robustness.png)\n\n";
+  out.figures.push_back({"robustness", robustness_script(), {{"robustness.csv", csv}}});
+}
 
-  // Worst cases (`smctune validate`), when the folder has them for these gains.
-  if (fs::exists(dir / "validate.json")) {
-    const json v = read_run_json(dir / "validate.json");
-    md += validation_markdown(v);
-  }
-
-  // Convergence.
+// ## Convergence: the stages and the best cost over the evaluations (history.csv).
+void convergence_section(const json& t, const TuneHistory& history, ReportSection& out) {
+  std::string& md = out.markdown;
   md += "## Convergence\n\n";
   std::vector<std::vector<std::string>> stage_rows;
   std::size_t stage_index = 0;
@@ -356,9 +338,12 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   md += markdown_table({"stage", "algorithm", "first evaluation", "evaluations", "best cost at its end", "NLopt result",
                         "termination", "constraints"},
                        stage_rows);
+  const std::size_t c_eval = history.column("evaluation"), c_stage = history.column("stage"),
+                    c_cost = history.column("cost"), c_best = history.column("best_cost");
+  const fs::path& history_file = history.file;
   std::string convergence_csv = "evaluation,stage,cost,best_cost\n";
-  for (std::size_t i = 1; i < history.size(); ++i) {
-    const auto& row = history[i];
+  for (std::size_t i = 1; i < history.rows.size(); ++i) {
+    const auto& row = history.rows[i];
     // Every cell parsed (a corrupt history fails here, before anything is written).
     cell_number(row[c_eval], history_file, i, "evaluation");
     cell_number(row[c_stage], history_file, i, "stage");
@@ -366,14 +351,17 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
     cell_number(row[c_best], history_file, i, "best_cost");
     convergence_csv += row[c_eval] + "," + row[c_stage] + "," + row[c_cost] + "," + row[c_best] + "\n";
   }
-  md += "Best cost " + report_value(json(cell_number(history[1][c_best], history_file, 1, "best_cost"))) +
-        " at evaluation 0, " + report_value(json(cell_number(history.back()[c_best], history_file, history.size() - 1, "best_cost"))) +
+  md += "Best cost " + report_value(json(cell_number(history.rows[1][c_best], history_file, 1, "best_cost"))) +
+        " at evaluation 0, " +
+        report_value(json(cell_number(history.rows.back()[c_best], history_file, history.rows.size() - 1, "best_cost"))) +
         " at the last (history.csv).\n\n![convergence](report/convergence.png)\n\n";
   out.figures.push_back({"convergence", convergence_script(t["stages"].size()), {{"convergence.csv", convergence_csv}}});
+}
 
-  // Responses of the best, median and worst scenario of the tuning set.
-  const std::string set_name = settings.value("scenario_set", std::string());
-  const ScenarioSet set = resolve_scenario_set(study, set_name);
+// ## Responses of the best, median and worst scenario of the tuning set `set`, ranked by
+// the first cost term, re-simulated for the tuned and the baseline gains.
+void responses_section(const Study& study, const json& t, LawKind law, const ScenarioSet& set, const fs::path& file,
+                       ReportSection& out) {
   const json& per_scenario = required_field(t["tuning_set"], "per_scenario", file);
   if (per_scenario.size() != set.scenarios.size())
     throw StudyError(file.string() + ": tuning_set.per_scenario has " + std::to_string(per_scenario.size()) +
@@ -388,9 +376,10 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value_of(a) < value_of(b); });
   const std::pair<const char*, std::size_t> picks[] = {
       {"best", order.front()}, {"median", order[(order.size() - 1) / 2]}, {"worst", order.back()}};
-  const ControllerSpec tuned = controller_from_json(study, t["gains"], *law, file);
-  const ControllerSpec baseline = controller_from_json(study, t["baseline_gains"], *law, file);
+  const ControllerSpec tuned = controller_from_json(study, t["gains"], law, file);
+  const ControllerSpec baseline = controller_from_json(study, t["baseline_gains"], law, file);
 
+  std::string& md = out.markdown;
   md += "## Responses\n\nScenarios of the tuning set `" + set.name + "` ranked by the tuned gains' `" + ranking +
         "` (the first cost term); re-simulated here from tuned.json's gains (every 20 ms plotted) by the scalar "
         "backend, which records trajectories. tuned.json's value comes from the tuning backend (batch by default): the "
@@ -419,6 +408,44 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
                        pick_rows);
   md += "![responses](report/responses.png)\n\n";
   out.figures.push_back(std::move(responses));
+}
+
+}  // namespace
+
+ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
+  const fs::path file = dir / "tuned.json";
+  const json t = read_run_json(file);
+  for (const char* key : {"law", "status", "termination", "evaluations", "evaluation_budget", "best_evaluation", "cost",
+                          "gains", "baseline_gains", "searched", "settings", "stages", "comparison", "tuning_set",
+                          "residuals"})
+    required_field(t, key, file);
+  // The gains by the rules of a study file (a k of -5 is refused, as in the study).
+  check_gains_json(t["gains"], "gains", file);
+  check_gains_json(t["baseline_gains"], "baseline_gains", file);
+  const TuneHistory history = read_history(dir, t);
+  read_checked_run_csv(dir / "comparison.csv");  // not shown, but part of the run: checked
+  const auto law = parse_law_kind(t["law"].get<std::string>());
+  if (!law) throw StudyError(file.string() + ": unknown law '" + t["law"].get<std::string>() + "'");
+  const Study& study = run.study;
+  const json& settings = t["settings"];
+
+  ReportSection out;
+  std::string& md = out.markdown;
+  md += answer_section(t);
+  md += "## Result\n\n";
+  md += markdown_table({"law", "status", "termination", "evaluations", "budget", "best evaluation", "cost J"},
+                       {{t["law"].get<std::string>(), t["status"].get<std::string>(), t["termination"].get<std::string>(),
+                         report_value(t["evaluations"]), report_value(t["evaluation_budget"]),
+                         report_value(t["best_evaluation"]), report_value(t["cost"])}});
+  md += gains_section(t, history, file);
+  md += "## Objectives and requirements\n\n";
+  objectives_tables(t["comparison"], file, md);
+  robustness_section(dir, out);
+  // Worst cases (`smctune validate`), when the folder has them for these gains.
+  if (fs::exists(dir / "validate.json")) md += validation_markdown(read_run_json(dir / "validate.json"));
+  convergence_section(t, history, out);
+  const ScenarioSet set = resolve_scenario_set(study, settings.value("scenario_set", std::string()));
+  responses_section(study, t, *law, set, file, out);
 
   md += "## Scenarios\n\n" + plant_line(study.plant) + "The tuning set `" + set.name +
         "` as resolved from the study:\n\n" + scenario_table(set);
