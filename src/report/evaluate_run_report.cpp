@@ -63,51 +63,47 @@ std::string distribution_script(const std::vector<std::string>& laws, const std:
 
 }  // namespace
 
-ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir) {
-  const fs::path file = dir / "evaluate.json";
-  const json e = read_run_json(file);
-  const json& evaluations = required_field(e, "evaluations", file);
-  const std::string set_name = required_field(e, "scenario_set", file).get<std::string>();
-  const fs::path metrics_file = dir / "metrics.csv";
-  const auto metrics = read_checked_run_csv(metrics_file);
-  const auto& header = metrics.front();
-  if (header.size() < 4 || header[0] != "law" || header[1] != "scenario")
-    throw StudyError(metrics_file.string() + ": corrupt: header must start with law,scenario,status,failed");
-  parse_run_csv(read_run_text(dir / "scenarios.csv"), dir / "scenarios.csv", scenarios_csv_layout(run.study.plant));
-  const ScenarioSet set = resolve_scenario_set(run.study, set_name == "base" ? std::string() : set_name);
+namespace {
 
-  // law -> rows of metrics.csv, in file order.
-  std::vector<std::string> laws;
+// metrics.csv of an evaluate folder, every value cell parsed, its rows grouped by law (in
+// file order) and each law's row count checked against the scenario set.
+struct EvaluateMetrics {
+  fs::path file;
+  std::vector<std::vector<std::string>> rows;       // the header first
+  std::vector<std::string> laws;                    // in file order
   std::map<std::string, std::vector<std::size_t>> rows_of;
-  for (std::size_t i = 1; i < metrics.size(); ++i) {
-    const std::string& law = metrics[i][0];
-    if (!rows_of.contains(law)) laws.push_back(law);
-    rows_of[law].push_back(i);
-    for (std::size_t c = 3; c < header.size(); ++c) parse_cell(metrics[i][c], metrics_file, i);
+  const std::vector<std::string>& header() const { return rows.front(); }
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header().begin(), header().end(), name);
+    if (it == header().end()) throw StudyError(file.string() + ": corrupt: no column '" + name + "'");
+    return static_cast<std::size_t>(it - header().begin());
+  }
+  double value(std::size_t row, std::size_t column) const { return parse_cell(rows[row][column], file, row); }
+};
+
+EvaluateMetrics read_metrics(const fs::path& dir, const json& evaluations, const fs::path& file, const ScenarioSet& set) {
+  EvaluateMetrics m{dir / "metrics.csv", read_checked_run_csv(dir / "metrics.csv"), {}, {}};
+  const auto& header = m.header();
+  if (header.size() < 4 || header[0] != "law" || header[1] != "scenario")
+    throw StudyError(m.file.string() + ": corrupt: header must start with law,scenario,status,failed");
+  for (std::size_t i = 1; i < m.rows.size(); ++i) {
+    const std::string& law = m.rows[i][0];
+    if (!m.rows_of.contains(law)) m.laws.push_back(law);
+    m.rows_of[law].push_back(i);
+    for (std::size_t c = 3; c < header.size(); ++c) parse_cell(m.rows[i][c], m.file, i);
   }
   for (const json& ev : evaluations) {
     const std::string law = required_field(ev, "law", file).get<std::string>();
-    if (!rows_of.contains(law) || rows_of[law].size() != set.scenarios.size())
-      throw StudyError(metrics_file.string() + ": corrupt: law " + law + " has " +
-                       std::to_string(rows_of.contains(law) ? rows_of[law].size() : 0) + " rows, the set " +
+    if (!m.rows_of.contains(law) || m.rows_of[law].size() != set.scenarios.size())
+      throw StudyError(m.file.string() + ": corrupt: law " + law + " has " +
+                       std::to_string(m.rows_of.contains(law) ? m.rows_of[law].size() : 0) + " rows, the set " +
                        std::to_string(set.scenarios.size()) + " scenarios");
   }
-  const auto column_of = [&](const std::string& name) -> std::size_t {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw StudyError(metrics_file.string() + ": corrupt: no column '" + name + "'");
-    return static_cast<std::size_t>(it - header.begin());
-  };
+  return m;
+}
 
-  ReportSection out;
-  std::string& md = out.markdown;
-  md += "## Result\n\nScenario set `" + set.name + "`, " + std::to_string(set.scenarios.size()) + " scenarios.\n\n";
-  std::vector<std::vector<std::string>> cost_rows;
-  for (const json& ev : evaluations)
-    cost_rows.push_back({ev["law"].get<std::string>(), report_value(ev["cost"]), report_value(ev["failures"]),
-                         report_value(ev["success_rate"])});
-  md += markdown_table({"law", "cost J", "failed runs", "success rate"}, cost_rows);
-
-  // The objectives plotted: the cost terms first, then the usual ones.
+// The objectives plotted: the cost terms first, then the usual ones (at most nine).
+std::vector<std::string> plotted_objectives(const json& evaluations) {
   std::vector<std::string> plotted;
   const auto add = [&](const std::string& n) {
     if (std::find(plotted.begin(), plotted.end(), n) == plotted.end() && plotted.size() < 9) plotted.push_back(n);
@@ -115,17 +111,24 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   if (!evaluations.empty() && evaluations[0].contains("terms"))
     for (const json& term : evaluations[0]["terms"]) add(term["objective"].get<std::string>());
   for (const char* n : {"settling_time_x1", "settling_time_x3", "overshoot_x1", "chattering_tv", "max_abs_u", "effort"}) add(n);
+  return plotted;
+}
 
+// ## Distribution over the scenarios: every objective's min, median (from metrics.csv),
+// mean, p90, max (evaluate.json's aggregates), and the figure of the plotted ones.
+void distribution_section(const json& evaluations, const EvaluateMetrics& m, const std::vector<std::string>& plotted,
+                          const ScenarioSet& set, const fs::path& file, ReportSection& out) {
+  std::string& md = out.markdown;
   md += "## Distribution over the scenarios\n\nFrom metrics.csv (failed runs penalised); mean, p90 and max are "
         "evaluate.json's aggregates, the median and the minimum are computed here from metrics.csv.\n\n";
   std::vector<std::vector<std::string>> dist_rows;
   for (const auto& info : objective_catalog()) {
     const std::string name(info.name);
-    const std::size_t c = column_of(name);
+    const std::size_t c = m.column(name);
     for (const json& ev : evaluations) {
       const std::string law = ev["law"].get<std::string>();
       std::vector<double> values;
-      for (std::size_t r : rows_of[law]) values.push_back(parse_cell(metrics[r][c], metrics_file, r));
+      for (std::size_t r : m.rows_of.at(law)) values.push_back(m.value(r, c));
       const json& agg = required_field(required_field(ev, "aggregated", file), name, file);
       dist_rows.push_back({name, law, std::string(info.unit), report_number(*std::min_element(values.begin(), values.end())),
                            report_number(median(values)), report_value(agg["mean"]), report_value(agg["p90"]),
@@ -136,24 +139,26 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   md += markdown_table({"objective", "law", "unit", "min", "median", "mean", "p90", "max"}, dist_rows);
   ReportFigure figure{"distribution", "", {}};
   std::vector<std::pair<std::string, std::size_t>> panels;
-  for (const auto& n : plotted) panels.emplace_back(n, column_of(n) + 1);
-  figure.script = distribution_script(laws, panels, set.scenarios.size());
-  for (const auto& law : laws) {
+  for (const auto& n : plotted) panels.emplace_back(n, m.column(n) + 1);
+  figure.script = distribution_script(m.laws, panels, set.scenarios.size());
+  const auto& header = m.header();
+  for (const auto& law : m.laws) {
     std::string csv;
     for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + header[c];
     csv += "\n";
-    for (std::size_t r : rows_of[law]) {
-      for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + metrics[r][c];
+    for (std::size_t r : m.rows_of.at(law)) {
+      for (std::size_t c = 0; c < header.size(); ++c) csv += (c ? "," : "") + m.rows[r][c];
       csv += "\n";
     }
     figure.data.push_back({"distribution_" + law + ".csv", csv});
   }
   out.figures.push_back(std::move(figure));
+}
 
-  // The worst scenarios of each law by the first plotted objective.
-  const std::string ranking = plotted.front();
-  const std::size_t rc = column_of(ranking);
-  md += "## Worst scenarios\n\nThe five worst scenarios of each law by `" + ranking + "`:\n\n";
+// ## Worst scenarios: the five worst of each law by `ranking`, with their coordinates.
+std::string worst_section(const EvaluateMetrics& m, const std::string& ranking, const ScenarioSet& set) {
+  const std::size_t rc = m.column(ranking);
+  std::string md = "## Worst scenarios\n\nThe five worst scenarios of each law by `" + ranking + "`:\n\n";
   std::vector<std::vector<std::string>> worst_rows;
   // The plant's uncertain parameters: m1 and L where the type has them, else all of its own.
   const RegisteredPlant& plant = registered_plant(set.scenarios.empty() ? 0 : set.scenarios.front().plant.type);
@@ -162,17 +167,14 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
     if (auto i = plant.parameter_index(name)) shown.push_back(*i);
   if (shown.empty())
     for (std::size_t i = 0; i < plant.parameters.size(); ++i) shown.push_back(i);
-  for (const auto& law : laws) {
-    std::vector<std::size_t> rows = rows_of[law];
-    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) {
-      return parse_cell(metrics[a][rc], metrics_file, a) > parse_cell(metrics[b][rc], metrics_file, b);
-    });
+  for (const auto& law : m.laws) {
+    std::vector<std::size_t> rows = m.rows_of.at(law);
+    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return m.value(a, rc) > m.value(b, rc); });
     for (std::size_t i = 0; i < rows.size() && i < 5; ++i) {
-      const std::size_t id = static_cast<std::size_t>(parse_cell(metrics[rows[i]][1], metrics_file, rows[i]));
-      if (id >= set.scenarios.size()) throw StudyError(metrics_file.string() + ": corrupt: scenario " + std::to_string(id));
+      const std::size_t id = static_cast<std::size_t>(m.value(rows[i], 1));
+      if (id >= set.scenarios.size()) throw StudyError(m.file.string() + ": corrupt: scenario " + std::to_string(id));
       const Scenario& s = set.scenarios[id];
-      std::vector<std::string> row{law, std::to_string(id), metrics[rows[i]][2],
-                                   report_number(parse_cell(metrics[rows[i]][rc], metrics_file, rows[i])),
+      std::vector<std::string> row{law, std::to_string(id), m.rows[rows[i]][2], report_number(m.value(rows[i], rc)),
                                    report_number(s.x0[0] * 57.29577951308232)};
       for (std::size_t k : shown) row.push_back(report_number(s.plant.values[k]));
       row.push_back(s.disturbance_name);
@@ -182,7 +184,31 @@ ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir)
   std::vector<std::string> worst_header{"law", "scenario", "status", ranking, "x1(0) (deg)"};
   for (std::size_t k : shown) worst_header.emplace_back(plant.parameters[k].name);
   worst_header.emplace_back("disturbance");
-  md += markdown_table(worst_header, worst_rows);
+  return md + markdown_table(worst_header, worst_rows);
+}
+
+}  // namespace
+
+ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir) {
+  const fs::path file = dir / "evaluate.json";
+  const json e = read_run_json(file);
+  const json& evaluations = required_field(e, "evaluations", file);
+  const std::string set_name = required_field(e, "scenario_set", file).get<std::string>();
+  parse_run_csv(read_run_text(dir / "scenarios.csv"), dir / "scenarios.csv", scenarios_csv_layout(run.study.plant));
+  const ScenarioSet set = resolve_scenario_set(run.study, set_name == "base" ? std::string() : set_name);
+  const EvaluateMetrics metrics = read_metrics(dir, evaluations, file, set);
+
+  ReportSection out;
+  std::string& md = out.markdown;
+  md += "## Result\n\nScenario set `" + set.name + "`, " + std::to_string(set.scenarios.size()) + " scenarios.\n\n";
+  std::vector<std::vector<std::string>> cost_rows;
+  for (const json& ev : evaluations)
+    cost_rows.push_back({ev["law"].get<std::string>(), report_value(ev["cost"]), report_value(ev["failures"]),
+                         report_value(ev["success_rate"])});
+  md += markdown_table({"law", "cost J", "failed runs", "success rate"}, cost_rows);
+  const std::vector<std::string> plotted = plotted_objectives(evaluations);
+  distribution_section(evaluations, metrics, plotted, set, file, out);
+  md += worst_section(metrics, plotted.front(), set);
   md += "## Scenarios\n\n" + plant_line(run.study.plant) + "The set `" + set.name + "` as resolved from the study:\n\n" +
         scenario_table(set);
   return out;
