@@ -2,6 +2,7 @@
 
 #include <array>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <cmath>
@@ -350,94 +351,97 @@ void tuned_comparison_section(const std::filesystem::path& dir, Reproduction& re
 }
 
 // The paper's claims, each judged by a rule on the numbers above (docs/reports.md).
-void claims_section(const Study& reaching, Reproduction& rep) {
-  const auto law_min = [](const std::map<std::string, double>& by_law) {
-    return std::min_element(by_law.begin(), by_law.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
-  };
-  const auto per_law = [&](const std::map<std::string, ClosedLoopMetrics>& loop, double ClosedLoopMetrics::*member) {
-    std::map<std::string, double> out;
-    for (const auto& [law, m] : loop) out[law] = m.*member;
-    return out;
-  };
-  struct Claim {
-    std::string claim, rule, measured, measured_identified;
-    bool holds = false;
-    std::optional<bool> holds_identified;
-  };
-  std::vector<Claim> claims;
-  const bool identified = !rep.identified_loop.empty();
+// One of the paper's claims, judged by `rule` on the numbers the sections measured (and,
+// where it depends on γ1, γ2, p, φs, again at the identified values).
+struct Claim {
+  std::string claim, rule, measured, measured_identified;
+  bool holds = false;
+  std::optional<bool> holds_identified;
+};
 
+// A closed-loop claim's check on one set of per-law metrics: whether it holds, and what was measured.
+using LoopCheck = std::function<bool(const std::map<std::string, ClosedLoopMetrics>&, std::string& measured)>;
+
+std::string law_min(const std::map<std::string, double>& by_law) {
+  return std::min_element(by_law.begin(), by_law.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+}
+
+std::map<std::string, double> per_law(const std::map<std::string, ClosedLoopMetrics>& loop, double ClosedLoopMetrics::*member) {
+  std::map<std::string, double> out;
+  for (const auto& [law, m] : loop) out[law] = m.*member;
+  return out;
+}
+
+// A claim on the closed loop, checked at the shipped values and, when the identification
+// ran, at the identified ones.
+Claim loop_claim(std::string claim, std::string rule, const LoopCheck& check, const Reproduction& rep) {
+  Claim c{std::move(claim), std::move(rule), "", "", false, {}};
+  c.holds = check(rep.closed_loop, c.measured);
+  if (!rep.identified_loop.empty()) c.holds_identified = check(rep.identified_loop, c.measured_identified);
+  return c;
+}
+
+bool converges_fastest(const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
+  const auto pend = per_law(loop, &ClosedLoopMetrics::settling_time_x1), cart = per_law(loop, &ClosedLoopMetrics::settling_time_x3);
+  measured = "fastest pendulum: " + law_min(pend) + " (" + fmt(pend.at(law_min(pend))) + " s), fastest cart: " + law_min(cart) +
+             " (" + fmt(cart.at(law_min(cart))) + " s); PDPRL " + fmt(pend.at("pdprl")) + " / " + fmt(cart.at("pdprl")) + " s";
+  return law_min(pend) == "pdprl" && law_min(cart) == "pdprl";
+}
+
+bool times_as_printed(const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
+  double worst = 0.0;
+  std::string all;
+  for (const auto& row : kSection321) {
+    const ClosedLoopMetrics& m = loop.at(std::string(to_string(row.law)));
+    worst = std::max({worst, std::abs(m.settling_time_x1 - row.pendulum), std::abs(m.settling_time_x3 - row.cart)});
+    all += (all.empty() ? "" : ", ") + std::string(to_string(row.law)) + " " + fmt(m.settling_time_x1, "%.2f") + "/" +
+           fmt(m.settling_time_x3, "%.2f");
+  }
+  measured = all + " s; largest error " + fmt(worst) + " s";
+  return worst <= 0.1;
+}
+
+// The claims of the paper, in the table's order, judged on what the sections measured.
+std::vector<Claim> paper_claims(const Study& reaching, const Reproduction& rep) {
+  std::vector<Claim> claims;
   {  // 1. PDPRL reaches fastest (Fig. 4).
     Claim c{"the PDPRL reaches the surface fastest (Fig. 4)", "exact T(s0) of the PDPRL below the FPRL's and the DPRL's at s0 = 1, 5, 50", "", "", true, {}};
     for (std::size_t i = 0; i < 3; ++i) {
-      const double p = rep.fig4_exact["pdprl"][i], f = rep.fig4_exact["fprl"][i], d = rep.fig4_exact["dprl"][i];
+      const double p = rep.fig4_exact.at("pdprl")[i], f = rep.fig4_exact.at("fprl")[i], d = rep.fig4_exact.at("dprl")[i];
       c.holds = c.holds && p < f && p < d;
       c.measured += (i ? "; " : "") + std::string("s0 = ") + fmt(kFig4Initial[i], "%g") + ": " + fmt(p) + " vs " + fmt(f) + ", " + fmt(d) + " s";
     }
     claims.push_back(c);
   }
-  const auto convergence_claim = [&](const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
-    const auto pend = per_law(loop, &ClosedLoopMetrics::settling_time_x1), cart = per_law(loop, &ClosedLoopMetrics::settling_time_x3);
-    measured = "fastest pendulum: " + law_min(pend) + " (" + fmt(pend.at(law_min(pend))) + " s), fastest cart: " + law_min(cart) +
-               " (" + fmt(cart.at(law_min(cart))) + " s); PDPRL " + fmt(pend.at("pdprl")) + " / " + fmt(cart.at("pdprl")) + " s";
-    return law_min(pend) == "pdprl" && law_min(cart) == "pdprl";
-  };
-  {  // 1b. PDPRL converges fastest in the closed loop.
-    Claim c{"the PDPRL converges fastest in the closed loop (Section 3.2.1)", "PDPRL's pendulum and cart settling times the least of the three laws", "", "", false, {}};
-    c.holds = convergence_claim(rep.closed_loop, c.measured);
-    if (identified) c.holds_identified = convergence_claim(rep.identified_loop, c.measured_identified);
-    claims.push_back(c);
-  }
-  const auto chattering_claim = [&](const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
-    const auto tv = per_law(loop, &ClosedLoopMetrics::chattering_tv);
-    measured = "TV of u: PDPRL " + fmt(tv.at("pdprl")) + ", FPRL " + fmt(tv.at("fprl")) + ", DPRL " + fmt(tv.at("dprl")) +
-               " (Ts = " + fmt(reaching.simulation.Ts) + " s)";
-    return law_min(tv) == "pdprl";
-  };
-  {  // 2. PDPRL reduces chattering.
-    Claim c{"the PDPRL reduces chattering (Section 3.2.1)", "total variation of u of the PDPRL the least of the three laws", "", "", false, {}};
-    c.holds = chattering_claim(rep.closed_loop, c.measured);
-    if (identified) c.holds_identified = chattering_claim(rep.identified_loop, c.measured_identified);
-    claims.push_back(c);
-  }
-  const auto times_claim = [&](const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
-    double worst = 0.0;
-    for (const auto& row : kSection321) {
-      const ClosedLoopMetrics& m = loop.at(std::string(to_string(row.law)));
-      worst = std::max({worst, std::abs(m.settling_time_x1 - row.pendulum), std::abs(m.settling_time_x3 - row.cart)});
-    }
-    std::string all;
-    for (const auto& row : kSection321) {
-      const ClosedLoopMetrics& m = loop.at(std::string(to_string(row.law)));
-      all += (all.empty() ? "" : ", ") + std::string(to_string(row.law)) + " " + fmt(m.settling_time_x1, "%.2f") + "/" + fmt(m.settling_time_x3, "%.2f");
-    }
-    measured = all + " s; largest error " + fmt(worst) + " s";
-    return worst <= 0.1;
-  };
-  {  // 3. Convergence times 6.2-6.9 s.
-    Claim c{"convergence times 6.2-6.9 s (pendulum/cart: PDPRL 6.2/6.5, FPRL 6.5/6.7, DPRL 6.4/6.9 s)",
-            "each of the six settling times within 0.1 s of the printed one (the printing resolution)", "", "", false, {}};
-    c.holds = times_claim(rep.closed_loop, c.measured);
-    if (identified) c.holds_identified = times_claim(rep.identified_loop, c.measured_identified);
-    claims.push_back(c);
-  }
-  const auto overshoot_claim = [&](const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
-    double worst = 0.0;
-    std::string law;
-    for (const auto& [name, m] : loop)
-      if (m.overshoot_x1 / std::abs(rep.x1_initial) > worst) {
-        worst = m.overshoot_x1 / std::abs(rep.x1_initial);
-        law = name;
-      }
-    measured = "largest pendulum overshoot " + fmt(100.0 * worst, "%.3g") + " % of |x1(0)| (" + law + ")";
-    return worst <= 0.10;
-  };
-  {  // 4. Minor overshoot.
-    Claim c{"minor overshoot (Section 3.2.1)", "overshoot of x1 past 0 at most 10 % of |x1(0)| for every law", "", "", false, {}};
-    c.holds = overshoot_claim(rep.closed_loop, c.measured);
-    if (identified) c.holds_identified = overshoot_claim(rep.identified_loop, c.measured_identified);
-    claims.push_back(c);
-  }
+  claims.push_back(loop_claim("the PDPRL converges fastest in the closed loop (Section 3.2.1)",
+                              "PDPRL's pendulum and cart settling times the least of the three laws", converges_fastest, rep));
+  const double Ts = reaching.simulation.Ts;
+  claims.push_back(loop_claim("the PDPRL reduces chattering (Section 3.2.1)",
+                              "total variation of u of the PDPRL the least of the three laws",
+                              [Ts](const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
+                                const auto tv = per_law(loop, &ClosedLoopMetrics::chattering_tv);
+                                measured = "TV of u: PDPRL " + fmt(tv.at("pdprl")) + ", FPRL " + fmt(tv.at("fprl")) +
+                                           ", DPRL " + fmt(tv.at("dprl")) + " (Ts = " + fmt(Ts) + " s)";
+                                return law_min(tv) == "pdprl";
+                              },
+                              rep));
+  claims.push_back(loop_claim("convergence times 6.2-6.9 s (pendulum/cart: PDPRL 6.2/6.5, FPRL 6.5/6.7, DPRL 6.4/6.9 s)",
+                              "each of the six settling times within 0.1 s of the printed one (the printing resolution)",
+                              times_as_printed, rep));
+  const double x1_initial = std::abs(rep.x1_initial);
+  claims.push_back(loop_claim("minor overshoot (Section 3.2.1)", "overshoot of x1 past 0 at most 10 % of |x1(0)| for every law",
+                              [x1_initial](const std::map<std::string, ClosedLoopMetrics>& loop, std::string& measured) {
+                                double worst = 0.0;
+                                std::string law;
+                                for (const auto& [name, m] : loop)
+                                  if (m.overshoot_x1 / x1_initial > worst) {
+                                    worst = m.overshoot_x1 / x1_initial;
+                                    law = name;
+                                  }
+                                measured = "largest pendulum overshoot " + fmt(100.0 * worst, "%.3g") + " % of |x1(0)| (" + law + ")";
+                                return worst <= 0.10;
+                              },
+                              rep));
   {  // 5. Observer estimates d accurately.
     Claim c{"the super-twisting observer estimates d accurately (Section 3.2.2, Fig. 10)",
             "RMS of d - d_hat over the second half at most 5 % of the RMS of d (standard super-twisting form; the "
@@ -454,10 +458,10 @@ void claims_section(const Study& reaching, Reproduction& rep) {
             "the tuned PDPRL meets the requirements and has the least cost J on the held-out set", "", "", false, {}};
     std::string best;
     for (const auto& [law, v] : rep.tuned_laws)
-      if (best.empty() || v.first < rep.tuned_laws[best].first) best = law;
-    c.holds = best == "pdprl" && rep.tuned_laws["pdprl"].second;
-    c.measured = "held-out cost: FPRL " + fmt(rep.tuned_laws["fprl"].first) + ", DPRL " + fmt(rep.tuned_laws["dprl"].first) +
-                 ", PDPRL " + fmt(rep.tuned_laws["pdprl"].first) + " (least: " + best + ")";
+      if (best.empty() || v.first < rep.tuned_laws.at(best).first) best = law;
+    c.holds = best == "pdprl" && rep.tuned_laws.at("pdprl").second;
+    c.measured = "held-out cost: FPRL " + fmt(rep.tuned_laws.at("fprl").first) + ", DPRL " + fmt(rep.tuned_laws.at("dprl").first) +
+                 ", PDPRL " + fmt(rep.tuned_laws.at("pdprl").first) + " (least: " + best + ")";
     claims.push_back(c);
   }
   {  // 6. Fixed-time bound (22).
@@ -469,7 +473,13 @@ void claims_section(const Study& reaching, Reproduction& rep) {
                  "docs/corrections.md), corrected (22) " + fmt(rep.corrected_22) + " s";
     claims.push_back(c);
   }
+  return claims;
+}
 
+// The claims table (markdown) and result["claims"].
+void claims_section(const Study& reaching, Reproduction& rep) {
+  const std::vector<Claim> claims = paper_claims(reaching, rep);
+  const bool identified = !rep.identified_loop.empty();
   std::string md = "## The paper's claims\n\nEach claim is judged by the rule in its row, on the numbers of the sections "
                    "below (with the paper's gains and the shipped γ1, γ2, p, φs";
   md += identified ? "; the last columns at the identified γ1, γ2, p, φs, where the claim depends on them).\n\n"
