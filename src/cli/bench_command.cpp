@@ -247,11 +247,12 @@ nlohmann::json rig_cost(const BenchOptions& o) {
   return out;
 }
 
-void run_bench(const BenchOptions& o) {
+// The paper scenario at Ts = 1e-3 and 1e-4: the library's scalar path, the tight loop and
+// a batch of the same scenario, interleaved in rounds; one JSON row per Ts.
+nlohmann::json bench_simulation(const BenchOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   volatile double sink = 0.0;
   for (double Ts : {1e-3, 1e-4}) {
-    if (o.evaluator_only) break;
     const ClosedLoopSpec spec = paper_disturbed_scenario(Ts);
     const bench::TightLoopParams tp = tight_params(spec);
     long steps = 0;
@@ -298,48 +299,43 @@ void run_bench(const BenchOptions& o) {
                     {"batch_speedup_over_scalar", batch_sims * lib},
                     {"batch_speedup_over_tight_loop", batch_sims * tight}});
   }
-  const nlohmann::json rig = o.evaluator_only ? nlohmann::json(nullptr) : rig_cost(o);
-  const nlohmann::json evaluation = bench_evaluator(o);
-  if (o.json) {
-    std::cout << nlohmann::json{{"simulation", rows}, {"rig", rig}, {"evaluation", evaluation}}.dump(2) << '\n';
-    return;
-  }
-  if (evaluation.is_object() && evaluation.contains("ranks")) {
-    std::printf("smctune bench: evaluator over %d MPI ranks x %d thread(s), %s set '%s' (%zu scenarios x %zu laws)\n",
-                evaluation["ranks"].get<int>(), evaluation["threads_per_rank"].get<int>(),
-                evaluation["study"].get<std::string>().c_str(), evaluation["scenario_set"].get<std::string>().c_str(),
-                evaluation["scenarios"].get<std::size_t>(), evaluation["laws"].get<std::size_t>());
-    std::printf("  %10.1f simulations/s (best of repeated runs)\n", evaluation["ranks_simulations_per_second"].get<double>());
-    return;
-  }
-  if (!o.evaluator_only) {
-    std::printf("smctune bench: one simulation, one thread (best of repeated runs)\n");
-    std::printf("%-8s %8s %12s %12s %14s %14s %8s %14s %9s %9s\n", "Ts", "steps", "ns/step", "sims/s", "tight ns/step",
-                "tight sims/s", "ratio", "batch sims/s", "x scalar", "x tight");
-    for (const auto& r : rows)
-      std::printf("%-8g %8ld %12.1f %12.1f %14.1f %14.1f %8.3f %14.1f %9.2f %9.2f\n", r["Ts"].get<double>(),
-                  r["steps"].get<long>(), r["ns_per_step"].get<double>(), r["simulations_per_second"].get<double>(),
-                  r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
-                  r["ratio_to_tight_loop"].get<double>(), r["batch_simulations_per_second"].get<double>(),
-                  r["batch_speedup_over_scalar"].get<double>(), r["batch_speedup_over_tight_loop"].get<double>());
-    std::printf("ratio = smctune / tight loop (src/cli/tight_loop.cpp), same model, measured in this run\n");
-    std::printf("batch = %d lanes of the same scenario per batch on one core (0: no batch width on this CPU);\n"
-                "x scalar, x tight = batch simulations per second over the scalar path's and the tight loop's\n",
-                rows.front()["batch_width"].get<int>());
-  }
-  if (rig.is_object()) {
-    std::printf("\nreference rig in the loop (4096-count encoder, 0.05 mm cart, filtered difference; Ts = 1e-3), "
-                "simulations/s on one core:\n");
-    std::printf("  %-6s %12s %12s\n", "loop", "scalar", "batch");
-    for (const char* name : {"ideal", "rig"})
-      std::printf("  %-6s %12.1f %12.1f\n", name, rig[name]["scalar_simulations_per_second"].get<double>(),
-                  rig[name]["batch_simulations_per_second"].get<double>());
-    std::printf("  rig / ideal: scalar %.2f, batch %.2f\n",
-                rig["rig"]["scalar_simulations_per_second"].get<double>() / rig["ideal"]["scalar_simulations_per_second"].get<double>(),
-                rig["batch_width"].get<int>() > 0 ? rig["rig"]["batch_simulations_per_second"].get<double>() /
-                                                        rig["ideal"]["batch_simulations_per_second"].get<double>()
-                                                  : 0.0);
-  }
+  return rows;
+}
+
+// The table of bench_simulation's rows.
+void print_simulation(const nlohmann::json& rows) {
+  std::printf("smctune bench: one simulation, one thread (best of repeated runs)\n");
+  std::printf("%-8s %8s %12s %12s %14s %14s %8s %14s %9s %9s\n", "Ts", "steps", "ns/step", "sims/s", "tight ns/step",
+              "tight sims/s", "ratio", "batch sims/s", "x scalar", "x tight");
+  for (const auto& r : rows)
+    std::printf("%-8g %8ld %12.1f %12.1f %14.1f %14.1f %8.3f %14.1f %9.2f %9.2f\n", r["Ts"].get<double>(),
+                r["steps"].get<long>(), r["ns_per_step"].get<double>(), r["simulations_per_second"].get<double>(),
+                r["tight_loop_ns_per_step"].get<double>(), r["tight_loop_simulations_per_second"].get<double>(),
+                r["ratio_to_tight_loop"].get<double>(), r["batch_simulations_per_second"].get<double>(),
+                r["batch_speedup_over_scalar"].get<double>(), r["batch_speedup_over_tight_loop"].get<double>());
+  std::printf("ratio = smctune / tight loop (src/cli/tight_loop.cpp), same model, measured in this run\n");
+  std::printf("batch = %d lanes of the same scenario per batch on one core (0: no batch width on this CPU);\n"
+              "x scalar, x tight = batch simulations per second over the scalar path's and the tight loop's\n",
+              rows.front()["batch_width"].get<int>());
+}
+
+// Ideal loop against the reference rig, scalar and batch (rig_cost).
+void print_rig(const nlohmann::json& rig) {
+  std::printf("\nreference rig in the loop (4096-count encoder, 0.05 mm cart, filtered difference; Ts = 1e-3), "
+              "simulations/s on one core:\n");
+  std::printf("  %-6s %12s %12s\n", "loop", "scalar", "batch");
+  for (const char* name : {"ideal", "rig"})
+    std::printf("  %-6s %12.1f %12.1f\n", name, rig[name]["scalar_simulations_per_second"].get<double>(),
+                rig[name]["batch_simulations_per_second"].get<double>());
+  std::printf("  rig / ideal: scalar %.2f, batch %.2f\n",
+              rig["rig"]["scalar_simulations_per_second"].get<double>() / rig["ideal"]["scalar_simulations_per_second"].get<double>(),
+              rig["batch_width"].get<int>() > 0 ? rig["rig"]["batch_simulations_per_second"].get<double>() /
+                                                      rig["ideal"]["batch_simulations_per_second"].get<double>()
+                                                : 0.0);
+}
+
+// The evaluator's figures (bench_evaluator): threads, ranks, simulate(), the batch backend.
+void print_evaluator(const BenchOptions& o, const nlohmann::json& evaluation) {
   if (evaluation.is_null()) {
     std::printf("\nevaluator: %s not found (run from the source tree or pass --robust-study)\n", o.robust_study.c_str());
     return;
@@ -367,6 +363,27 @@ void run_bench(const BenchOptions& o) {
               evaluation["batch_backend"].get<std::string>().c_str(), evaluation["batch_width"].get<int>(),
               evaluation["batch_threads_1_simulations_per_second"].get<double>(),
               evaluation["batch_speedup_1_thread"].get<double>());
+}
+
+void run_bench(const BenchOptions& o) {
+  const nlohmann::json rows = o.evaluator_only ? nlohmann::json::array() : bench_simulation(o);
+  const nlohmann::json rig = o.evaluator_only ? nlohmann::json(nullptr) : rig_cost(o);
+  const nlohmann::json evaluation = bench_evaluator(o);
+  if (o.json) {
+    std::cout << nlohmann::json{{"simulation", rows}, {"rig", rig}, {"evaluation", evaluation}}.dump(2) << '\n';
+    return;
+  }
+  if (evaluation.is_object() && evaluation.contains("ranks")) {
+    std::printf("smctune bench: evaluator over %d MPI ranks x %d thread(s), %s set '%s' (%zu scenarios x %zu laws)\n",
+                evaluation["ranks"].get<int>(), evaluation["threads_per_rank"].get<int>(),
+                evaluation["study"].get<std::string>().c_str(), evaluation["scenario_set"].get<std::string>().c_str(),
+                evaluation["scenarios"].get<std::size_t>(), evaluation["laws"].get<std::size_t>());
+    std::printf("  %10.1f simulations/s (best of repeated runs)\n", evaluation["ranks_simulations_per_second"].get<double>());
+    return;
+  }
+  if (!o.evaluator_only) print_simulation(rows);
+  if (rig.is_object()) print_rig(rig);
+  print_evaluator(o, evaluation);
 }
 
 }  // namespace
