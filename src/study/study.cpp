@@ -197,111 +197,129 @@ void add_rig_specs(std::vector<ParameterSpec>& p) {
 using section_input::node_text;
 using section_input::where;
 
+// [study] and [plant] type (the plant's parameters are the type's: plant_parameter_spec).
+void add_study_and_plant_specs(std::vector<ParameterSpec>& p) {
+  // [study]
+  p.push_back({"study", "name", ValueType::text, any(), [](Study& s, const Value& v) { s.name = std::get<std::string>(v); }, false});
+  p.push_back({"study", "description", ValueType::text, any(),
+               [](Study& s, const Value& v) { s.description = std::get<std::string>(v); }, false});
+  p.push_back({"study", "seed", ValueType::integer, integer_at_least("seed", 0),
+               [](Study& s, const Value& v) { set_study_seed(s, static_cast<std::uint64_t>(std::get<std::int64_t>(v))); }});
+  // [plant]
+  // [plant]: the type (the registry's names, read when the rule runs: a program may
+  // register its own plants) resets the parameters to that type's defaults; the
+  // parameters themselves are the type's (plant_parameter_spec).
+  p.push_back({"plant", "type", ValueType::text,
+               [](const Value& v) -> std::optional<std::string> {
+                 const auto names = plant_type_names();
+                 return one_of(names)(v);
+               },
+               [](Study& s, const Value& v) {
+                 const std::uint32_t type = *find_plant_type(std::get<std::string>(v));
+                 if (type == s.plant.type) return;  // the same type keeps its parameters
+                 s.plant = default_plant_params(type);
+                 // Values given for the old type went with it, and so do their records.
+                 const auto old_parameter = [](const auto& entry) {
+                   return entry.first.starts_with("plant.") && entry.first != "plant.type";
+                 };
+                 std::erase_if(s.overridden, old_parameter);
+                 std::erase_if(s.key_locations, old_parameter);
+               }});
+}
+
+// [initial] and [simulation].
+void add_initial_and_simulation_specs(std::vector<ParameterSpec>& p) {
+  const auto real = [&](std::string section, std::string name, Rule rule, std::function<void(Study&, const Value&)> set) {
+    p.push_back({std::move(section), std::move(name), ValueType::real, std::move(rule), std::move(set)});
+  };
+  // [initial]
+  real("initial", "x1_deg", open_interval("x1_deg", -90.0, 90.0),
+       [](Study& s, const Value& v) { s.x0[0] = radians_from_degrees(as_real(v)); });
+  real("initial", "x1", open_interval("x1", -std::numbers::pi / 2, std::numbers::pi / 2), REAL_FIELD(x0[0]));
+  real("initial", "x2", finite_number("x2"), REAL_FIELD(x0[1]));
+  real("initial", "x3", finite_number("x3"), REAL_FIELD(x0[2]));
+  real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
+  // [simulation]
+  real("simulation", "Ts", positive("Ts"), REAL_FIELD(simulation.Ts));
+  p.push_back({"simulation", "substeps", ValueType::integer,
+               integer_between("substeps", 1, static_cast<std::int64_t>(max_rk4_steps)),
+               [](Study& s, const Value& v) { s.simulation.substeps = static_cast<int>(std::get<std::int64_t>(v)); }});
+  real("simulation", "horizon", positive("horizon"), REAL_FIELD(simulation.horizon));
+  real("simulation", "u_max", positive("u_max"), REAL_FIELD(controller.u_max));
+  real("simulation", "fall_limit", open_interval("fall_limit", 0.0, std::numbers::pi / 2),
+       REAL_FIELD(simulation.fall_limit));
+  p.push_back({"simulation", "trajectory_every", ValueType::integer,
+               integer_between("trajectory_every", 1, std::numeric_limits<int>::max()),
+               [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
+  real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
+       REAL_FIELD(simulation.observer_window_start));
+}
+
+// [controller]: the laws, z' mode, observer, implementation, fixed time, and the gains.
+void add_controller_specs(std::vector<ParameterSpec>& p) {
+  const auto real = [&](std::string section, std::string name, Rule rule, std::function<void(Study&, const Value&)> set) {
+    p.push_back({std::move(section), std::move(name), ValueType::real, std::move(rule), std::move(set)});
+  };
+  // [controller]
+  p.push_back({"controller", "laws", ValueType::text_list, one_of({"fprl", "dprl", "pdprl"}),
+               [](Study& s, const Value& v) {
+                 s.laws.clear();
+                 for (const auto& l : std::get<std::vector<std::string>>(v)) s.laws.push_back(law_from(l));
+               }, false});
+  p.push_back({"controller", "law", ValueType::text, one_of({"fprl", "dprl", "pdprl"}),
+               [](Study& s, const Value& v) { s.laws = {law_from(std::get<std::string>(v))}; }});
+  p.push_back({"controller", "zdot", ValueType::text, one_of({"neglect", "exact"}),
+               [](Study& s, const Value& v) {
+                 s.controller.zdot = std::get<std::string>(v) == "exact" ? ZdotMode::exact : ZdotMode::neglect;
+               }});
+  p.push_back({"controller", "observer", ValueType::text, one_of({"none", "standard", "printed"}),
+               [](Study& s, const Value& v) {
+                 const auto& o = std::get<std::string>(v);
+                 s.controller.observer = o == "none" ? ObserverKind::none
+                                       : o == "printed" ? ObserverKind::printed
+                                                        : ObserverKind::standard;
+               }});
+  p.push_back({"controller", "implementation", ValueType::text, one_of({"continuous", "discrete"}),
+               [](Study& s, const Value& v) {
+                 s.controller.implementation = std::get<std::string>(v) == "discrete"
+                                                   ? ControllerImplementation::discrete
+                                                   : ControllerImplementation::continuous;
+               }});
+  p.push_back({"controller", "fixed_time", ValueType::boolean, any(),
+               [](Study& s, const Value& v) { s.fixed_time = std::get<bool>(v); }});
+  // The controller's real parameters: the field map is sim/controller_parameters.
+  const std::vector<std::pair<std::string, Rule>> controller_rules = {
+      {"k", positive("k")},
+      {"k1", positive("k1")},
+      {"k2", positive("k2")},
+      {"eps1", positive("eps1")},
+      {"eps2", positive("eps2")},
+      {"alpha1", open_interval("alpha1", 0.0, 1.0)},
+      {"alpha2", greater_than("alpha2", 1.0)},
+      {"beta1", greater_than("beta1", 1.0)},
+      {"beta2", open_interval("beta2", 0.0, 1.0)},
+      {"r", greater_than("r", 1.0)},
+      {"r1", open_interval("r1", 0.0, 1.0)},
+      {"lambda1", positive("lambda1")},
+      {"lambda2", positive("lambda2")},
+      {"gamma1", open_interval("gamma1", 1.0, 2.0)},
+      {"gamma2", open_interval("gamma2", 1.0, 2.0)},
+      {"p", open_interval("p", 0.0, 1.0)},
+      {"phi_s", positive("phi_s")},
+      {"obs_a", positive("obs_a")},
+      {"obs_b", positive("obs_b")},
+  };
+  for (const auto& [name, rule] : controller_rules)
+    real("controller", name, rule,
+         [name = name](Study& s, const Value& v) { controller_parameter(s.controller, name) = as_real(v); });
+}
+
 const std::vector<ParameterSpec>& parameter_specs() {
   static const std::vector<ParameterSpec> specs = [] {
     std::vector<ParameterSpec> p;
-    const auto real = [&](std::string section, std::string name, Rule rule, std::function<void(Study&, const Value&)> set) {
-      p.push_back({std::move(section), std::move(name), ValueType::real, std::move(rule), std::move(set)});
-    };
-    // [study]
-    p.push_back({"study", "name", ValueType::text, any(), [](Study& s, const Value& v) { s.name = std::get<std::string>(v); }, false});
-    p.push_back({"study", "description", ValueType::text, any(),
-                 [](Study& s, const Value& v) { s.description = std::get<std::string>(v); }, false});
-    p.push_back({"study", "seed", ValueType::integer, integer_at_least("seed", 0),
-                 [](Study& s, const Value& v) { set_study_seed(s, static_cast<std::uint64_t>(std::get<std::int64_t>(v))); }});
-    // [plant]
-    // [plant]: the type (the registry's names, read when the rule runs: a program may
-    // register its own plants) resets the parameters to that type's defaults; the
-    // parameters themselves are the type's (plant_parameter_spec).
-    p.push_back({"plant", "type", ValueType::text,
-                 [](const Value& v) -> std::optional<std::string> {
-                   const auto names = plant_type_names();
-                   return one_of(names)(v);
-                 },
-                 [](Study& s, const Value& v) {
-                   const std::uint32_t type = *find_plant_type(std::get<std::string>(v));
-                   if (type == s.plant.type) return;  // the same type keeps its parameters
-                   s.plant = default_plant_params(type);
-                   // Values given for the old type went with it, and so do their records.
-                   const auto old_parameter = [](const auto& entry) {
-                     return entry.first.starts_with("plant.") && entry.first != "plant.type";
-                   };
-                   std::erase_if(s.overridden, old_parameter);
-                   std::erase_if(s.key_locations, old_parameter);
-                 }});
-    // [initial]
-    real("initial", "x1_deg", open_interval("x1_deg", -90.0, 90.0),
-         [](Study& s, const Value& v) { s.x0[0] = radians_from_degrees(as_real(v)); });
-    real("initial", "x1", open_interval("x1", -std::numbers::pi / 2, std::numbers::pi / 2), REAL_FIELD(x0[0]));
-    real("initial", "x2", finite_number("x2"), REAL_FIELD(x0[1]));
-    real("initial", "x3", finite_number("x3"), REAL_FIELD(x0[2]));
-    real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
-    // [simulation]
-    real("simulation", "Ts", positive("Ts"), REAL_FIELD(simulation.Ts));
-    p.push_back({"simulation", "substeps", ValueType::integer,
-                 integer_between("substeps", 1, static_cast<std::int64_t>(max_rk4_steps)),
-                 [](Study& s, const Value& v) { s.simulation.substeps = static_cast<int>(std::get<std::int64_t>(v)); }});
-    real("simulation", "horizon", positive("horizon"), REAL_FIELD(simulation.horizon));
-    real("simulation", "u_max", positive("u_max"), REAL_FIELD(controller.u_max));
-    real("simulation", "fall_limit", open_interval("fall_limit", 0.0, std::numbers::pi / 2),
-         REAL_FIELD(simulation.fall_limit));
-    p.push_back({"simulation", "trajectory_every", ValueType::integer,
-                 integer_between("trajectory_every", 1, std::numeric_limits<int>::max()),
-                 [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
-    real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
-         REAL_FIELD(simulation.observer_window_start));
-    // [controller]
-    p.push_back({"controller", "laws", ValueType::text_list, one_of({"fprl", "dprl", "pdprl"}),
-                 [](Study& s, const Value& v) {
-                   s.laws.clear();
-                   for (const auto& l : std::get<std::vector<std::string>>(v)) s.laws.push_back(law_from(l));
-                 }, false});
-    p.push_back({"controller", "law", ValueType::text, one_of({"fprl", "dprl", "pdprl"}),
-                 [](Study& s, const Value& v) { s.laws = {law_from(std::get<std::string>(v))}; }});
-    p.push_back({"controller", "zdot", ValueType::text, one_of({"neglect", "exact"}),
-                 [](Study& s, const Value& v) {
-                   s.controller.zdot = std::get<std::string>(v) == "exact" ? ZdotMode::exact : ZdotMode::neglect;
-                 }});
-    p.push_back({"controller", "observer", ValueType::text, one_of({"none", "standard", "printed"}),
-                 [](Study& s, const Value& v) {
-                   const auto& o = std::get<std::string>(v);
-                   s.controller.observer = o == "none" ? ObserverKind::none
-                                         : o == "printed" ? ObserverKind::printed
-                                                          : ObserverKind::standard;
-                 }});
-    p.push_back({"controller", "implementation", ValueType::text, one_of({"continuous", "discrete"}),
-                 [](Study& s, const Value& v) {
-                   s.controller.implementation = std::get<std::string>(v) == "discrete"
-                                                     ? ControllerImplementation::discrete
-                                                     : ControllerImplementation::continuous;
-                 }});
-    p.push_back({"controller", "fixed_time", ValueType::boolean, any(),
-                 [](Study& s, const Value& v) { s.fixed_time = std::get<bool>(v); }});
-    // The controller's real parameters: the field map is sim/controller_parameters.
-    const std::vector<std::pair<std::string, Rule>> controller_rules = {
-        {"k", positive("k")},
-        {"k1", positive("k1")},
-        {"k2", positive("k2")},
-        {"eps1", positive("eps1")},
-        {"eps2", positive("eps2")},
-        {"alpha1", open_interval("alpha1", 0.0, 1.0)},
-        {"alpha2", greater_than("alpha2", 1.0)},
-        {"beta1", greater_than("beta1", 1.0)},
-        {"beta2", open_interval("beta2", 0.0, 1.0)},
-        {"r", greater_than("r", 1.0)},
-        {"r1", open_interval("r1", 0.0, 1.0)},
-        {"lambda1", positive("lambda1")},
-        {"lambda2", positive("lambda2")},
-        {"gamma1", open_interval("gamma1", 1.0, 2.0)},
-        {"gamma2", open_interval("gamma2", 1.0, 2.0)},
-        {"p", open_interval("p", 0.0, 1.0)},
-        {"phi_s", positive("phi_s")},
-        {"obs_a", positive("obs_a")},
-        {"obs_b", positive("obs_b")},
-    };
-    for (const auto& [name, rule] : controller_rules)
-      real("controller", name, rule,
-           [name = name](Study& s, const Value& v) { controller_parameter(s.controller, name) = as_real(v); });
+    add_study_and_plant_specs(p);
+    add_initial_and_simulation_specs(p);
+    add_controller_specs(p);
     add_rig_specs(p);
     return p;
   }();
