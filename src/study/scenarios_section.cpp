@@ -190,73 +190,72 @@ ScenarioAxis parse_axis(const toml::node& node, const std::string& origin, const
 
 }  // namespace
 
-ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::string& origin) {
-  ScenarioSetSpec spec;
-  spec.origin = origin;
-  for (const auto& [k, v] : section) {
-    const std::string key(k.str());
-    if (key == "default") {
-      spec.default_name = require_string(v, origin, "scenarios.default");
-      spec.default_at = where(origin, v);
-    } else if (key == "disturbances") {
-      const auto* t = v.as_table();
-      if (!t) refuse(where(origin, v), "scenarios.disturbances", "expected a table of named profiles", node_text(v));
-      for (const auto& [name, profile] : *t) {
-        const std::string path = "scenarios.disturbances." + std::string(name.str());
-        const auto* arr = profile.as_array();
-        if (!arr) refuse(where(origin, profile), path, "expected an array of terms ([] for none)", node_text(profile));
-        std::vector<DisturbanceTerm> terms;
-        for (const auto& term : *arr) terms.push_back(parse_disturbance_term(term, origin, path));
-        if (name.str() == "study")
-          refuse(where(origin, profile), path, "'study' is reserved for the [[disturbance]] list", "study");
-        spec.profiles[std::string(name.str())] = std::move(terms);
-      }
-    } else if (key == "rigs") {
-      const auto* t = v.as_table();
-      if (!t) refuse(where(origin, v), "scenarios.rigs", "expected a table of named rigs", node_text(v));
-      for (const auto& [name, profile] : *t) {
-        const std::string path = "scenarios.rigs." + std::string(name.str());
-        const auto* rig = profile.as_table();
-        if (!rig) refuse(where(origin, profile), path, "expected a table of [rig] keys", node_text(profile));
-        if (name.str() == "study" || name.str() == "ideal")
-          refuse(where(origin, profile), path, "'study' and 'ideal' are reserved rig names", std::string(name.str()));
-        spec.rigs[std::string(name.str())] = parse_rig_profile(*rig, origin, path);
-      }
-    } else if (key == "sets") {
-      const auto* t = v.as_table();
-      if (!t) refuse(where(origin, v), "scenarios.sets", "expected a table of sets ([[scenarios.sets.<name>]])", node_text(v));
-      for (const auto& [name, axes] : *t) {
-        NamedScenarioSet set;
-        set.name = std::string(name.str());
-        set.at = where(origin, axes);
-        const std::string path = "scenarios.sets." + set.name;
-        const auto* arr = axes.as_array();
-        if (!arr) refuse(set.at, path, "expected an array of axes ([[" + path + "]])", node_text(axes));
-        for (std::size_t i = 0; i < arr->size(); ++i)
-          set.axes.push_back(parse_axis(*arr->get(i), origin, path + "[" + std::to_string(i) + "]"));
-        // A factor may be varied by one axis only; x1 and x1_deg exclude each other.
-        std::vector<std::string> seen;
-        for (const ScenarioAxis& a : set.axes)
-          for (const ScenarioFactor& f : a.factors) {
-            std::string n = f.name;
-            if (n == "x1_deg") n = "x1";
-            if (std::find(seen.begin(), seen.end(), n) != seen.end())
-              refuse(f.at, f.path, "each factor in one axis of a set only (x1 and x1_deg count as one)", node_text(v));
-            seen.push_back(n);
-          }
-        double size = 1.0;
-        for (const ScenarioAxis& a : set.axes) size *= static_cast<double>(a.length);
-        if (size > static_cast<double>(max_scenarios))
-          refuse(set.at, path, "at most 1000000 scenarios per set", number_text(size));
-        spec.sets.push_back(std::move(set));
-      }
-    } else if (key == "seed") {
-      // The problem seed: read (and checked) by parse_study, before the noise terms.
-    } else {
-      refuse(where(origin, v), "scenarios." + key, "known keys: seed, default, disturbances, rigs, sets", node_text(v));
-    }
+namespace {
+
+// [scenarios.disturbances]: named disturbance profiles ("study" reserved).
+void parse_profiles(const toml::node& v, const std::string& origin, ScenarioSetSpec& spec) {
+  const auto* t = v.as_table();
+  if (!t) refuse(where(origin, v), "scenarios.disturbances", "expected a table of named profiles", node_text(v));
+  for (const auto& [name, profile] : *t) {
+    const std::string path = "scenarios.disturbances." + std::string(name.str());
+    const auto* arr = profile.as_array();
+    if (!arr) refuse(where(origin, profile), path, "expected an array of terms ([] for none)", node_text(profile));
+    std::vector<DisturbanceTerm> terms;
+    for (const auto& term : *arr) terms.push_back(parse_disturbance_term(term, origin, path));
+    if (name.str() == "study")
+      refuse(where(origin, profile), path, "'study' is reserved for the [[disturbance]] list", "study");
+    spec.profiles[std::string(name.str())] = std::move(terms);
   }
-  // Profile names used by the sets must exist.
+}
+
+// [scenarios.rigs]: named rigs ("study" and "ideal" reserved).
+void parse_rigs(const toml::node& v, const std::string& origin, ScenarioSetSpec& spec) {
+  const auto* t = v.as_table();
+  if (!t) refuse(where(origin, v), "scenarios.rigs", "expected a table of named rigs", node_text(v));
+  for (const auto& [name, profile] : *t) {
+    const std::string path = "scenarios.rigs." + std::string(name.str());
+    const auto* rig = profile.as_table();
+    if (!rig) refuse(where(origin, profile), path, "expected a table of [rig] keys", node_text(profile));
+    if (name.str() == "study" || name.str() == "ideal")
+      refuse(where(origin, profile), path, "'study' and 'ideal' are reserved rig names", std::string(name.str()));
+    spec.rigs[std::string(name.str())] = parse_rig_profile(*rig, origin, path);
+  }
+}
+
+// [[scenarios.sets.<name>]]: each set's axes; a factor in one axis only; at most
+// max_scenarios scenarios per set.
+void parse_sets(const toml::node& v, const std::string& origin, ScenarioSetSpec& spec) {
+  const auto* t = v.as_table();
+  if (!t) refuse(where(origin, v), "scenarios.sets", "expected a table of sets ([[scenarios.sets.<name>]])", node_text(v));
+  for (const auto& [name, axes] : *t) {
+    NamedScenarioSet set;
+    set.name = std::string(name.str());
+    set.at = where(origin, axes);
+    const std::string path = "scenarios.sets." + set.name;
+    const auto* arr = axes.as_array();
+    if (!arr) refuse(set.at, path, "expected an array of axes ([[" + path + "]])", node_text(axes));
+    for (std::size_t i = 0; i < arr->size(); ++i)
+      set.axes.push_back(parse_axis(*arr->get(i), origin, path + "[" + std::to_string(i) + "]"));
+    // A factor may be varied by one axis only; x1 and x1_deg exclude each other.
+    std::vector<std::string> seen;
+    for (const ScenarioAxis& a : set.axes)
+      for (const ScenarioFactor& f : a.factors) {
+        std::string n = f.name;
+        if (n == "x1_deg") n = "x1";
+        if (std::find(seen.begin(), seen.end(), n) != seen.end())
+          refuse(f.at, f.path, "each factor in one axis of a set only (x1 and x1_deg count as one)", node_text(v));
+        seen.push_back(n);
+      }
+    double size = 1.0;
+    for (const ScenarioAxis& a : set.axes) size *= static_cast<double>(a.length);
+    if (size > static_cast<double>(max_scenarios))
+      refuse(set.at, path, "at most 1000000 scenarios per set", number_text(size));
+    spec.sets.push_back(std::move(set));
+  }
+}
+
+// The names the sets use exist: rigs and disturbance profiles, and the default set.
+void check_references(const ScenarioSetSpec& spec) {
   for (const NamedScenarioSet& set : spec.sets)
     for (const ScenarioAxis& a : set.axes)
       for (const ScenarioFactor& f : a.factors)
@@ -276,8 +275,32 @@ ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::s
                                    [&](const NamedScenarioSet& s) { return s.name == *spec.default_name; });
     if (!found) refuse(spec.default_at, "scenarios.default", "the name of a set in [scenarios.sets]", '"' + *spec.default_name + '"');
   }
-  return spec;
 }
 
+}  // namespace
+
+ScenarioSetSpec parse_scenarios_section(const toml::table& section, const std::string& origin) {
+  ScenarioSetSpec spec;
+  spec.origin = origin;
+  for (const auto& [k, v] : section) {
+    const std::string key(k.str());
+    if (key == "default") {
+      spec.default_name = require_string(v, origin, "scenarios.default");
+      spec.default_at = where(origin, v);
+    } else if (key == "disturbances") {
+      parse_profiles(v, origin, spec);
+    } else if (key == "rigs") {
+      parse_rigs(v, origin, spec);
+    } else if (key == "sets") {
+      parse_sets(v, origin, spec);
+    } else if (key == "seed") {
+      // The problem seed: read (and checked) by parse_study, before the noise terms.
+    } else {
+      refuse(where(origin, v), "scenarios." + key, "known keys: seed, default, disturbances, rigs, sets", node_text(v));
+    }
+  }
+  check_references(spec);
+  return spec;
+}
 
 }  // namespace smctune
