@@ -244,32 +244,11 @@ LoadedStudy load_study_as_cli(const std::string& path, const std::vector<std::st
   return {cli::load_study_with_overrides(options), overrides};
 }
 
-StudyClass bind_study(py::module_& m) {
-  StudyClass study(m, "Study", R"(A study file (docs/study-files.md), loaded and validated as
-`smctune <verb> PATH --set ... --seed S --scenario-seed P` loads it.
+namespace {
 
-Study(path, set=[], seed=None, scenario_seed=None): `set` holds "name=value" overrides
-(docs/parameters.md), every one applied, then the study validated once; `seed` is the
-search seed (--seed), `scenario_seed` the problem seed (--scenario-seed). Raises
-smctune.StudyError (file:line:col, key, rule, value) for refused input.)");
-  study.def(py::init([](const std::string& path, const std::vector<std::string>& set, std::optional<std::int64_t> seed,
-                       std::optional<std::int64_t> scenario_seed) {
-             return std::make_shared<LoadedStudy>(load_study_as_cli(path, set, seed, scenario_seed));
-           }),
-           py::arg("path"), py::arg("set") = std::vector<std::string>{}, py::arg("seed") = py::none(),
-           py::arg("scenario_seed") = py::none())
-      .def(
-          "with_overrides",
-          [](const LoadedStudy& s, const std::vector<std::string>& set) {
-            auto copy = std::make_shared<LoadedStudy>(s);
-            apply_overrides(copy->study, set);
-            copy->overrides.insert(copy->overrides.end(), set.begin(), set.end());
-            return copy;
-          },
-          py::arg("set"),
-          "a copy with these further overrides applied (then validated once); e.g. tuned gains: "
-          "[f\"{k}={v!r}\" for k, v in tuned[\"gains\"].items()] (repr keeps every bit)")
-      .def_property_readonly("name", [](const LoadedStudy& s) { return s.study.name; })
+// The study's settings as read-only properties (docs/python.md "Study").
+void bind_study_settings(StudyClass& study) {
+  study.def_property_readonly("name", [](const LoadedStudy& s) { return s.study.name; })
       .def_property_readonly("description", [](const LoadedStudy& s) { return s.study.description; })
       .def_property_readonly("source", [](const LoadedStudy& s) { return s.study.source.string(); },
                              "the file it was read from")
@@ -316,8 +295,12 @@ smctune.StudyError (file:line:col, key, rule, value) for refused input.)");
       .def_property_readonly("default_scenario_set",
                              [](const LoadedStudy& s) { return s.study.scenarios.default_name; })
       .def_property_readonly("has_tune", [](const LoadedStudy& s) { return s.study.tune.has_value(); })
-      .def_property_readonly("has_pareto", [](const LoadedStudy& s) { return s.study.pareto.has_value(); })
-      .def("scenario_set", &scenario_set_summary, py::arg("name") = "",
+      .def_property_readonly("has_pareto", [](const LoadedStudy& s) { return s.study.pareto.has_value(); });
+}
+
+// The study's runs: a scenario set's summary, simulate, evaluate, and its repr.
+void bind_study_runs(StudyClass& study) {
+  study.def("scenario_set", &scenario_set_summary, py::arg("name") = "",
            "{name, factors, scenarios (count)} of a set of [scenarios.sets] ('' : the default)")
       .def("simulate", &simulate_study, py::arg("law") = py::none(), py::arg("scenario") = py::none(),
            py::arg("scenario_set") = "", py::arg("record_every") = py::none(),
@@ -345,6 +328,37 @@ number).)")
       .def("__repr__", [](const LoadedStudy& s) {
         return "<smctune.Study '" + s.study.name + "' from '" + s.study.source.string() + "'>";
       });
+}
+
+}  // namespace
+
+StudyClass bind_study(py::module_& m) {
+  StudyClass study(m, "Study", R"(A study file (docs/study-files.md), loaded and validated as
+`smctune <verb> PATH --set ... --seed S --scenario-seed P` loads it.
+
+Study(path, set=[], seed=None, scenario_seed=None): `set` holds "name=value" overrides
+(docs/parameters.md), every one applied, then the study validated once; `seed` is the
+search seed (--seed), `scenario_seed` the problem seed (--scenario-seed). Raises
+smctune.StudyError (file:line:col, key, rule, value) for refused input.)");
+  study.def(py::init([](const std::string& path, const std::vector<std::string>& set, std::optional<std::int64_t> seed,
+                       std::optional<std::int64_t> scenario_seed) {
+             return std::make_shared<LoadedStudy>(load_study_as_cli(path, set, seed, scenario_seed));
+           }),
+           py::arg("path"), py::arg("set") = std::vector<std::string>{}, py::arg("seed") = py::none(),
+           py::arg("scenario_seed") = py::none())
+      .def(
+          "with_overrides",
+          [](const LoadedStudy& s, const std::vector<std::string>& set) {
+            auto copy = std::make_shared<LoadedStudy>(s);
+            apply_overrides(copy->study, set);
+            copy->overrides.insert(copy->overrides.end(), set.begin(), set.end());
+            return copy;
+          },
+          py::arg("set"),
+          "a copy with these further overrides applied (then validated once); e.g. tuned gains: "
+          "[f\"{k}={v!r}\" for k, v in tuned[\"gains\"].items()] (repr keeps every bit)");
+  bind_study_settings(study);
+  bind_study_runs(study);
   return study;
 }
 
