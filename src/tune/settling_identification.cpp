@@ -118,20 +118,15 @@ SettlingCaseResult simulate_settling_case(const SettlingCase& c, const std::vect
   return out;
 }
 
-SettlingIdentification identify_settling_parameters(const std::vector<SettlingCase>& cases,
-                                                    const SettlingIdentificationSettings& s) {
-  if (cases.empty()) throw std::invalid_argument("settling identification: no case");
-  if (s.parameters.empty()) throw std::invalid_argument("settling identification: no parameter");
-  for (const auto& p : s.parameters)
-    if (!(p.lower < p.upper) || (p.log_scale && !(p.lower > 0.0)))
-      throw std::invalid_argument("settling identification: bad range of " + p.name);
-  Search search{cases, s, {}};
-  const std::size_t n = s.parameters.size();
+namespace {
 
-  // Global stage: NLopt GN_DIRECT_L (deterministic, derivative-free, divides the box
-  // where r is lowest) over the unit box, then seeded random starts; the best distinct
-  // points of both are refined by local searches.
-  SettlingIdentification out;
+using ScoredPoint = std::pair<double, std::vector<double>>;  // residual, unit-box point
+
+// Global stage: NLopt GN_DIRECT_L (deterministic, derivative-free, divides the box where
+// r is lowest) over the unit box, then seeded random starts (and the centre when neither
+// ran); every point is kept in search.evaluated.
+void global_stage(Search& search, const SettlingIdentificationSettings& s, SettlingIdentification& out) {
+  const std::size_t n = s.parameters.size();
   if (s.global_evaluations > 0) {
     nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(n));
     global.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -158,66 +153,67 @@ SettlingIdentification identify_settling_parameters(const std::vector<SettlingCa
     search.residual(y);
   }
   if (search.evaluated.empty()) search.residual(std::vector<double>(n, 0.5));  // no global stage, no start
-  std::vector<std::pair<double, std::vector<double>>> starts;
-  for (const auto& [y, r] : search.evaluated) starts.emplace_back(r, y);
-  std::stable_sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  // Distinct starts: at least 0.1 apart (max norm, unit coordinates).
-  std::vector<std::pair<double, std::vector<double>>> distinct;
-  for (const auto& st : starts) {
+}
+
+// The evaluated points by residual, and the best of them at least 0.1 apart (max norm,
+// unit coordinates), at most `count`.
+std::vector<ScoredPoint> distinct_starts(const std::vector<ScoredPoint>& sorted, std::size_t n, int count) {
+  std::vector<ScoredPoint> distinct;
+  for (const auto& st : sorted) {
     const bool near = std::any_of(distinct.begin(), distinct.end(), [&](const auto& d) {
       double gap = 0.0;
       for (std::size_t i = 0; i < n; ++i) gap = std::max(gap, std::abs(d.second[i] - st.second[i]));
       return gap < 0.1;
     });
     if (!near) distinct.push_back(st);
-    if (static_cast<int>(distinct.size()) >= s.local_searches) break;
+    if (static_cast<int>(distinct.size()) >= count) break;
   }
-  std::vector<double> best_y = starts.front().second;
-  double best = starts.front().first;
-  for (const auto& st : distinct) {
-    std::string termination;
-    auto [y, r] = search.local(st.second, std::vector<bool>(n, false), s.local_evaluations, &termination);
-    out.local_terminations.push_back("local LN_NELDERMEAD: " + termination);
-    if (r < best) {
-      best = r;
-      best_y = y;
-    }
-  }
-  // The best over every evaluation (a local search reports its own best, which is one).
+  return distinct;
+}
+
+// best <- the least residual of every evaluation so far (a local search reports its own
+// best, which is one of them).
+void best_of_evaluated(const Search& search, double& best, std::vector<double>& best_y) {
   for (const auto& [y, r] : search.evaluated)
     if (r < best) {
       best = r;
       best_y = y;
     }
+}
 
-  // Profiles.
+// Profiles: each coordinate held at profile_points values across its range, the others
+// re-optimised from the best point.
+std::vector<std::vector<SettlingProfilePoint>> profiles_of(Search& search, const SettlingIdentificationSettings& s,
+                                                           const std::vector<double>& best_y) {
+  const std::size_t n = s.parameters.size();
   std::vector<std::vector<SettlingProfilePoint>> profiles(n);
-  if (s.profile_points > 1) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < s.profile_points; ++k) {
-        std::vector<double> y = best_y;
-        y[i] = static_cast<double>(k) / static_cast<double>(s.profile_points - 1);
-        std::vector<bool> held(n, false);
-        held[i] = true;
-        const auto [py, r] = search.local(y, held, s.profile_evaluations, nullptr);
-        profiles[i].push_back({to_natural(s.parameters[i], y[i]), r});
-      }
+  if (s.profile_points <= 1) return profiles;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < s.profile_points; ++k) {
+      std::vector<double> y = best_y;
+      y[i] = static_cast<double>(k) / static_cast<double>(s.profile_points - 1);
+      std::vector<bool> held(n, false);
+      held[i] = true;
+      const auto [py, r] = search.local(y, held, s.profile_evaluations, nullptr);
+      profiles[i].push_back({to_natural(s.parameters[i], y[i]), r});
     }
   }
-  for (const auto& [y, r] : search.evaluated)
-    if (r < best) {
-      best = r;
-      best_y = y;
-    }
+  return profiles;
+}
 
-  // Spread of the consistent points.
+// The identified values, their consistent spread (every point within consistent_within of
+// the best), and the cases re-simulated at them.
+void finish_identification(const Search& search, const std::vector<SettlingCase>& cases,
+                           const SettlingIdentificationSettings& s, double best, const std::vector<double>& best_y,
+                           std::vector<std::vector<SettlingProfilePoint>> profiles, SettlingIdentification& out) {
+  const std::size_t n = s.parameters.size();
   const std::vector<double> x = search.natural(best_y);
   out.values.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     out.values[i].name = s.parameters[i].name;
     out.values[i].value = x[i];
     out.values[i].consistent_min = out.values[i].consistent_max = x[i];
-    out.values[i].profile = profiles[i];
+    out.values[i].profile = std::move(profiles[i]);
   }
   for (const auto& [y, r] : search.evaluated) {
     if (r > best + s.consistent_within) continue;
@@ -237,6 +233,41 @@ SettlingIdentification identify_settling_parameters(const std::vector<SettlingCa
     out.cases.push_back(r);
   }
   out.residual = std::sqrt(sum / (2.0 * static_cast<double>(cases.size())));
+}
+
+}  // namespace
+
+SettlingIdentification identify_settling_parameters(const std::vector<SettlingCase>& cases,
+                                                    const SettlingIdentificationSettings& s) {
+  if (cases.empty()) throw std::invalid_argument("settling identification: no case");
+  if (s.parameters.empty()) throw std::invalid_argument("settling identification: no parameter");
+  for (const auto& p : s.parameters)
+    if (!(p.lower < p.upper) || (p.log_scale && !(p.lower > 0.0)))
+      throw std::invalid_argument("settling identification: bad range of " + p.name);
+  Search search{cases, s, {}};
+  const std::size_t n = s.parameters.size();
+
+  // Global stage and random starts; the best distinct points of both refined by local searches.
+  SettlingIdentification out;
+  global_stage(search, s, out);
+  std::vector<ScoredPoint> starts;
+  for (const auto& [y, r] : search.evaluated) starts.emplace_back(r, y);
+  std::stable_sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> best_y = starts.front().second;
+  double best = starts.front().first;
+  for (const auto& st : distinct_starts(starts, n, s.local_searches)) {
+    std::string termination;
+    auto [y, r] = search.local(st.second, std::vector<bool>(n, false), s.local_evaluations, &termination);
+    out.local_terminations.push_back("local LN_NELDERMEAD: " + termination);
+    if (r < best) {
+      best = r;
+      best_y = y;
+    }
+  }
+  best_of_evaluated(search, best, best_y);
+  std::vector<std::vector<SettlingProfilePoint>> profiles = profiles_of(search, s, best_y);
+  best_of_evaluated(search, best, best_y);
+  finish_identification(search, cases, s, best, best_y, std::move(profiles), out);
   return out;
 }
 
