@@ -31,7 +31,6 @@ void run_export(const ExportOptions& o) {
   request.controller = selected.controller;
   request.model = study.plant;
   request.Ts = study.simulation.Ts;
-  request.controller.u_max = study.controller.u_max;
   request.precision = o.precision == "float" ? CPrecision::single_precision : CPrecision::double_precision;
   const Provenance p = gather_provenance(0, false, study);
   request.provenance = {"Study: " + study.name + " (" + study.origin() + ")",

@@ -17,6 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/tuned_controller.hpp"
+#include "codegen/c_controller.hpp"
 #include "codegen/software_in_the_loop.hpp"
 #include "report/atomic_file.hpp"
 #include "util/study_error.hpp"
@@ -66,7 +67,7 @@ void run_sil(const SilOptions& o) {
   const double controller_Ts = object.symbol<double (*)()>(o.library, "smctune_controller_ts")();
   // The library built from another study's export would be compared with the wrong
   // controller: what it measures and its sample period must be the study's.
-  const int study_measured = selected.controller.velocity.kind == VelocityEstimate::exact ? 4 : 2;
+  const int study_measured = measured_channels(selected.controller);
   if (api.measured != study_measured)
     throw StudyError("--controller: rule SMCTUNE_MEASURED of the study's controller (" + std::to_string(study_measured) +
                      "), got " + std::to_string(api.measured) + " in " + o.library);

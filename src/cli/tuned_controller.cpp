@@ -11,7 +11,7 @@ namespace smctune::cli {
 
 namespace fs = std::filesystem;
 
-ControllerSpec tuned_gains(const Study& study, const fs::path& tuned_json) {
+ControllerSpec tuned_gains(const Study& study, const fs::path& tuned_json, const std::vector<std::string>& then) {
   const nlohmann::json t = read_run_json(tuned_json);
   if (!t.contains("gains") || !t["gains"].is_object())
     throw StudyError(tuned_json.string() + ": key 'gains': rule an object of gains, got none");
@@ -26,6 +26,7 @@ ControllerSpec tuned_gains(const Study& study, const fs::path& tuned_json) {
     os << name << "=" << value.get<double>();
     assignments.push_back(os.str());
   }
+  assignments.insert(assignments.end(), then.begin(), then.end());
   try {
     apply_overrides(with, assignments);
   } catch (const StudyError& e) {
@@ -49,12 +50,7 @@ SelectedController select_controller(const CommonOptions& options, const std::st
     const nlohmann::json t = read_run_json(tuned_json);
     if (t.contains("law") && t["law"].is_string()) tuned_law = parse_law_kind(t["law"].get<std::string>());
     if (!tuned_law) throw StudyError(tuned_json.string() + ": key 'law': rule one of {fprl, dprl, pdprl}, got none");
-    s.controller = tuned_gains(s.study, tuned_json);
-    // A --set of a gain wins over tuned.json's (applied again on top of the tuned gains).
-    Study with_tuned = s.study;
-    with_tuned.controller = s.controller;
-    apply_overrides(with_tuned, options.overrides);
-    s.controller = with_tuned.controller;
+    s.controller = tuned_gains(s.study, tuned_json, options.overrides);  // a --set of a gain wins
     s.gains_from = tuned_json.string();
   } else {
     s.study = load_study_with_overrides(options);

@@ -5,14 +5,17 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 
 namespace smctune::cli {
 
 /// The tuned gains of tuned.json applied to `study` as --set overrides would be: the same
-/// rules (a gain of -5 or a broken continuity constraint is refused, file named).
-ControllerSpec tuned_gains(const Study& study, const std::filesystem::path& tuned_json);
+/// rules (a gain of -5 or a broken continuity constraint is refused, file named); `then`:
+/// further name=value overrides applied after them (the command line's, which win).
+ControllerSpec tuned_gains(const Study& study, const std::filesystem::path& tuned_json,
+                           const std::vector<std::string>& then = {});
 
 struct SelectedController {
   Study study;                  // the study (the run folder's copy, or the file), overrides applied

@@ -129,6 +129,10 @@ int count(const std::string& text, const std::regex& pattern) {
 
 }  // namespace
 
+int measured_channels(const ControllerSpec& controller) {
+  return controller.velocity.kind == VelocityEstimate::exact ? 4 : 2;
+}
+
 std::string c_literal(double v, CPrecision precision) {
   if (std::isinf(v)) return v > 0 ? "INFINITY" : "(-INFINITY)";
   char text[64];
@@ -145,17 +149,27 @@ std::string c_literal(double v, CPrecision precision) {
 
 namespace {
 
+// What the controller's settings decide about the code's shape, derived once.
+struct CodeShape {
+  bool positions_only;    // a rig's estimator: y holds positions, velocities estimated (SMCTUNE_MEASURED 2)
+  bool levant;            // that estimator is Levant's differentiator
+  bool exact_zdot;        // z' exact: q, g2 and the singularity test
+  bool observer;          // an observer (none: d_hat = 0)
+  const char* real_name;  // "double" or "float"
+};
+
+CodeShape shape_of(const ControllerSpec& c, CPrecision precision) {
+  return {measured_channels(c) == 2, c.velocity.kind == VelocityEstimate::levant, c.zdot == ZdotMode::exact,
+          c.observer != ObserverKind::none, precision == CPrecision::single_precision ? "float" : "double"};
+}
+
 // The header's comment: what the controller is, its provenance, the plant's coordinates,
 // the step's equations with the paper's numbers, the saturation, the units, the use.
 std::string header_comment(const CControllerRequest& rq, const RegisteredPlant& plant) {
   const ControllerSpec& c = rq.controller;
-  const CPrecision pr = rq.precision;
-  const bool exact_zdot = c.zdot == ZdotMode::exact;
   const VelocityEstimatorSettings& ve = c.velocity;
-  const bool positions_only = ve.kind != VelocityEstimate::exact;
-  const std::string real_name = pr == CPrecision::single_precision ? "float" : "double";
-  std::string h;
-  h = "/* smctune_controller.h: the decoupled terminal sliding-mode controller (DTSMC) of\n"
+  const CodeShape k = shape_of(c, rq.precision);
+  std::string h = "/* smctune_controller.h: the decoupled terminal sliding-mode controller (DTSMC) of\n"
                   " * \"A decoupled terminal sliding mode control with a piecewise double power reaching law and\n"
                   " * a super-twisting disturbance observer\" for a fourth-order underactuated system, as tuned by\n"
                   " * smctune and written by `smctune export` (docs/export.md). C99, <math.h> only, no heap, no\n"
@@ -167,22 +181,22 @@ std::string header_comment(const CControllerRequest& rq, const RegisteredPlant& 
        " (" + str(plant.input.unit) + ") in the model's sign convention (docs/model.md).\n";
   h += " * Law " + std::string(to_string(c.law)) + ", z' " + std::string(to_string(c.zdot)) + ", observer " +
        std::string(to_string(c.observer)) + ", velocities " + std::string(to_string(ve.kind)) + ", arithmetic in " +
-       real_name + ".\n *\n";
+       k.real_name + ".\n *\n";
   // The equations of one step, with the paper's numbers (docs/model.md, docs/corrections.md).
   const char* law_text = c.law == LawKind::fprl   ? "FPRL (35): R = k s + k2 |s|^r1 sgn s"
                          : c.law == LawKind::dprl ? "DPRL (36): R = (k1 |s|^r + k2 |s|^r1) sgn s"
                                                   : "PDPRL (13)/(37): three pieces in |s|, switching at 1 and 1/e";
   h += " * One step (the paper's equation numbers):\n";
-  if (positions_only)
+  if (k.positions_only)
     h += " *   x2, x4 from the measured x1, x3 by the " + std::string(to_string(ve.kind)) + " estimator\n";
   h += " *   f1, b1, f2, b2 of the nominal model at (x1..x4), form (1)-(4)\n"
        " *   s2 = lambda2 |x3|^gamma2 sgn x3 + x4 (6); z = p sat(s2 / phi_s) (7)-(8);\n"
        " *   s1 = lambda1 |x1 - z|^gamma1 sgn(x1 - z) + x2 (5)\n";
   h += std::string(" *   reaching law ") + law_text + "\n";
-  if (c.observer != ObserverKind::none)
+  if (k.observer)
     h += std::string(" *   d_hat: the ") + (c.observer == ObserverKind::printed ? "printed" : "corrected") +
          " super-twisting observer (26), one explicit Euler step per sample\n";
-  h += exact_zdot ? " *   u = -[c x2 - c q g2 + f1 + d_hat + R(s1)] / (b1 - c q b2), (29) with its sign corrected, z' exact\n"
+  h += k.exact_zdot ? " *   u = -[c x2 - c q g2 + f1 + d_hat + R(s1)] / (b1 - c q b2), (29) with its sign corrected, z' exact\n"
                   : " *   u = -[c x2 + f1 + d_hat + R(s1)] / b1, (29) with its sign corrected, z' neglected\n";
   h += " *   c = lambda1 gamma1 |x1 - z|^(gamma1 - 1)\n";
   char saturation[160];
@@ -204,21 +218,16 @@ std::string header_comment(const CControllerRequest& rq, const RegisteredPlant& 
 
 // The header's declarations: the macros, the state struct, the functions.
 std::string header_declarations(const CControllerRequest& rq, const ObserverCode& obs) {
-  const ControllerSpec& c = rq.controller;
-  const CPrecision pr = rq.precision;
-  const VelocityEstimatorSettings& ve = c.velocity;
-  const bool positions_only = ve.kind != VelocityEstimate::exact;
-  const std::string real_name = pr == CPrecision::single_precision ? "float" : "double";
-  std::string h;
-  h += " */\n#ifndef SMCTUNE_CONTROLLER_H\n#define SMCTUNE_CONTROLLER_H\n\n";
+  const CodeShape k = shape_of(rq.controller, rq.precision);
+  std::string h = " */\n#ifndef SMCTUNE_CONTROLLER_H\n#define SMCTUNE_CONTROLLER_H\n\n";
   char ts_text[128];
   std::snprintf(ts_text, sizeof ts_text, "#define SMCTUNE_TS %s /* sample period, s (%.17g) */\n", c_literal(rq.Ts, CPrecision::double_precision).c_str(), rq.Ts);
   h += ts_text;
-  h += positions_only ? "#define SMCTUNE_MEASURED 2 /* y[0] = x1, y[1] = x3: measured positions; velocities estimated */\n"
+  h += k.positions_only ? "#define SMCTUNE_MEASURED 2 /* y[0] = x1, y[1] = x3: measured positions; velocities estimated */\n"
                       : "#define SMCTUNE_MEASURED 4 /* y = x1, x2, x3, x4: the measured state */\n";
-  h += "\ntypedef " + real_name + " smctune_real;\n\ntypedef struct {\n  int started;  /* 0 until the first step after a reset */\n";
-  if (positions_only) {
-    if (ve.kind == VelocityEstimate::levant)
+  h += std::string("\ntypedef ") + k.real_name + " smctune_real;\n\ntypedef struct {\n  int started;  /* 0 until the first step after a reset */\n";
+  if (k.positions_only) {
+    if (k.levant)
       h += "  smctune_real z0_1, z1_1, z0_3, z1_3;  /* Levant differentiators of x1, x3 */\n";
     else
       h += "  smctune_real y1_prev, y3_prev;  /* previous positions */\n";
@@ -242,18 +251,15 @@ std::string header_declarations(const CControllerRequest& rq, const ObserverCode
 std::string constants_text(const CControllerRequest& rq, const RegisteredPlant& plant) {
   const ControllerSpec& c = rq.controller;
   const CPrecision pr = rq.precision;
-  const bool exact_zdot = c.zdot == ZdotMode::exact;
   const VelocityEstimatorSettings& ve = c.velocity;
-  const bool positions_only = ve.kind != VelocityEstimate::exact;
-  std::string src;
-  src += "/* Sample period and the estimator's factors. */\n";
-  const bool levant = positions_only && ve.kind == VelocityEstimate::levant;
-  if (c.observer != ObserverKind::none || levant) src += constant("TS", rq.Ts, pr, "Ts, s");
-  if (positions_only) {
-    if (!levant) src += constant("INV_TS", 1.0 / rq.Ts, pr, "1/Ts, 1/s");
+  const CodeShape k = shape_of(c, pr);
+  std::string src = "/* Sample period and the estimator's factors. */\n";
+  if (k.observer || k.levant) src += constant("TS", rq.Ts, pr, "Ts, s");
+  if (k.positions_only) {
+    if (!k.levant) src += constant("INV_TS", 1.0 / rq.Ts, pr, "1/Ts, 1/s");
     if (ve.kind == VelocityEstimate::filtered_difference)
       src += constant("FILTER_A", rq.Ts / (ve.tau + rq.Ts), pr, "Ts/(tau + Ts), the low-pass factor");
-    if (ve.kind == VelocityEstimate::levant) {
+    if (k.levant) {
       src += constant("LEVANT_MINUS_K0_1", -(ve.levant_lambda0 * std::sqrt(ve.levant_L1)), pr, "-lambda0 L1^(1/2)");
       src += constant("LEVANT_K1_1", ve.levant_lambda1 * ve.levant_L1, pr, "lambda1 L1");
       src += constant("LEVANT_MINUS_K0_3", -(ve.levant_lambda0 * std::sqrt(ve.levant_L3)), pr, "-lambda0 L3^(1/2)");
@@ -270,10 +276,10 @@ std::string constants_text(const CControllerRequest& rq, const RegisteredPlant& 
          constant("SURFACE_P", c.surfaces.p, pr, "p, amplitude of z (rad)") +
          constant("PHI_S", c.surfaces.phi_s, pr, "phi_s, boundary layer of s2");
   src += "\n/* Reaching law. */\n" + law_constants(c, pr);
-  if (c.observer != ObserverKind::none)
+  if (k.observer)
     src += "\n/* Observer (26). */\n" + constant("OBS_A", c.observer_gains.obs_a, pr, "a") +
            constant("OBS_B", c.observer_gains.obs_b, pr, "b");
-  if (exact_zdot) src += constant("SINGULAR_TOL", DecoupledTerminalSmc<PiecewiseDoublePowerLaw, ZdotMode::exact>::singular_tolerance, pr, "the exact loop's singularity tolerance");
+  if (k.exact_zdot) src += constant("SINGULAR_TOL", DecoupledTerminalSmc<PiecewiseDoublePowerLaw, ZdotMode::exact>::singular_tolerance, pr, "the exact loop's singularity tolerance");
   if (std::isfinite(c.u_max)) src += constant("U_MAX", c.u_max, pr, "actuator limit, units of u");
   return src;
 }
@@ -281,11 +287,9 @@ std::string constants_text(const CControllerRequest& rq, const RegisteredPlant& 
 // The sign helpers each step needs and the plant type's terms as a C function (x_i
 // declared only where its text uses them: no unused variable).
 std::string helpers_and_terms_text(const ControllerSpec& c, const RegisteredPlant& plant) {
-  const VelocityEstimatorSettings& ve = c.velocity;
-  const bool positions_only = ve.kind != VelocityEstimate::exact;
-  std::string src;
-  src += "\ntypedef struct {\n  real f1, b1, f2, b2;\n} terms;\n\n";
-  if (c.observer != ObserverKind::none || (positions_only && ve.kind == VelocityEstimate::levant))
+  const CodeShape k = shape_of(c, CPrecision::double_precision);
+  std::string src = "\ntypedef struct {\n  real f1, b1, f2, b2;\n} terms;\n\n";
+  if (k.observer || k.levant)
     src += "static real sign_of(real v) { return v > R(0.0) ? R(1.0) : (v < R(0.0) ? R(-1.0) : R(0.0)); }\n";
   src += "static real with_sign_of(real s, real magnitude) {\n"
          "  return s > R(0.0) ? magnitude : (s < R(0.0) ? -magnitude : R(0.0));\n}\n\n";
@@ -309,12 +313,10 @@ std::string helpers_and_terms_text(const ControllerSpec& c, const RegisteredPlan
 }
 
 // reset() and the three accessors.
-std::string reset_text(const VelocityEstimatorSettings& ve) {
-  const bool positions_only = ve.kind != VelocityEstimate::exact;
-  std::string src;
-  src += "void smctune_controller_reset(smctune_controller_state *s, const double y0[4]) {\n  s->started = 0;\n";
-  if (positions_only) {
-    if (ve.kind == VelocityEstimate::levant)
+std::string reset_text(const CodeShape& k) {
+  std::string src = "void smctune_controller_reset(smctune_controller_state *s, const double y0[4]) {\n  s->started = 0;\n";
+  if (k.positions_only) {
+    if (k.levant)
       src += "  s->z0_1 = (real)y0[0];\n  s->z1_1 = R(0.0);\n  s->z0_3 = (real)y0[1];\n  s->z1_3 = R(0.0);\n";
     else
       src += "  s->y1_prev = (real)y0[0];\n  s->y3_prev = (real)y0[1];\n";
@@ -330,11 +332,10 @@ std::string reset_text(const VelocityEstimatorSettings& ve) {
 
 // step(): estimator, terms, observer estimate, surfaces, law, control, observer update.
 std::string step_text(const ControllerSpec& c, const ObserverCode& obs) {
-  const bool exact_zdot = c.zdot == ZdotMode::exact;
   const VelocityEstimatorSettings& ve = c.velocity;
-  const bool positions_only = ve.kind != VelocityEstimate::exact;
+  const CodeShape k = shape_of(c, CPrecision::double_precision);
   std::string step = "double smctune_controller_step(smctune_controller_state *s, const double y[4]) {\n";
-  if (positions_only) {
+  if (k.positions_only) {
     step += "  /* Velocities from the measured positions (" + std::string(to_string(ve.kind)) + "). */\n";
     step += "  const real x1 = (real)y[0];\n  const real x3 = (real)y[1];\n";
     step += estimator_code(ve, "1") + estimator_code(ve, "3");
@@ -343,7 +344,7 @@ std::string step_text(const ControllerSpec& c, const ObserverCode& obs) {
     step += "  const real x1 = (real)y[0];\n  const real x2 = (real)y[1];\n  const real x3 = (real)y[2];\n  const real x4 = (real)y[3];\n";
   }
   step += "  const real x[4] = {x1, x2, x3, x4};\n  terms t;\n";
-  if (c.observer != ObserverKind::none) step += "  if (!s->started) { /* the observer starts at the first estimate, d_hat = 0 */\n" + obs.start + "  }\n";
+  if (k.observer) step += "  if (!s->started) { /* the observer starts at the first estimate, d_hat = 0 */\n" + obs.start + "  }\n";
   step += "  s->started = 1;\n  model_terms(x, SIN(x1), COS(x1), &t);\n";
   step += "  /* Observer estimate of the lumped disturbance d of (25). */\n" + obs.estimate;
   step += "  /* Surfaces (5)-(8) and the factors of the control: c = ds1/dx1, q = dz/ds2. */\n"
@@ -359,9 +360,9 @@ std::string step_text(const ControllerSpec& c, const ObserverCode& obs) {
           "  const real s1 = LAMBDA1 * COPYSIGN(pow_e, e) + x2;\n"
           "  const real cf = ae > R(0.0) ? LAMBDA1 * GAMMA1 * (pow_e / ae) : R(0.0);\n";
   step += "  /* Control (29), corrected sign: u = -[c x2 + f1 + d_hat + R(s1)] / b1";
-  step += exact_zdot ? ", z' exact: -[... - c q g2] / (b1 - c q b2). */\n" : " (z' neglected). */\n";
+  step += k.exact_zdot ? ", z' exact: -[... - c q g2] / (b1 - c q b2). */\n" : " (z' neglected). */\n";
   step += "  real numerator = cf * x2 + t.f1 + d_hat + reaching_rate(s1);\n  real denominator = t.b1;\n  int singular = 0;\n";
-  if (exact_zdot)
+  if (k.exact_zdot)
     step += "  {\n    const real q = in_layer ? SURFACE_P / PHI_S : R(0.0);\n"
             "    const real pow_x3_m1 = ax3 > R(0.0) ? pow_x3 / ax3 : R(0.0);\n"
             "    const real g2 = LAMBDA2 * GAMMA2 * pow_x3_m1 * x4 + t.f2;\n"
@@ -370,7 +371,7 @@ std::string step_text(const ControllerSpec& c, const ObserverCode& obs) {
   step += "  real u = -numerator / denominator;\n";
   if (std::isfinite(c.u_max)) step += "  u = u < -U_MAX ? -U_MAX : (U_MAX < u ? U_MAX : u);\n";
   step += "  if (singular) u = R(0.0);\n";
-  if (c.observer != ObserverKind::none)
+  if (k.observer)
     step += "  /* The observer's Euler step over the period, with the known part f1 + b1 u of x2'. */\n"
             "  const real known = t.f1 + t.b1 * u;\n" + obs.step;
   step += "  return (double)u;\n}\n";
@@ -399,14 +400,14 @@ CControllerSource c_controller_source(const CControllerRequest& rq) {
   const ControllerSpec& c = rq.controller;
   const ObserverCode obs = observer_code(c.observer);
   CControllerSource out;
-  out.measured = c.velocity.kind != VelocityEstimate::exact ? 2 : 4;
+  out.measured = measured_channels(c);
   const std::string step = step_text(c, obs);
   count_operations(step + law_code(c) + std::string(plant.c_terms), out);
   out.header = header_comment(rq, plant) + header_declarations(rq, obs);
   const std::string src = "/* smctune_controller.c: see smctune_controller.h. Generated; edit the study, not this file. */\n"
                           "#include <math.h>\n\n#include \"smctune_controller.h\"\n\n" +
                           math_prelude(rq.precision) + exponent_prelude + "\n" + constants_text(rq, plant) +
-                          helpers_and_terms_text(c, plant) + reset_text(c.velocity) + step +
+                          helpers_and_terms_text(c, plant) + reset_text(shape_of(c, rq.precision)) + step +
                           "\n/* One step, over every branch (an upper bound): " + std::to_string(out.pow_calls) + " pow, " +
                           std::to_string(out.sqrt_calls) + " sqrt, " + std::to_string(out.trig_calls) + " sin/cos, " +
                           std::to_string(out.arithmetic) + " add, subtract, multiply or divide. */\n";

@@ -42,6 +42,10 @@ struct CControllerSource {
   int pow_calls = 0, sqrt_calls = 0, trig_calls = 0, arithmetic = 0;
 };
 
+/// SMCTUNE_MEASURED of the controller: 4 (the state) with exact velocities, 2 (the
+/// positions x1, x3) with a rig's velocity estimator.
+int measured_channels(const ControllerSpec& controller);
+
 /// The C source of `request`. Throws std::invalid_argument when the plant type has no C
 /// model (RegisteredPlant::c_terms empty) or Ts is not positive and finite.
 CControllerSource c_controller_source(const CControllerRequest& request);

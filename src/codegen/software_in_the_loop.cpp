@@ -9,10 +9,11 @@ namespace smctune {
 CApiController::CApiController(const CControllerApi& api) : api_(api), state_(api.state_bytes ? api.state_bytes() : 0) {}
 
 double CApiController::command(long n, const PlantState<double>& seen) {
-  const double y[4] = {seen[0], api_.measured == 2 ? seen[2] : seen[1], api_.measured == 2 ? 0.0 : seen[2],
-                       api_.measured == 2 ? 0.0 : seen[3]};
-  if (n == 0) api_.reset(state_.data(), y);
-  return api_.step(state_.data(), y);
+  // SMCTUNE_MEASURED 2: the positions x1, x3 only; 4: the state as the sensors give it.
+  const PlantState<double> y =
+      api_.measured == 2 ? PlantState<double>{seen[0], seen[2], 0.0, 0.0} : seen;
+  if (n == 0) api_.reset(state_.data(), y.data());
+  return api_.step(state_.data(), y.data());
 }
 
 namespace {

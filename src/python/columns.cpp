@@ -39,21 +39,16 @@ py::object flag_column(const std::vector<bool>& values) {
   return out;
 }
 
-std::vector<double> numbers_of(const py::handle& sequence, bool& one_dimensional) {
-  one_dimensional = true;
+std::optional<std::vector<double>> numbers_of(const py::handle& sequence) {
   if (numpy_available()) {
     const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(sequence);
-    if (!array || array.ndim() != 1) {
-      one_dimensional = false;
-      return {};
-    }
+    if (!array || array.ndim() != 1) return std::nullopt;
     return std::vector<double>(array.data(), array.data() + array.size());
   }
   try {
     return sequence.cast<std::vector<double>>();
   } catch (const py::cast_error&) {
-    one_dimensional = false;
-    return {};
+    return std::nullopt;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pybind11/pybind11.h>
@@ -56,11 +57,11 @@ struct CostFunction {
   // decision_of_gains).
   std::vector<double> decision(const py::handle& point) const {
     if (py::isinstance<py::dict>(point)) return decision_of_gains(point.cast<py::dict>());
-    bool one_dimensional = false;
-    std::vector<double> y = numbers_of(point, one_dimensional);
-    if (!one_dimensional)
+    std::optional<std::vector<double>> numbers = numbers_of(point);
+    if (!numbers)
       throw StudyError("y: rule a 1-D sequence of " + std::to_string(problem.space.dimension()) +
                        " numbers in [0, 1] or a dict of gains");
+    std::vector<double> y = std::move(*numbers);
     if (y.size() != problem.space.dimension())
       throw StudyError("y: " + std::to_string(y.size()) + " numbers, expected " +
                        std::to_string(problem.space.dimension()) + " (the dimension of the search space)");

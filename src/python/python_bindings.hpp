@@ -42,8 +42,8 @@ bool numpy_available();
 pybind11::object number_column(const std::vector<double>& values);
 pybind11::object flag_column(const std::vector<bool>& values);
 /// The numbers of a 1-D sequence (a numpy array, list or tuple of numbers);
-/// one_dimensional false (and nothing) for anything else.
-std::vector<double> numbers_of(const pybind11::handle& sequence, bool& one_dimensional);
+/// nothing for anything else.
+std::optional<std::vector<double>> numbers_of(const pybind11::handle& sequence);
 
 /// The Python value of a JSON document: dict, list, str, int, float, bool, None (every
 /// double the same bits).

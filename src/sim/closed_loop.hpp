@@ -70,10 +70,10 @@
 
 namespace smctune {
 
-/// What run_closed_loop reports per lane (T = double: one run).
 /// The default `external` of run_closed_loop: none, u_n is the library controller's.
 struct NoExternalController {};
 
+/// What run_closed_loop reports per lane (T = double: one run).
 template <class T>
 struct LaneRunResult {
   T status;                          // static_cast<double>(SimulationStatus), per lane
