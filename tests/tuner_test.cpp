@@ -17,6 +17,7 @@
 #include "report/evaluation_log.hpp"
 #include "study/study.hpp"
 #include "support/cli_runner.hpp"
+#include "support/toy_tuning_problem.hpp"
 #include "tune/constraint_residuals.hpp"
 #include "tune/tuner.hpp"
 
@@ -25,39 +26,12 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string kStudy = R"([study]
-name = "toy"
-[controller]
-laws = ["pdprl"]
-k = 2.0
-k1 = 2.0
-k2 = 6.0
-eps1 = 5.0
-eps2 = 5.0
-lambda1 = 0.6
-gamma1 = 1.05
-)";
+using test::MemoryCheckpoint;
 
-// Optimum lambda1 = 3, gamma1 = 1.6, k = 5: in unit-box coordinates (lambda1 in [0.5, 10],
-// gamma1 in [1.05, 1.95], k in [0.1, 100] log) the three are (0.263, 0.611, 0.566).
-const std::string kSpace = R"([tune.free]
-lambda1 = { lower = 0.5, upper = 10.0 }
-gamma1 = { lower = 1.05, upper = 1.95 }
-k = { lower = 0.1, upper = 100.0, log = true }
-)";
+// Problem: the toy study with `tune_table` appended.
+test::ToyProblem problem(const std::string& tune_table) { return test::toy_problem(tune_table); }
 
-struct Problem {
-  Study study;
-  TuneSettings settings;
-  ParameterSpace space;
-};
-
-Problem problem(const std::string& tune_table) {
-  Study study = parse_study(kStudy + tune_table, "toy.toml");
-  TuneSettings settings = study.tune.value();
-  ParameterSpace space = ParameterSpace::build(study.controller, study.fixed_time, settings);
-  return {std::move(study), std::move(settings), std::move(space)};
-}
+const std::string& kSpace = test::kToySpace;
 
 // A smooth bowl, minimum 0 at the optimum, scaled so a unit-box step of 0.01 costs ~1e-4.
 double bowl(const ControllerSpec& c) {
@@ -118,7 +92,7 @@ TEST_CASE("every algorithm reaches the known optimum of a toy cost", "[tune][tun
   };
   for (const Case& c : cases) {
     DYNAMIC_SECTION(c.algorithm) {
-      const Problem p = problem("[tune]\n" + kSpace + stage(c.algorithm, c.evaluations, c.extra));
+      const test::ToyProblem p = problem("[tune]\n" + kSpace + stage(c.algorithm, c.evaluations, c.extra));
       const TuningCost cost = toy_cost(c.rippled ? rippled : bowl);
       TuneRunOptions options;
       options.seed = 3;
@@ -134,7 +108,7 @@ TEST_CASE("every algorithm reaches the known optimum of a toy cost", "[tune][tun
 }
 
 TEST_CASE("a local search polishes a global one (two-stage pipeline)", "[tune][tuner]") {
-  const Problem p = problem("[tune]\n" + kSpace + stage("GN_DIRECT_L", 300) + stage("LN_BOBYQA", 300));
+  const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("GN_DIRECT_L", 300) + stage("LN_BOBYQA", 300));
   TuneRunOptions options;
   const TuneSummary s = run_tuner(p.space, toy_cost(bowl), p.settings, options);
   REQUIRE(s.stages.size() == 2);
@@ -147,7 +121,7 @@ TEST_CASE("a local search polishes a global one (two-stage pipeline)", "[tune][t
 }
 
 TEST_CASE("NaN and inf costs never reach NLopt and the best cost is finite", "[tune][tuner]") {
-  const Problem p = problem("[tune]\nnonfinite_cost = 1e6\n" + kSpace + stage("GN_CRS2_LM", 300) + stage("LN_SBPLX", 200));
+  const test::ToyProblem p = problem("[tune]\nnonfinite_cost = 1e6\n" + kSpace + stage("GN_CRS2_LM", 300) + stage("LN_SBPLX", 200));
   TuningCost cost;
   cost.objective_names = {"value"};
   // NaN for lambda1 > 5 (half the box), inf for k < 0.5.
@@ -168,7 +142,7 @@ TEST_CASE("NaN and inf costs never reach NLopt and the best cost is finite", "[t
 }
 
 TEST_CASE("an exception inside an evaluation stops the run and is reported", "[tune][tuner]") {
-  const Problem p = problem("[tune]\n" + kSpace + stage("LN_BOBYQA", 500) + stage("LN_SBPLX", 500));
+  const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("LN_BOBYQA", 500) + stage("LN_SBPLX", 500));
   int calls = 0;
   TuningCost cost;
   cost.objective_names = {};
@@ -193,7 +167,7 @@ TEST_CASE("an exception inside an evaluation stops the run and is reported", "[t
 TEST_CASE("equality mode keeps the continuity residual within its tolerance", "[tune][tuner]") {
   for (const std::string algorithm : {"LN_COBYLA", "AUGLAG"}) {
     DYNAMIC_SECTION(algorithm) {
-      const Problem p = problem(R"([tune]
+      const test::ToyProblem p = problem(R"([tune]
 constraint = "equality"
 equality_tolerance = 1e-6
 [tune.free]
@@ -221,7 +195,7 @@ eps2 = { lower = 0.5, upper = 20.0 }
 }
 
 TEST_CASE("resume from a truncated log replays it and ends with the same bits", "[tune][tuner][resume]") {
-  const Problem p = problem("[tune]\n" + kSpace + stage("GN_CRS2_LM", 150) + stage("LN_NELDERMEAD", 100));
+  const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("GN_CRS2_LM", 150) + stage("LN_NELDERMEAD", 100));
   const std::string dir = test::temporary_directory("tuner-resume");
   const std::string full_path = dir + "/full.log", cut_path = dir + "/cut.log";
   int calls = 0;
@@ -273,7 +247,7 @@ TEST_CASE("resume from a truncated log replays it and ends with the same bits", 
 }
 
 TEST_CASE("an interrupt stops the run after the evaluation in progress", "[tune][tuner]") {
-  const Problem p = problem("[tune]\n" + kSpace + stage("GN_CRS2_LM", 500) + stage("LN_BOBYQA", 100));
+  const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("GN_CRS2_LM", 500) + stage("LN_BOBYQA", 100));
   std::atomic<bool> interrupt{false};
   int calls = 0;
   TuningCost cost;
@@ -293,7 +267,7 @@ TEST_CASE("an interrupt stops the run after the evaluation in progress", "[tune]
 }
 
 TEST_CASE("the same seed gives the same path, another seed another one", "[tune][tuner]") {
-  const Problem p = problem("[tune]\n" + kSpace + stage("GN_CRS2_LM", 120));
+  const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("GN_CRS2_LM", 120));
   TuneRunOptions o;
   o.seed = 5;
   const TuneSummary a = run_tuner(p.space, toy_cost(rippled), p.settings, o);
@@ -309,7 +283,7 @@ TEST_CASE("the same seed gives the same path, another seed another one", "[tune]
 
 TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so", "[tune][tuner]") {
   SECTION("time budget of the run") {
-    const Problem p = problem("[tune]\nmax_time = 0.3\n" + kSpace + stage("GN_CRS2_LM", 100000));
+    const test::ToyProblem p = problem("[tune]\nmax_time = 0.3\n" + kSpace + stage("GN_CRS2_LM", 100000));
     TuningCost cost;
     cost.evaluate = [](const ControllerSpec& c) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -323,7 +297,7 @@ TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so
     CHECK(s.history.size() < 100);
   }
   SECTION("tolerance") {
-    const Problem p = problem("[tune]\n" + kSpace + stage("LN_NELDERMEAD", 100000, "ftol_rel = 1e-9\n"));
+    const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("LN_NELDERMEAD", 100000, "ftol_rel = 1e-9\n"));
     TuningCost cost;  // minimum 1, so a relative tolerance is meaningful
     cost.evaluate = [](const ControllerSpec& c) { return CostSample{1.0 + bowl(c), {}}; };
     const TuneSummary s = run_tuner(p.space, cost, p.settings, TuneRunOptions{});
@@ -332,24 +306,13 @@ TEST_CASE("budgets: evaluations, time and tolerance each stop a stage and say so
     CHECK(s.history.size() < 1000);
   }
   SECTION("evaluations") {
-    const Problem p = problem("[tune]\n" + kSpace + stage("LN_SBPLX", 37));
+    const test::ToyProblem p = problem("[tune]\n" + kSpace + stage("LN_SBPLX", 37));
     const TuneSummary s = run_tuner(p.space, toy_cost(rippled), p.settings, TuneRunOptions{});
     CHECK(s.termination.reason == TuneTermination::evaluation_budget);
     CHECK(s.history.size() == 37);
   }
 }
 
-namespace {
-
-// An in-memory checkpoint: records appended, optionally replayed.
-struct MemoryCheckpoint final : EvaluationCheckpoint {
-  std::vector<EvaluationRecord> records, to_replay;
-  const std::vector<EvaluationRecord>& replay() const override { return to_replay; }
-  void append(const EvaluationRecord& r) override { records.push_back(r); }
-  void sync() override {}
-};
-
-}  // namespace
 
 TEST_CASE("pagmo stages (cmaes, xnes, sade, pso) reach the toy optimum, spend their cap exactly, repeat and replay",
           "[tune][tuner][pagmo]") {
@@ -367,7 +330,7 @@ TEST_CASE("pagmo stages (cmaes, xnes, sade, pso) reach the toy optimum, spend th
   };
   for (const Case& c : cases) {
     DYNAMIC_SECTION(c.algorithm) {
-      const Problem p = problem("[tune]\n" + kSpace + stage(c.algorithm, c.evaluations, "initial_step = 0.3\n"));
+      const test::ToyProblem p = problem("[tune]\n" + kSpace + stage(c.algorithm, c.evaluations, "initial_step = 0.3\n"));
       const TuningCost cost = toy_cost(c.rippled ? rippled : bowl);
       TuneRunOptions options;
       options.seed = 5;

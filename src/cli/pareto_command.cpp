@@ -4,13 +4,12 @@
 // The speed-versus-chattering fronts of every law of the study's [pareto] table by every
 // method (src/tune/pareto_study.hpp): pareto.json, pareto.csv, the figures, and one
 // evaluation log per run (<out>/<law>_<method>.log, the checkpoint `--resume` replays).
-// SIGINT: the evaluation in progress finishes, the runs done so far are written, exit 130.
+// SIGINT: the evaluation in progress finishes, the runs done so far are written, exit 130;
+// `--resume` continues them. Under mpirun: `kill -USR1 <mpirun>` (cli/interrupt_guard.hpp).
 // --repeats R: seeds S + 1 ... S + R - 1 into <out>/repeats/seed-<s>/, then repeats.json,
 // repeats.csv and the report's "Repeats" section: each (law, method)'s and each law's
 // hypervolume, mean and 95 % interval, and which methods' intervals separate.
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +19,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt_guard.hpp"
 #include "cli/repeats.hpp"
 #include "report/atomic_file.hpp"
 #include "report/evaluation_log.hpp"
@@ -28,15 +28,6 @@
 
 namespace smctune::cli {
 namespace {
-
-std::atomic<bool> g_pareto_interrupted{false};
-
-extern "C" void on_pareto_sigint(int) {
-  if (g_pareto_interrupted.exchange(true)) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
-  }
-}
 
 struct ParetoOptions {
   CommonOptions common;
@@ -127,20 +118,11 @@ ParetoOutcome run_pareto_once(const ParetoOptions& o, ParetoPrint print) {
                  std::string(to_string(run.law)).c_str(), std::string(to_string(run.method)).c_str(), run.samples.size(),
                  run.feasible, run.front.size(), run.hypervolume);
   };
-  g_pareto_interrupted = false;
-  struct sigaction action {};
-  action.sa_handler = on_pareto_sigint;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous {};
-  sigaction(SIGINT, &action, &previous);
   std::optional<ParetoResult> result;
-  try {
-    result = pareto_study(problem, &g_pareto_interrupted, hooks);
-  } catch (...) {
-    sigaction(SIGINT, &previous, nullptr);
-    throw;
+  {
+    const InterruptGuard guard;
+    result = pareto_study(problem, guard.flag(), hooks);
   }
-  sigaction(SIGINT, &previous, nullptr);
   // One result set, staged beside out_dir (which holds the checkpoint logs), then moved
   // in entry by entry with pareto.json last, undone on a failure (report/atomic_file.hpp).
   ResultFolder folder(out_dir);

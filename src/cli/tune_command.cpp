@@ -14,14 +14,8 @@
 // the tuning set (the least-violating gains are written and printed).
 // SIGINT: the evaluation in progress finishes and is logged, the partial result (best
 // point so far) is written, exit code 130; `--resume` then continues to the answer an
-// uninterrupted run gives, bit for bit. A second SIGINT restores the default action.
-// Under mpirun with several ranks SIGTERM and SIGUSR1 count as SIGINT on rank 0 (the
-// workers ignore them; docs/cluster.md): mpirun turns a Ctrl-C into SIGTERM to every
-// rank but then exits 1 whatever the ranks return (Open MPI treats its own SIGINT as an
-// abort and cannot forward it), while it forwards SIGUSR1 to every rank and exits with
-// rank 0's code: `kill -USR1 <mpirun>` ends the run with exit code 130.
-#include <atomic>
-#include <csignal>
+// uninterrupted run gives, bit for bit. Under mpirun: `kill -USR1 <mpirun>`
+// (cli/interrupt_guard.hpp).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +27,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt_guard.hpp"
 #include "cli/provenance.hpp"
 #include "cli/repeats.hpp"
 #include "evaluate/rank_distribution.hpp"
@@ -43,15 +38,6 @@
 
 namespace smctune::cli {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_sigint(int) {
-  if (g_interrupted.exchange(true)) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
-  }
-}
 
 struct TuneOptions {
   CommonOptions common;
@@ -70,38 +56,6 @@ struct TuneOutcome {
 };
 
 enum class TunePrint { table, line, none };
-
-// SIGINT (and, under mpirun with several ranks, SIGTERM and SIGUSR1) set g_interrupted
-// while it lives; the previous actions come back when it goes.
-class InterruptGuard {
- public:
-  InterruptGuard() : ranks_(rank_count() > 1) {
-    g_interrupted = false;
-    struct sigaction action {};
-    action.sa_handler = on_sigint;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_);
-    if (ranks_) {
-      sigaction(SIGTERM, &action, &previous_term_);
-      sigaction(SIGUSR1, &action, &previous_usr1_);
-    }
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &previous_, nullptr);
-    if (ranks_) {
-      sigaction(SIGTERM, &previous_term_, nullptr);
-      sigaction(SIGUSR1, &previous_usr1_, nullptr);
-    }
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  bool ranks_;
-  struct sigaction previous_ {};
-  struct sigaction previous_term_ {};
-  struct sigaction previous_usr1_ {};
-};
 
 void print_tune_result(TunePrint print, bool json, const Study& study, const TuneStudyResult& result,
                        const nlohmann::json& d, const std::filesystem::path& out_dir) {
@@ -144,12 +98,12 @@ TuneOutcome run_tune_once(const TuneOptions& o, TunePrint print, bool validate_a
                     logged_names(problem), o.resume);
   TuneStudyOptions options;
   options.checkpoint = &log;
-  options.interrupt = &g_interrupted;
   options.progress = default_progress_mode(o.common.quiet);
 
   std::optional<TuneStudyResult> tuned;
   {
     const InterruptGuard guard;
+    options.interrupt = guard.flag();
     tuned = tune_study(problem, options);
   }
   const TuneStudyResult& result = *tuned;

@@ -4,6 +4,10 @@
 #include <bit>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "evaluate/rank_distribution.hpp"
 #include "tune/feasibility_ranking.hpp"
 #include "tune/requirement_constraints.hpp"
 
@@ -81,6 +85,11 @@ const ParetoSample& ParetoRunLog::evaluate(std::span<const double> y) {
     s.objectives = {replay->objectives[0], replay->objectives[1]};
     s.g.assign(replay->objectives.begin() + 2, replay->objectives.end());
     for (double g : s.g) s.violation += std::max(0.0, g);
+  } else if (const auto it = prefetched_.find(GenerationReplay::key_of(decision)); it != prefetched_.end()) {
+    Prefetched p = std::move(it->second);
+    prefetched_.erase(it);
+    if (p.error) std::rethrow_exception(p.error);
+    s = std::move(p.sample);
   } else {
     s = evaluate_point(problem_, problem_.space.controller(decision));
   }
@@ -98,6 +107,25 @@ const ParetoSample& ParetoRunLog::evaluate(std::span<const double> y) {
   }
   samples_.push_back(std::move(s));
   return samples_.back();
+}
+
+void ParetoRunLog::prefetch(const std::vector<std::vector<double>>& points) {
+  std::vector<Prefetched> slots(points.size());
+  const auto one = [&](std::size_t i) {
+    try {
+      slots[i].sample = evaluate_point(problem_, problem_.space.controller(points[i]));
+    } catch (...) {
+      slots[i].error = std::current_exception();
+    }
+  };
+  if (rank_count() > 1) {
+    for (std::size_t i = 0; i < points.size(); ++i) one(i);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) one(i);
+    });
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) prefetched_[GenerationReplay::key_of(points[i])] = std::move(slots[i]);
 }
 
 void ParetoRunLog::adopt(ParetoSample sample) {

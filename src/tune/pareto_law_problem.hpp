@@ -13,8 +13,12 @@
 // takes the logged values (as `tune --resume`, tune/evaluation_checkpoint.hpp). Records:
 // stage 0, cost = the feasibility-first scalar of f_1 / r_1 (unused on replay), objectives
 // = (f_1, f_2, g_1, ..., g_m). The budget and a SIGINT stop the run by RunStopped.
+// prefetch() evaluates a generation's points together (tune/generation_replay.hpp); their
+// evaluate() calls, in order, then take those results.
 #include <atomic>
+#include <exception>
 #include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -24,6 +28,7 @@
 #include "evaluate/evaluator.hpp"
 #include "evaluate/requirements.hpp"
 #include "tune/evaluation_checkpoint.hpp"
+#include "tune/generation_replay.hpp"
 #include "tune/pareto_front.hpp"
 #include "tune/parameter_space.hpp"
 #include "tune/tune_settings.hpp"
@@ -78,6 +83,14 @@ class ParetoRunLog {
   /// Evaluates (or replays) y; throws RunStopped when the budget is spent or on SIGINT.
   const ParetoSample& evaluate(std::span<const double> y);
 
+  /// Evaluates `points` ahead of their evaluate() calls: over TBB threads in one
+  /// process, one at a time under MPI (each evaluation is a collective exchange there).
+  /// What an evaluation throws is thrown by its evaluate() call.
+  void prefetch(const std::vector<std::vector<double>>& points);
+
+  /// The next evaluate() replays the --resume log.
+  bool replaying() const { return log_ && samples_.size() < log_->replay().size(); }
+
   /// Adds samples evaluated elsewhere (an NLopt stage's history) to the archive.
   void adopt(ParetoSample sample);
 
@@ -93,6 +106,11 @@ class ParetoRunLog {
   long budget_;
   const std::atomic<bool>* interrupt_;
   std::vector<ParetoSample> samples_;
+  struct Prefetched {
+    ParetoSample sample;
+    std::exception_ptr error;
+  };
+  std::map<GenerationReplay::Key, Prefetched> prefetched_;
 };
 
 /// The names a run logs per evaluation: mean_<speed>, mean_<chattering>, then one per limit.

@@ -10,6 +10,7 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
+#include "tune/generation_replay.hpp"
 #include "tune/pagmo_problem.hpp"
 #include "tune/pareto_front.hpp"
 #include "tune/requirement_constraints.hpp"
@@ -46,37 +47,54 @@ class SliceCheckpoint final : public EvaluationCheckpoint {
 
 unsigned pagmo_seed(std::uint64_t seed) { return static_cast<unsigned>(splitmix64(seed) >> 32); }
 
+// NSGA-II draws each generation's offspring from the parents alone, so whole generations
+// are evaluated together (tune/generation_replay.hpp); MOEA/D replaces its population one
+// child at a time, each chosen from the ones before: after its first population it is
+// evaluated point by point. Either way the run is the sequential one, bit for bit.
 void run_evolutionary(ParetoMethod method, const ParetoSettings& settings, std::uint64_t seed, ParetoRunLog& run) {
   const ParetoLawProblem& p = run.problem();
   const std::size_t n = p.space.dimension();
   const auto size = static_cast<unsigned>(settings.population);
-  pagmo::problem prob{BiObjectiveUdp{&run, n}};
-  pagmo::population pop{prob, 0u, pagmo_seed(seed)};
+  // What the budget leaves after the first population (which stops the run when it is less).
+  const long after_population = std::max(0L, run.left() - static_cast<long>(size));
+  const auto generations = static_cast<unsigned>((after_population + size - 1) / size);
+  const bool generational = method == ParetoMethod::nsga2;
+  GenerationReplay replay(
+      2, [&run](const pagmo::vector_double& y) { return bi_objective_fitness(run, y); },
+      [&run](const std::vector<pagmo::vector_double>& points) { run.prefetch(points); },
+      [&run, size, generational](std::size_t k) -> std::size_t {
+        if (run.replaying() || run.interrupted() || run.left() <= 0) return 1;
+        const std::size_t in_generation = !generational && k >= size ? 1 : size - k % size;
+        return std::min(in_generation, static_cast<std::size_t>(run.left()));
+      });
   try {
-    // The paper's gains first, then points drawn from the run's own stream in the cube of
-    // half-width 0.15 (unit-box units) around them: the requirements' limits are set by
-    // those gains, so the feasible set is a thin region about them, and points drawn
-    // anywhere in the box are nearly all infeasible (measured: more feasible points and a
-    // larger hypervolume than half of the population drawn in the whole box).
-    const std::vector<double> paper = p.space.decision(p.space.baseline());
-    pop.push_back(paper);
-    SplitMix64 draw{stream_seed(seed, 0x706f70, n)};
-    for (unsigned i = 1; i < size; ++i) {
-      pagmo::vector_double y(n);
-      for (std::size_t k = 0; k < n; ++k)
-        y[k] = std::clamp(paper[k] + 0.3 * (draw.uniform() - 0.5), 0.0, 1.0);
-      pop.push_back(y);
-    }
-    const auto generations = static_cast<unsigned>((run.left() + size - 1) / size);
-    if (method == ParetoMethod::nsga2) {
-      pagmo::algorithm algo{pagmo::nsga2(generations, 0.95, 15.0, 1.0 / static_cast<double>(n), 20.0, pagmo_seed(seed + 1))};
-      pop = algo.evolve(pop);
-    } else {
-      const auto neighbours = static_cast<pagmo::population::size_type>(std::min(20u, size - 1));
-      pagmo::algorithm algo{pagmo::moead(generations, "grid", "tchebycheff", neighbours, 1.0, 0.5, 20.0, 0.9, 2u, true,
-                                         pagmo_seed(seed + 1))};
-      pop = algo.evolve(pop);
-    }
+    replay.run([&] {
+      pagmo::problem prob{BiObjectiveUdp{&replay, n}};
+      pagmo::population pop{prob, 0u, pagmo_seed(seed)};
+      // The paper's gains first, then points drawn from the run's own stream in the cube of
+      // half-width 0.15 (unit-box units) around them: the requirements' limits are set by
+      // those gains, so the feasible set is a thin region about them, and points drawn
+      // anywhere in the box are nearly all infeasible (measured: more feasible points and a
+      // larger hypervolume than half of the population drawn in the whole box).
+      const std::vector<double> paper = p.space.decision(p.space.baseline());
+      pop.push_back(paper);
+      SplitMix64 draw{stream_seed(seed, 0x706f70, n)};
+      for (unsigned i = 1; i < size; ++i) {
+        pagmo::vector_double y(n);
+        for (std::size_t k = 0; k < n; ++k)
+          y[k] = std::clamp(paper[k] + 0.3 * (draw.uniform() - 0.5), 0.0, 1.0);
+        pop.push_back(y);
+      }
+      if (method == ParetoMethod::nsga2) {
+        pagmo::algorithm algo{pagmo::nsga2(generations, 0.95, 15.0, 1.0 / static_cast<double>(n), 20.0, pagmo_seed(seed + 1))};
+        pop = algo.evolve(pop);
+      } else {
+        const auto neighbours = static_cast<pagmo::population::size_type>(std::min(20u, size - 1));
+        pagmo::algorithm algo{pagmo::moead(generations, "grid", "tchebycheff", neighbours, 1.0, 0.5, 20.0, 0.9, 2u, true,
+                                           pagmo_seed(seed + 1))};
+        pop = algo.evolve(pop);
+      }
+    });
   } catch (const RunStopped&) {
     // the budget is spent (or SIGINT): the archive holds every evaluation
   }

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "evaluate/rank_distribution.hpp"
 #include "objectives/objective_catalog.hpp"
+#include "tune/parallel_cost.hpp"
 #include "tune/requirement_constraints.hpp"
 
 namespace smctune {
@@ -71,6 +73,9 @@ TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLim
     if (problem.reach_limit) sample.cost += problem.reach_limit->penalty(c.gains);
     return sample;
   };
+  // A generation's candidates at once (their scenarios one pool of tasks) in one
+  // process; under MPI each evaluation is a collective exchange: one at a time.
+  if (rank_count() == 1) cost.evaluate_many = evaluate_in_parallel(cost.evaluate);
   return cost;
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -19,6 +20,7 @@
 
 #include "tune/constraint_residuals.hpp"
 #include "tune/feasibility_ranking.hpp"
+#include "tune/generation_replay.hpp"
 #include "tune/nlopt_algorithm.hpp"
 #include "tune/pagmo_problem.hpp"
 #include "util/seed_mixing.hpp"
@@ -95,6 +97,9 @@ struct RunState {
   std::exception_ptr error;
   std::vector<double> error_point;
   std::optional<TuneTermination> stop_reason;  // why we force-stopped NLopt (nothing if we did not)
+  // Costs evaluated ahead of their turn (a pagmo generation, tune/generation_replay.hpp),
+  // by the point's bits: each is taken by its evaluation in the sequential order.
+  std::map<GenerationReplay::Key, CostOutcome> prefetched;
 
   void stop(TuneTermination reason) {
     if (!stop_reason) stop_reason = reason;
@@ -111,6 +116,49 @@ struct RunState {
   }
 
   std::size_t constraint_count() const { return cost.constraint_names.size(); }
+
+  // The next evaluation replays the --resume log.
+  bool replaying_log() const { return replay && summary.history.size() < replay->size(); }
+
+  // The next evaluation would stop the run (SIGINT, a time budget or the stage's cap).
+  bool stop_due() const {
+    if (options.interrupt && options.interrupt->load()) return true;
+    if (stage_evaluations >= stage_cap) return true;
+    const auto now = Clock::now();
+    return now >= run_deadline || now >= stage_deadline;
+  }
+
+  // Evaluates `points` together (TuningCost::evaluate_many); their evaluations in the
+  // sequential order then take the outcomes (sample_at) instead of simulating.
+  void prefetch(const std::vector<std::vector<double>>& points) {
+    std::vector<ControllerSpec> controllers;
+    std::vector<std::size_t> which;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      try {
+        controllers.push_back(space.controller(points[i]));
+        which.push_back(i);
+      } catch (...) {
+        prefetched[GenerationReplay::key_of(points[i])].error = std::current_exception();
+      }
+    }
+    std::vector<CostOutcome> outcomes = cost.evaluate_many(controllers);
+    for (std::size_t j = 0; j < which.size(); ++j)
+      prefetched[GenerationReplay::key_of(points[which[j]])] = std::move(outcomes[j]);
+  }
+
+  // The cost at y: prefetched (and then forgotten), else evaluated now.
+  CostSample sample_at(const std::vector<double>& y) {
+    if (!prefetched.empty()) {
+      const auto it = prefetched.find(GenerationReplay::key_of(y));
+      if (it != prefetched.end()) {
+        CostOutcome outcome = std::move(it->second);
+        prefetched.erase(it);
+        if (outcome.error) std::rethrow_exception(outcome.error);
+        return std::move(outcome.sample);
+      }
+    }
+    return cost.evaluate(space.controller(y));
+  }
 
   RankedCandidate candidate(const EvaluationRecord& r) const {
     return {r.cost, record_violation(r, constraint_count())};
@@ -158,7 +206,7 @@ struct RunState {
       replayed = true;
       ++summary.replayed;
     } else {
-      const CostSample sample = cost.evaluate(space.controller(y));
+      const CostSample sample = sample_at(y);
       if (sample.objectives.size() != cost.objective_names.size())
         throw std::logic_error("cost returned " + std::to_string(sample.objectives.size()) + " objectives, expected " +
                                std::to_string(cost.objective_names.size()));
@@ -358,8 +406,9 @@ struct PagmoStageStopped {};
 // far, then P - 1 drawn from the stage seed: within +-initial_step of it for cmaes and
 // xnes, anywhere in the box for sade and pso), evolved until the stage's cap (or its
 // tolerances: ftol_rel, xtol_rel as pagmo's ftol, xtol; 0: off). Every fitness call is
-// one evaluate() of the tuner, so caps, log, replay and feasibility-first ranking are the
-// NLopt stages' own. P: `population`, else 4 + 3 ln n for cmaes and xnes, 20 for sade and
+// one evaluate() of the tuner, in the algorithm's order, so caps, log, replay and
+// feasibility-first ranking are the NLopt stages' own; the simulations behind a
+// generation run together when the cost has evaluate_many. P: `population`, else 4 + 3 ln n for cmaes and xnes, 20 for sade and
 // pso (sade: at least 7).
 void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, StageSummary& ss) {
   state.active = nullptr;
@@ -396,31 +445,50 @@ void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, Sta
     if (state.stop_reason) throw PagmoStageStopped{};
     return value;
   };
+  // Whole generations are evaluated together (tune/generation_replay.hpp): the first
+  // population, then each generation of cmaes, xnes and sade (drawn whole from the
+  // previous one); pso moves its particles one after another, each seeing the ones
+  // before it, so after its first population it is evaluated point by point.
+  const bool generational = a != "pso";
+  GenerationReplay replay(
+      1, [&cost](const pagmo::vector_double& y) { return pagmo::vector_double{cost(y)}; },
+      [&state](const std::vector<pagmo::vector_double>& points) { state.prefetch(points); },
+      [&state, size, generational](std::size_t k) -> std::size_t {
+        if (!state.cost.evaluate_many || state.replaying_log() || state.stop_due()) return 1;
+        const std::size_t in_generation = !generational && k >= size ? 1 : size - k % size;
+        return std::min(in_generation, static_cast<std::size_t>(state.stage_cap - state.stage_evaluations));
+      });
+  const std::function<double(const pagmo::vector_double&)> fitness = [&replay](const pagmo::vector_double& y) {
+    return replay.fitness(y)[0];
+  };
   const std::vector<double> start = state.summary.best_index >= 0 ? state.summary.best_decision : state.summary.start_decision;
+  const auto generations = static_cast<unsigned>(std::max(1L, stage.max_evaluations / static_cast<long>(size) + 1));
+  const double ftol = stage.ftol_rel, xtol = stage.xtol_rel;
   ss.nlopt_result = "pagmo";
   try {
-    pagmo::problem prob{ScalarUdp{&cost, n}};
-    pagmo::population pop{prob, 0u, seed};
-    pop.push_back(start);
-    SplitMix64 draw{stream_seed(ss.nlopt_seed, 0x7061676d6f, n)};
-    for (unsigned k = 1; k < size; ++k) {
-      pagmo::vector_double y(n);
-      for (std::size_t d = 0; d < n; ++d)
-        y[d] = local_start ? std::clamp(start[d] + step * (2.0 * draw.uniform() - 1.0), 0.0, 1.0) : draw.uniform();
-      pop.push_back(y);
-    }
-    const auto generations = static_cast<unsigned>(std::max(1L, stage.max_evaluations / static_cast<long>(size) + 1));
-    const double ftol = stage.ftol_rel, xtol = stage.xtol_rel;
-    pagmo::algorithm algo;
-    if (a == "cmaes") algo = pagmo::algorithm{pagmo::cmaes(generations, -1, -1, -1, -1, step, ftol, xtol, false, true, seed)};
-    else if (a == "xnes") algo = pagmo::algorithm{pagmo::xnes(generations, -1, -1, -1, step, ftol, xtol, false, true, seed)};
-    else if (a == "sade") algo = pagmo::algorithm{pagmo::sade(generations, 2u, 1u, ftol, xtol, false, seed)};
-    else algo = pagmo::algorithm{pagmo::pso(generations, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed)};
-    algo.evolve(pop);
+    replay.run([&] {
+      pagmo::problem prob{ScalarUdp{&fitness, n}};
+      pagmo::population pop{prob, 0u, seed};
+      pop.push_back(start);
+      SplitMix64 draw{stream_seed(ss.nlopt_seed, 0x7061676d6f, n)};
+      for (unsigned k = 1; k < size; ++k) {
+        pagmo::vector_double y(n);
+        for (std::size_t d = 0; d < n; ++d)
+          y[d] = local_start ? std::clamp(start[d] + step * (2.0 * draw.uniform() - 1.0), 0.0, 1.0) : draw.uniform();
+        pop.push_back(y);
+      }
+      pagmo::algorithm algo;
+      if (a == "cmaes") algo = pagmo::algorithm{pagmo::cmaes(generations, -1, -1, -1, -1, step, ftol, xtol, false, true, seed)};
+      else if (a == "xnes") algo = pagmo::algorithm{pagmo::xnes(generations, -1, -1, -1, step, ftol, xtol, false, true, seed)};
+      else if (a == "sade") algo = pagmo::algorithm{pagmo::sade(generations, 2u, 1u, ftol, xtol, false, seed)};
+      else algo = pagmo::algorithm{pagmo::pso(generations, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed)};
+      algo.evolve(pop);
+    });
     ss.termination = {ftol > 0.0 || xtol > 0.0 ? TuneTermination::converged : TuneTermination::evaluation_budget, {}};
   } catch (const PagmoStageStopped&) {
     ss.termination = {state.stop_reason.value_or(TuneTermination::forced_stop), {}};
   }
+  state.prefetched.clear();  // gathered points no evaluation asked for
   ss.evaluations = state.stage_evaluations;
   ss.best_cost = state.summary.best_cost;
 }

@@ -8,6 +8,11 @@
 // from the optimising thread only (it may itself run in parallel). It may return a
 // non-finite cost (the tuner substitutes [tune].nonfinite_cost before NLopt sees it) or
 // throw (the tuner stops the run through force_stop and reports it after optimize()).
+//
+// evaluate_many (optional) evaluates several controllers at once, outcome i being what
+// evaluate(controllers[i]) returns or throws, the same bits: the tuner's pagmo stages
+// hand it whole generations (tune/generation_replay.hpp). Empty: one at a time.
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,10 +28,17 @@ struct CostSample {
                                     // g_i <= 0 (requirements scaled by their limits)
 };
 
+/// One controller's result in evaluate_many: the sample, or what evaluate() threw.
+struct CostOutcome {
+  CostSample sample;
+  std::exception_ptr error;  // null: `sample` holds
+};
+
 struct TuningCost {
   std::vector<std::string> objective_names;
   std::vector<std::string> constraint_names;  // empty: unconstrained (src/tune/requirement_constraints.hpp)
   std::function<CostSample(const ControllerSpec&)> evaluate;
+  std::function<std::vector<CostOutcome>(const std::vector<ControllerSpec>&)> evaluate_many;
 };
 
 }  // namespace smctune
