@@ -3,6 +3,8 @@
 // the replies in rank order on rank 0.
 #include "evaluate/rank_distribution.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <climits>
 #include <csignal>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include <mpi.h>
 #include <tbb/global_control.h>
@@ -53,6 +56,34 @@ int count_of(std::size_t bytes) {
   return static_cast<int>(bytes);
 }
 
+// Completes `request` without holding a core: Open MPI's blocking calls poll, so a
+// worker waiting in MPI_Bcast for the next request (while rank 0 runs the optimiser,
+// writes results or runs gnuplot) kept its core at 100 %. Here: a few hundred MPI_Test
+// calls (a request that follows at once costs no sleep), then sleeps that double from
+// 20 us to 250 us between tests: a request waits at most 250 us for the waiting rank to
+// see it (measured on a one-scenario tune over 2 ranks: the idle rank's core at a few
+// per cent instead of 100 %, the tune's wall time within the machine's noise).
+void wait_without_spinning(MPI_Request& request, const char* call) {
+  int done = 0;
+  std::chrono::microseconds pause{20};
+  for (int tests = 0;; ++tests) {
+    demand_mpi(MPI_Test(&request, &done, MPI_STATUS_IGNORE), call);
+    if (done) return;
+    if (tests < 256) continue;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds{250});
+  }
+}
+
+// The request header, broadcast from rank 0 (nonblocking on every rank, as MPI requires
+// of a collective's participants; the waiting ranks wait without spinning).
+void broadcast_header(RequestHeader& header) {
+  MPI_Request request = MPI_REQUEST_NULL;
+  demand_mpi(MPI_Ibcast(&header, 3, MPI_INT64_T, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast(request header)");
+  if (g_rank == 0) demand_mpi(MPI_Wait(&request, MPI_STATUS_IGNORE), "MPI_Wait(request header)");
+  else wait_without_spinning(request, "MPI_Test(request header)");
+}
+
 // rank 0's TBB limit as the workers should apply it: 0 when it is the default.
 std::int64_t current_thread_limit() {
   const std::size_t active = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
@@ -61,7 +92,7 @@ std::int64_t current_thread_limit() {
 
 void broadcast_request(char kind, std::string_view payload) {
   RequestHeader header{kind, current_thread_limit(), static_cast<std::int64_t>(payload.size())};
-  demand_mpi(MPI_Bcast(&header, 3, MPI_INT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast(request header)");
+  broadcast_header(header);
   if (!payload.empty())
     demand_mpi(MPI_Bcast(const_cast<char*>(payload.data()), count_of(payload.size()), MPI_CHAR, 0, MPI_COMM_WORLD),
                "MPI_Bcast(request)");
@@ -76,7 +107,11 @@ struct Reply {
 std::vector<Reply> gather_replies(const Reply& mine) {
   std::int64_t head[2] = {mine.ok ? 1 : 0, static_cast<std::int64_t>(mine.bytes.size())};
   std::vector<std::int64_t> heads(g_rank == 0 ? 2 * static_cast<std::size_t>(g_size) : 0);
-  demand_mpi(MPI_Gather(head, 2, MPI_INT64_T, heads.data(), 2, MPI_INT64_T, 0, MPI_COMM_WORLD), "MPI_Gather(reply)");
+  // Whoever finished its block first waits here for the others: without spinning.
+  MPI_Request request = MPI_REQUEST_NULL;
+  demand_mpi(MPI_Igather(head, 2, MPI_INT64_T, heads.data(), 2, MPI_INT64_T, 0, MPI_COMM_WORLD, &request),
+             "MPI_Igather(reply)");
+  wait_without_spinning(request, "MPI_Test(reply)");
   std::vector<int> counts, displacements;
   std::string all;
   if (g_rank == 0) {
@@ -143,7 +178,7 @@ int RankSession::serve(const RequestHandler& handler) {
   std::signal(SIGUSR1, SIG_IGN);  // mpirun forwards it to every rank: rank 0's interrupt
   for (;;) {
     RequestHeader header;
-    demand_mpi(MPI_Bcast(&header, 3, MPI_INT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast(request header)");
+    broadcast_header(header);
     if (header.kind == kStopRequest) return 0;
     std::string payload(static_cast<std::size_t>(header.size), '\0');
     if (!payload.empty())
