@@ -26,6 +26,30 @@ namespace {
 constexpr char kSetUpRequest = 'S';    // {id, nominal, per-scenario options, per-scenario plant, x0, terms}
 constexpr char kEvaluateRequest = 'E';  // {id, controller, law} -> the rank's block of outcome slots
 constexpr char kReleaseRequest = 'R';   // {id}
+constexpr char kEvaluateManyRequest = 'M';  // {id, law, split, controllers} -> the rank's share of outcome slots
+
+// How evaluate_many spreads m candidates x n scenarios over R ranks: by scenario block
+// (every rank its block_of(n, r, R) of every candidate) when n >= 8 R, where the blocks
+// balance as one evaluation's do; else by candidate (rank r runs candidates
+// block_of(m, r, R) over all n scenarios): a set of few scenarios has too little to split.
+enum class ManySplit : std::uint8_t { by_scenario, by_candidate };
+
+// One piece of a rank's share: candidate j over the scenarios of `block`.
+struct SharePiece {
+  std::size_t candidate = 0;
+  ScenarioBlock block;
+};
+
+std::vector<SharePiece> share_of(ManySplit split, std::size_t m, std::size_t n, int rank, int ranks) {
+  std::vector<SharePiece> pieces;
+  if (split == ManySplit::by_scenario) {
+    for (std::size_t j = 0; j < m; ++j) pieces.push_back({j, block_of(n, rank, ranks)});
+  } else {
+    const ScenarioBlock mine = block_of(m, rank, ranks);
+    for (std::size_t j = mine.begin; j < mine.end; ++j) pieces.push_back({j, {0, n}});
+  }
+  return pieces;
+}
 
 static_assert(std::is_trivially_copyable_v<ScenarioOutcome>);
 static_assert(std::is_trivially_copyable_v<ControllerSpec>);
@@ -54,15 +78,20 @@ struct Evaluator::Impl {
   BackendOptions requested_backend;  // as asked for (what the workers are told)
   bool ideal_loop = false;           // EvaluationInputs::ideal_loop
 
-  // Batch backend (docs/batch-backend.md): the scenarios of this process's block
-  // (`batched`: every scenario in one process, block_of(n, rank, ranks) with several
-  // ranks), grouped once into batches of `width` lanes that share Ts and the plant type;
-  // scenarios whose disturbance does not fit a lane run on the scalar path (scalar_only).
+  // Batch backend (docs/batch-backend.md): a block of scenarios grouped once into
+  // batches of `width` lanes that share Ts and the plant type; scenarios whose
+  // disturbance does not fit a lane run on the scalar path (scalar_only). `own`: this
+  // process's block (every scenario in one process, block_of(n, rank, ranks) with
+  // several ranks); `whole`: every scenario, also built with several ranks, for the
+  // candidates a rank runs whole in evaluate_many.
+  struct BatchLayout {
+    ScenarioBlock block{0, 0};
+    std::vector<ScenarioBatch> batches;
+    std::vector<std::vector<std::size_t>> members;  // scenario ids of batch b's lanes
+    std::vector<std::size_t> scalar_only;
+  };
   int width = 0;  // 0: scalar backend
-  ScenarioBlock batched{0, 0};
-  std::vector<ScenarioBatch> batches;
-  std::vector<std::vector<std::size_t>> batch_members;  // scenario ids of batch b's lanes
-  std::vector<std::size_t> scalar_only;
+  BatchLayout own, whole;
 
   Impl() = default;
   Impl(const Impl&) = delete;
@@ -104,33 +133,34 @@ struct Evaluator::Impl {
     slot.values = objective_values(m);
   }
 
-  // One batch: its lanes' slots (slots[i - block.begin] for scenario i).
+  // One batch of `layout`: its lanes' slots (slots[i - layout.block.begin] for scenario i).
   // c: the controller with its law set (run_block).
-  void run_batch(const ControllerSpec& c, std::size_t b, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
-    const std::vector<std::size_t>& members = batch_members[b];
+  void run_batch(const ControllerSpec& c, const BatchLayout& layout, std::size_t b, std::span<ScenarioOutcome> slots) const {
+    const std::vector<std::size_t>& members = layout.members[b];
     std::array<SimulationResult, 8> results;  // widest batch; no allocation (no trajectory)
     const SimulationOptions& o = options[members.front()];  // shared by the batch (same Ts)
-    simulate_batch(batches[b], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
+    simulate_batch(layout.batches[b], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
     for (std::size_t lane = 0; lane < members.size(); ++lane)
-      finish_slot(results[lane], o, slots[members[lane] - block.begin]);
+      finish_slot(results[lane], o, slots[members[lane] - layout.block.begin]);
   }
 
-  // The batch backend over `block` (== batched): one task per batch plus one per
+  // The batch backend over `block` (own's or whole's): one task per batch plus one per
   // scalar_only scenario, the finest load balance (runs differ in cost: noise terms,
   // early failures).
   void run_batches(const ControllerSpec& c, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
-    if (block.begin != batched.begin || block.end != batched.end)
-      throw std::logic_error("evaluator: batches were built for another block of scenarios");
-    const std::size_t tasks = batches.size() + scalar_only.size();
+    const auto is = [&](const BatchLayout& l) { return l.block.begin == block.begin && l.block.end == block.end; };
+    if (!is(own) && !is(whole)) throw std::logic_error("evaluator: batches were built for another block of scenarios");
+    const BatchLayout& layout = is(own) ? own : whole;
+    const std::size_t tasks = layout.batches.size() + layout.scalar_only.size();
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, tasks, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
-            if (k < batches.size()) {
-              run_batch(c, k, block, slots);
+            if (k < layout.batches.size()) {
+              run_batch(c, layout, k, slots);
               continue;
             }
-            const std::size_t i = scalar_only[k - batches.size()];
+            const std::size_t i = layout.scalar_only[k - layout.batches.size()];
             run_one(c, i, slots[i - block.begin]);
           }
         },
@@ -156,13 +186,20 @@ struct Evaluator::Impl {
     const int w = resolved_batch_width(requested.batch_width);
     if (w <= 0) return;
     width = w;
-    batched = block;
+    own = layout_of(block);
+    if (rank_count() > 1) whole = layout_of({0, set.scenarios.size()});
+  }
+
+  BatchLayout layout_of(ScenarioBlock block) const {
+    BatchLayout layout;
+    layout.block = block;
+    const int w = width;
     std::vector<std::size_t> order;
     std::vector<std::size_t> group_of(set.scenarios.size());
     std::vector<std::tuple<double, std::uint32_t, RigSettings>> groups;
     for (std::size_t i = block.begin; i < block.end; ++i) {
       if (!fits_batch_lane(disturbances[i])) {
-        scalar_only.push_back(i);
+        layout.scalar_only.push_back(i);
         continue;
       }
       const std::tuple<double, std::uint32_t, RigSettings> key{set.scenarios[i].Ts, set.scenarios[i].plant.type, options[i].rig};
@@ -188,10 +225,11 @@ struct Evaluator::Impl {
                                        order.begin() + static_cast<std::ptrdiff_t>(end));
       for (std::size_t i : members)
         lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i], options[i].measurement_stream});
-      batches.emplace_back(w, lanes);
-      batch_members.push_back(std::move(members));
+      layout.batches.emplace_back(w, lanes);
+      layout.members.push_back(std::move(members));
       start = end;
     }
+    return layout;
   }
 
   // Every scenario's slot, in scenario order. With several ranks each computes its
@@ -226,6 +264,72 @@ struct Evaluator::Impl {
         throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
                         " outcomes for a block of " + std::to_string(block.size()));
       std::copy(outcomes.begin(), outcomes.end(), slots.begin() + static_cast<std::ptrdiff_t>(block.begin));
+    }
+    return slots;
+  }
+
+  // The pieces of a share (share_of), all in one pool of TBB tasks; piece p's outcomes go
+  // to out[offset_p ...], offset_p the sizes of the pieces before it.
+  void run_share(const std::vector<ControllerSpec>& cs, LawKind law, const std::vector<SharePiece>& pieces,
+                 std::span<ScenarioOutcome> out) const {
+    std::vector<std::size_t> offset(pieces.size() + 1, 0);
+    for (std::size_t p = 0; p < pieces.size(); ++p) offset[p + 1] = offset[p] + pieces[p].block.size();
+    if (out.size() != offset.back()) throw std::logic_error("evaluator: share and its slots differ in size");
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pieces.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t p = r.begin(); p != r.end(); ++p)
+        run_block(cs[pieces[p].candidate], law, pieces[p].block, out.subspan(offset[p], pieces[p].block.size()));
+    });
+  }
+
+  // Every candidate's slots, in scenario order (evaluate_many): in one process the
+  // candidates are tasks whose scenarios are tasks (one pool); with several ranks one
+  // exchange, each rank its share (ManySplit), placed by rank 0 piece by piece. Slot i of
+  // candidate j is the same bits as run(cs[j], law)'s slot i.
+  std::vector<std::vector<ScenarioOutcome>> run_many(const std::vector<ControllerSpec>& given, LawKind law) const {
+    std::vector<ControllerSpec> cs = given;
+    if (ideal_loop)
+      for (ControllerSpec& c : cs) c.velocity.kind = VelocityEstimate::exact;
+    const std::size_t n = set.scenarios.size(), m = cs.size();
+    std::vector<std::vector<ScenarioOutcome>> slots(m, std::vector<ScenarioOutcome>(n));
+    const int ranks = rank_count();
+    if (rank_id == 0) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t j = r.begin(); j != r.end(); ++j) run_block(cs[j], law, {0, n}, slots[j]);
+      });
+      return slots;
+    }
+    const ManySplit split = n >= 8 * static_cast<std::size_t>(ranks) ? ManySplit::by_scenario : ManySplit::by_candidate;
+    ByteWriter request;
+    request.put(rank_id);
+    request.put(law);
+    request.put(split);
+    request.put_vector(cs);
+    const auto place = [&](int r, const std::vector<ScenarioOutcome>& outcomes) {
+      std::size_t k = 0;
+      for (const SharePiece& piece : share_of(split, m, n, r, ranks)) {
+        if (k + piece.block.size() > outcomes.size()) break;
+        std::copy_n(outcomes.begin() + static_cast<std::ptrdiff_t>(k), piece.block.size(),
+                    slots[piece.candidate].begin() + static_cast<std::ptrdiff_t>(piece.block.begin));
+        k += piece.block.size();
+      }
+      if (k != outcomes.size())
+        throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
+                        " outcomes for a share of another size");
+    };
+    const std::vector<std::string> replies = exchange_with_ranks(kEvaluateManyRequest, request.take(), [&] {
+      const std::vector<SharePiece> pieces = share_of(split, m, n, 0, ranks);
+      std::size_t size = 0;
+      for (const SharePiece& piece : pieces) size += piece.block.size();
+      std::vector<ScenarioOutcome> mine(size);
+      run_share(cs, law, pieces, mine);
+      place(0, mine);
+      return std::string();
+    });
+    for (int r = 1; r < ranks; ++r) {
+      ByteReader reply(replies[static_cast<std::size_t>(r)]);
+      const auto outcomes = reply.get_vector<ScenarioOutcome>();
+      reply.finish();
+      place(r, outcomes);
     }
     return slots;
   }
@@ -359,6 +463,18 @@ struct Evaluator::Impl {
     apply_cost(e);
     return e;
   }
+
+  std::vector<Evaluation> evaluate_many(const std::vector<ControllerSpec>& controllers, LawKind law) const {
+    std::vector<std::vector<ScenarioOutcome>> slots = run_many(controllers, law);
+    std::vector<Evaluation> out(controllers.size());
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      out[j].law = law;
+      out[j].scenarios = std::move(slots[j]);
+      summarise(out[j]);
+      apply_cost(out[j]);
+    }
+    return out;
+  }
 };
 
 Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Impl>()) {
@@ -412,6 +528,10 @@ Evaluation Evaluator::evaluate(const ControllerSpec& controller, LawKind law) co
   return impl_->evaluate(controller, law);
 }
 
+std::vector<Evaluation> Evaluator::evaluate_many(const std::vector<ControllerSpec>& controllers, LawKind law) const {
+  return impl_->evaluate_many(controllers, law);
+}
+
 Evaluation Evaluator::evaluate_baseline(LawKind law) const {
   if (auto it = impl_->baseline_evaluations.find(law); it != impl_->baseline_evaluations.end()) return it->second;
   return impl_->evaluate(impl_->baseline, law);
@@ -441,6 +561,23 @@ int Evaluator::serve_ranks(RankSession& session) {
         const ScenarioBlock block = block_of(m.set.scenarios.size(), this_rank(), rank_count());
         std::vector<ScenarioOutcome> slots(block.size());
         m.run_block(c, law, block, slots);
+        ByteWriter w;
+        w.put_vector(slots);
+        return w.take();
+      }
+      case kEvaluateManyRequest: {
+        const Impl& m = copy_of(r.get<std::uint64_t>());
+        const auto law = r.get<LawKind>();
+        const auto split = r.get<ManySplit>();
+        const auto cs = r.get_vector<ControllerSpec>();
+        r.finish();
+        if (split != ManySplit::by_scenario && split != ManySplit::by_candidate)
+          throw std::runtime_error("rank message: unknown split of evaluate_many");
+        const std::vector<SharePiece> pieces = share_of(split, cs.size(), m.set.scenarios.size(), this_rank(), rank_count());
+        std::size_t size = 0;
+        for (const SharePiece& piece : pieces) size += piece.block.size();
+        std::vector<ScenarioOutcome> slots(size);
+        m.run_share(cs, law, pieces, slots);
         ByteWriter w;
         w.put_vector(slots);
         return w.take();

@@ -7,7 +7,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "evaluate/rank_distribution.hpp"
 #include "tune/feasibility_ranking.hpp"
 #include "tune/requirement_constraints.hpp"
 
@@ -118,12 +117,21 @@ void ParetoRunLog::prefetch(const std::vector<std::vector<double>>& points) {
       slots[i].error = std::current_exception();
     }
   };
-  if (rank_count() > 1) {
+  try {
+    std::vector<ControllerSpec> controllers;
+    for (const std::vector<double>& y : points) controllers.push_back(problem_.space.controller(y));
+    if (problem_.evaluate) {
+      // a test's function: plain threads over the points
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) one(i);
+      });
+    } else {
+      const std::vector<Evaluation> es = problem_.tuning->evaluate_many(controllers, problem_.law);
+      for (std::size_t i = 0; i < points.size(); ++i) slots[i].sample = sample_of(problem_, es[i]);
+    }
+  } catch (...) {
+    // each point again alone, so that a failure is thrown by its own evaluation
     for (std::size_t i = 0; i < points.size(); ++i) one(i);
-  } else {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) one(i);
-    });
   }
   for (std::size_t i = 0; i < points.size(); ++i) prefetched_[GenerationReplay::key_of(points[i])] = std::move(slots[i]);
 }

@@ -83,9 +83,9 @@ class ParetoRunLog {
   /// Evaluates (or replays) y; throws RunStopped when the budget is spent or on SIGINT.
   const ParetoSample& evaluate(std::span<const double> y);
 
-  /// Evaluates `points` ahead of their evaluate() calls: over TBB threads in one
-  /// process, one at a time under MPI (each evaluation is a collective exchange there).
-  /// What an evaluation throws is thrown by its evaluate() call.
+  /// Evaluates `points` ahead of their evaluate() calls, as one pool of work
+  /// (Evaluator::evaluate_many: threads and ranks). What an evaluation throws is thrown
+  /// by its evaluate() call.
   void prefetch(const std::vector<std::vector<double>>& points);
 
   /// The next evaluate() replays the --resume log.

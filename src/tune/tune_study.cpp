@@ -2,9 +2,7 @@
 
 #include <cmath>
 
-#include "evaluate/rank_distribution.hpp"
 #include "objectives/objective_catalog.hpp"
-#include "tune/parallel_cost.hpp"
 #include "tune/requirement_constraints.hpp"
 
 namespace smctune {
@@ -66,16 +64,34 @@ TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLim
   TuningCost cost;
   cost.objective_names = logged_objective_names();
   cost.constraint_names = constraint_names(limits);
-  cost.evaluate = [&problem, &limits](const ControllerSpec& c) {
-    const Evaluation e = problem.tuning->evaluate(c, problem.settings.law);
+  const auto sample_of = [&problem, &limits](const ControllerSpec& c, const Evaluation& e) {
     CostSample sample = cost_sample(e);
     sample.constraints = constraint_values(limits, e);
     if (problem.reach_limit) sample.cost += problem.reach_limit->penalty(c.gains);
     return sample;
   };
-  // A generation's candidates at once (their scenarios one pool of tasks) in one
-  // process; under MPI each evaluation is a collective exchange: one at a time.
-  if (rank_count() == 1) cost.evaluate_many = evaluate_in_parallel(cost.evaluate);
+  cost.evaluate = [&problem, sample_of](const ControllerSpec& c) {
+    return sample_of(c, problem.tuning->evaluate(c, problem.settings.law));
+  };
+  // A generation at once: one pool of candidates x scenarios over threads and ranks
+  // (Evaluator::evaluate_many). Should it throw, each candidate again alone, so that a
+  // failure is reported at its own evaluation.
+  cost.evaluate_many = [&problem, sample_of, single = cost.evaluate](const std::vector<ControllerSpec>& cs) {
+    std::vector<CostOutcome> out(cs.size());
+    try {
+      const std::vector<Evaluation> es = problem.tuning->evaluate_many(cs, problem.settings.law);
+      for (std::size_t j = 0; j < cs.size(); ++j) out[j].sample = sample_of(cs[j], es[j]);
+    } catch (...) {
+      for (std::size_t j = 0; j < cs.size(); ++j) {
+        try {
+          out[j].sample = single(cs[j]);
+        } catch (...) {
+          out[j].error = std::current_exception();
+        }
+      }
+    }
+    return out;
+  };
   return cost;
 }
 

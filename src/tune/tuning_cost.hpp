@@ -11,7 +11,8 @@
 //
 // evaluate_many (optional) evaluates several controllers at once, outcome i being what
 // evaluate(controllers[i]) returns or throws, the same bits: the tuner's pagmo stages
-// hand it whole generations (tune/generation_replay.hpp). Empty: one at a time.
+// hand it whole generations (tune/generation_replay.hpp). Empty: one at a time. Called
+// from the optimising thread only, as evaluate().
 #include <exception>
 #include <functional>
 #include <string>

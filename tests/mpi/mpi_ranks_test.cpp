@@ -57,6 +57,35 @@ test::CliRun run_ranks(int ranks, const std::string& arguments, const std::strin
   return run;
 }
 
+// `mpirun -np 2 smctune <verb> <study> --quiet --out <out>` started in the background
+// (stdout and stderr to /dev/null); returns mpirun's pid.
+pid_t start_two_ranks(const char* verb, const std::string& study, const std::string& out) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
+    ::execl(SMCTUNE_MPIRUN, "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl", "self,vader", "-np", "2",
+            SMCTUNE_CLI_PATH, verb, study.c_str(), "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return child;
+}
+
+// Waits (at most 60 s) until the file at `path` has `lines` lines; returns how many it has.
+std::size_t wait_for_lines(const std::string& path, std::size_t lines) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::size_t count = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string text = slurp(path);
+    count = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    if (count >= lines) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return count;
+}
+
 // The pid of rank 0 among mpirun's children (OMPI_COMM_WORLD_RANK=0 in its
 // environment), or -1.
 pid_t rank_zero_of(pid_t mpirun) {
@@ -286,27 +315,10 @@ TEST_CASE("mpirun tune: SIGINT to rank 0 leaves a partial result that --resume c
   const std::string stages = "[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 200\n";
   test::write_text(dir + "/s.toml", kStudy + stages);
   const std::string out = dir + "/out";
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, STDOUT_FILENO);
-    ::dup2(null, STDERR_FILENO);
-    ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
-    const std::string study = dir + "/s.toml";
-    ::execl(SMCTUNE_MPIRUN, "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl", "self,vader", "-np", "2",
-            SMCTUNE_CLI_PATH, "tune", study.c_str(), "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t child = start_two_ranks("tune", dir + "/s.toml", out);
+  REQUIRE(child > 0);
   const std::string log_path = out + "/evaluations.log";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  std::size_t records = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::string text = slurp(log_path);
-    records = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    if (records >= 3 + 30) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  const std::size_t records = wait_for_lines(log_path, 3 + 30);
   const pid_t rank0 = rank_zero_of(child);
   if (records < 3 + 30 || rank0 <= 0) ::kill(child, SIGKILL);
   REQUIRE(records >= 3 + 30);
@@ -335,27 +347,10 @@ TEST_CASE("mpirun tune: SIGUSR1 to mpirun is forwarded, rank 0 stops as on SIGIN
   const std::string stages = "[[tune.stage]]\nalgorithm = \"GN_CRS2_LM\"\nmax_evaluations = 200\n";
   test::write_text(dir + "/s.toml", kStudy + stages);
   const std::string out = dir + "/out";
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, STDOUT_FILENO);
-    ::dup2(null, STDERR_FILENO);
-    ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
-    const std::string study = dir + "/s.toml";
-    ::execl(SMCTUNE_MPIRUN, "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl", "self,vader", "-np", "2",
-            SMCTUNE_CLI_PATH, "tune", study.c_str(), "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t child = start_two_ranks("tune", dir + "/s.toml", out);
+  REQUIRE(child > 0);
   const std::string log_path = out + "/evaluations.log";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  std::size_t records = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const std::string text = slurp(log_path);
-    records = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    if (records >= 3 + 30) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  const std::size_t records = wait_for_lines(log_path, 3 + 30);
   if (records < 3 + 30) ::kill(child, SIGKILL);
   REQUIRE(records >= 3 + 30);
   // To mpirun itself: Open MPI's mpirun cannot forward SIGINT (it aborts the job and
@@ -375,5 +370,88 @@ TEST_CASE("mpirun tune: SIGUSR1 to mpirun is forwarded, rank 0 stops as on SIGIN
   const auto full = test::run_cli("tune '" + dir + "/s.toml' --quiet --out '" + dir + "/full'");
   REQUIRE(full.exit_code == 0);
   CHECK(expect_same_tree(dir + "/full", out) == 4);
+  fs::remove_all(dir);
+}
+
+// A generation pool (Evaluator::evaluate_many) over ranks: whole candidates per rank on a
+// set of 4 scenarios (fewer than 8 per rank), scenario blocks of every candidate on one
+// of 24 (3 ranks: 8 each).
+const std::string kGenerationSets = R"([[scenarios.sets.wide]]
+x1_deg = [-40.0, -30.0, -20.0, -10.0, 10.0, 20.0, 30.0, 40.0]
+[[scenarios.sets.wide]]
+disturbance = ["none", "sine", "noisy"]
+)";
+
+TEST_CASE("mpirun tune (cmaes) and pareto (nsga2): whole generations over 2 and 3 ranks give one process's bytes",
+          "[mpi][tune][pareto][generation]") {
+  const std::string dir = test::temporary_directory("mpi-generation");
+  for (const std::string set : {"four", "wide"}) {
+    INFO("tuning set " << set);
+    std::string study = kStudy + kGenerationSets + "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 26\n";
+    const std::size_t at = study.find("scenario_set = \"four\"");
+    study.replace(at, std::string("scenario_set = \"four\"").size(), "scenario_set = \"" + set + "\"");
+    test::write_text(dir + "/" + set + ".toml", study);
+    const std::string args = "tune '" + dir + "/" + set + ".toml' --quiet --json --out '" + dir;
+    const auto one = test::run_cli(args + "/one-" + set + "' --threads 2");
+    INFO(one.err);
+    REQUIRE(one.exit_code == 0);
+    for (int ranks : {2, 3}) {
+      INFO(ranks << " ranks");
+      const std::string out = "/ranks" + std::to_string(ranks) + "-" + set;
+      const auto many = run_ranks(ranks, args + out + "' --threads 1");
+      INFO(many.err);
+      REQUIRE(many.exit_code == 0);
+      CHECK(json_without_provenance(many.out) == json_without_provenance(one.out));
+      CHECK(expect_same_tree(dir + "/one-" + set, dir + out) == 4);
+    }
+  }
+  test::write_text(dir + "/p.toml", kStudy + kStages + R"([pareto]
+laws = ["pdprl"]
+methods = ["nsga2"]
+budget = 40
+population = 8
+reference = [3.0, 100000.0]
+)");
+  const auto one = test::run_cli("pareto '" + dir + "/p.toml' --quiet --out '" + dir + "/p-one'");
+  INFO(one.err);
+  REQUIRE(one.exit_code == 0);
+  const auto three = run_ranks(3, "pareto '" + dir + "/p.toml' --quiet --out '" + dir + "/p-three'");
+  INFO(three.err);
+  REQUIRE(three.exit_code == 0);
+  CHECK(expect_same_tree(dir + "/p-one", dir + "/p-three") >= 3);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mpirun pareto: SIGUSR1 to mpirun stops it as SIGINT does, exit 130, and --resume completes it",
+          "[mpi][pareto][sigint]") {
+  const std::string dir = test::temporary_directory("mpi-pareto-sigusr1");
+  test::write_text(dir + "/s.toml", kStudy + kStages + R"([pareto]
+laws = ["pdprl"]
+methods = ["nsga2"]
+budget = 400
+population = 8
+reference = [3.0, 100000.0]
+)");
+  const std::string out = dir + "/out";
+  const pid_t child = start_two_ranks("pareto", dir + "/s.toml", out);
+  REQUIRE(child > 0);
+  const std::string log_path = out + "/pdprl_nsga2.log";
+  const std::size_t records = wait_for_lines(log_path, 3 + 30);
+  if (records < 3 + 30) ::kill(child, SIGKILL);
+  REQUIRE(records >= 3 + 30);
+  REQUIRE(::kill(child, SIGUSR1) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);  // rank 0's code, as mpirun reports it
+  const nlohmann::json partial = nlohmann::json::parse(slurp(out + "/pareto.json"));
+  CHECK(partial["interrupted"] == true);
+
+  const auto resumed = run_ranks(2, "pareto '" + dir + "/s.toml' --resume --quiet --out '" + out + "'");
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  const auto full = test::run_cli("pareto '" + dir + "/s.toml' --quiet --out '" + dir + "/full'");
+  REQUIRE(full.exit_code == 0);
+  CHECK(expect_same_tree(dir + "/full", out) >= 3);
   fs::remove_all(dir);
 }

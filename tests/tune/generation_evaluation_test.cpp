@@ -11,11 +11,12 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include "support/toy_tuning_problem.hpp"
 #include "tune/generation_replay.hpp"
-#include "tune/parallel_cost.hpp"
 #include "tune/tuner.hpp"
 
 using namespace smctune;
@@ -41,6 +42,25 @@ CostSample rippled(const ControllerSpec& c) {
   double f = 0;
   for (double u : {a, b, d}) f += u * u + 0.02 * (1.0 - std::cos(2.0 * std::numbers::pi * 4.0 * u));
   return CostSample{f, {f, c.surfaces.lambda1}, {c.surfaces.lambda1 / 4.0 - 1.0}};
+}
+
+// evaluate_many over TBB tasks, outcome i in slot i (what the study's cost does through
+// Evaluator::evaluate_many).
+std::function<std::vector<CostOutcome>(const std::vector<ControllerSpec>&)> in_parallel(
+    std::function<CostSample(const ControllerSpec&)> evaluate) {
+  return [evaluate](const std::vector<ControllerSpec>& controllers) {
+    std::vector<CostOutcome> out(controllers.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, controllers.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        try {
+          out[i].sample = evaluate(controllers[i]);
+        } catch (...) {
+          out[i].error = std::current_exception();
+        }
+      }
+    });
+    return out;
+  };
 }
 
 struct CountingCost {
@@ -132,7 +152,7 @@ TEST_CASE("pagmo stages evaluate whole generations on the one-at-a-time path, bi
   }
 }
 
-TEST_CASE("evaluate_in_parallel gives a generation's outcomes in slot order at any thread count", "[tune][generation]") {
+TEST_CASE("a generation evaluated over threads gives the same path at any thread count", "[tune][generation]") {
   const test::ToyProblem p = problem("cmaes", 200);
   TuneRunOptions options;
   options.seed = 11;
@@ -143,7 +163,7 @@ TEST_CASE("evaluate_in_parallel gives a generation's outcomes in slot order at a
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     TuningCost cost = one.cost;
     cost.evaluate = rippled;
-    cost.evaluate_many = evaluate_in_parallel(rippled);
+    cost.evaluate_many = in_parallel(rippled);
     INFO(threads << " threads");
     check_same_history(a, run_tuner(p.space, cost, p.settings, options));
   }
@@ -165,7 +185,7 @@ TEST_CASE("an evaluation that throws inside a generation is reported at its plac
   for (int batched = 0; batched < 2; ++batched) {
     TuningCost cost = probe.cost;
     cost.evaluate = explodes;
-    if (batched) cost.evaluate_many = evaluate_in_parallel(explodes);
+    if (batched) cost.evaluate_many = in_parallel(explodes);
     try {
       run_tuner(p.space, cost, p.settings, TuneRunOptions{});
       FAIL("no exception");
