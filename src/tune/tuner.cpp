@@ -177,8 +177,14 @@ struct RunState {
   }
 
   // Evaluates (or replays) the point; null when the run is stopping instead.
+  bool is_prefetched(const std::vector<double>& y) const {
+    return !prefetched.empty() && prefetched.contains(GenerationReplay::key_of(y));
+  }
+
   const EvaluationRecord* evaluate_record(const std::vector<double>& y) {
-    if (options.interrupt && options.interrupt->load()) {
+    // A SIGINT stops the run at the next point that is not evaluated yet: the points of a
+    // generation evaluated together are "the evaluation in progress" and are all logged.
+    if (options.interrupt && options.interrupt->load() && !is_prefetched(y)) {
       stop(TuneTermination::interrupted);
       return nullptr;
     }
@@ -230,8 +236,9 @@ struct RunState {
       options.progress->update(static_cast<long>(summary.history.size()), settings.total_evaluation_budget(),
                                summary.best_cost, stage, static_cast<int>(settings.stages.size()),
                                settings.stages[static_cast<std::size_t>(stage)].algorithm, replayed);
-    // A SIGINT that arrived during the evaluation stops the run now (the record is logged).
-    if (options.interrupt && options.interrupt->load()) stop(TuneTermination::interrupted);
+    // A SIGINT that arrived during the evaluation stops the run now (the record is
+    // logged), or once the rest of its generation is logged.
+    if (options.interrupt && options.interrupt->load() && prefetched.empty()) stop(TuneTermination::interrupted);
     return &summary.history.back();
   }
 

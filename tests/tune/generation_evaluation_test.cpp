@@ -5,6 +5,7 @@
 // evaluation's exception at its sequential index, and resume from a truncated log.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -260,4 +261,40 @@ TEST_CASE("GenerationReplay commits in call order and refuses a procedure that i
   CHECK(evaluations == 20);
   CHECK(replay.unused_prefetches() == 0);
   CHECK_THROWS_AS(replay.run([&] { procedure(1); }), std::logic_error);
+}
+
+TEST_CASE("a SIGINT during a generation stops the run once that generation is logged, and --resume completes it",
+          "[tune][generation][resume]") {
+  const test::ToyProblem p = problem("cmaes", 300);  // 7 points a generation
+  TuneRunOptions options;
+  options.seed = 6;
+  CountingCost plain;
+  make_cost(plain, true);
+  const TuneSummary full = run_tuner(p.space, plain.cost, p.settings, options);
+
+  std::atomic<bool> interrupt{false};
+  MemoryCheckpoint log;
+  options.log = &log;
+  options.interrupt = &interrupt;
+  CountingCost stopping;
+  make_cost(stopping, true);
+  const auto batch = stopping.cost.evaluate_many;
+  stopping.cost.evaluate_many = [&](const std::vector<ControllerSpec>& cs) {
+    if (stopping.batches.size() == 3) interrupt = true;  // "Ctrl-C" while the 4th batch runs
+    return batch(cs);
+  };
+  const TuneSummary cut = run_tuner(p.space, stopping.cost, p.settings, options);
+  CHECK(cut.interrupted);
+  CHECK(cut.history.size() == 4 * 7);  // the generation in progress finished and was logged
+  CHECK(log.records.size() == 4 * 7);
+
+  MemoryCheckpoint resume;
+  resume.to_replay = log.records;
+  options.log = &resume;
+  options.interrupt = nullptr;
+  CountingCost rest;
+  make_cost(rest, true);
+  const TuneSummary resumed = run_tuner(p.space, rest.cost, p.settings, options);
+  check_same_history(full, resumed);
+  CHECK(resumed.replayed == 4 * 7);
 }
