@@ -67,11 +67,13 @@ ParetoRunLog::ParetoRunLog(const ParetoLawProblem& problem, EvaluationCheckpoint
     : problem_(problem), log_(log), budget_(budget), interrupt_(interrupt) {}
 
 const ParetoSample& ParetoRunLog::evaluate(std::span<const double> y) {
-  if (interrupted()) throw RunStopped("interrupted");
+  const std::vector<double> decision(y.begin(), y.end());
+  // A SIGINT stops the run at the next point not evaluated yet: a generation evaluated
+  // together (prefetch) is the evaluation in progress, and is logged whole.
+  if (interrupted() && !prefetched_.contains(GenerationReplay::key_of(decision))) throw RunStopped("interrupted");
   if (left() <= 0) throw RunStopped("evaluation budget");
   const long index = static_cast<long>(samples_.size());
   ParetoSample s;
-  const std::vector<double> decision(y.begin(), y.end());
   const auto* replay = log_ && index < static_cast<long>(log_->replay().size()) ? &log_->replay()[static_cast<std::size_t>(index)]
                                                                               : nullptr;
   if (replay) {
