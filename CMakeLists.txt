@@ -267,7 +267,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/smctuneConfig.cmake ${CMAKE_CURRENT_BI
   cmake/SmctunePlantKernels.cmake cmake/plant_batch_kernel.cpp.in DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smctune)
 
 # Hand-written reference loop of the paper scenario (src/cli/tight_loop.*): the yardstick
-# that `smctune bench` measures the library against, and that tests/tight_loop_test.cpp
+# that `smctune bench` measures the library against, and that tests/cli/tight_loop_test.cpp
 # checks against the library. Its own small library (plain C++, no module), shared by the
 # executable and the tests; not part of the CLI's glob below.
 add_library(smctune_tight_loop STATIC src/cli/tight_loop.cpp)
@@ -342,8 +342,8 @@ option(SMCTUNE_GLUE_AT_O0 "compile the test and command files at -O0 (sanitized 
 if(SMCTUNE_GLUE_AT_O0)
   target_compile_options(smctune_cli PRIVATE -O0)
   target_compile_options(smctune_tests PRIVATE -O0)
-  set_source_files_properties(tests/batch_simulation_test.cpp tests/closed_loop_test.cpp tests/plant_test.cpp
-    tests/rk4_test.cpp tests/vector_math_test.cpp tests/sim/actuator_test.cpp tests/sim/rig_batch_test.cpp
+  set_source_files_properties(tests/sim/batch_simulation_test.cpp tests/sim/closed_loop_test.cpp tests/model/plant_test.cpp
+    tests/sim/rk4_test.cpp tests/util/vector_math_test.cpp tests/sim/actuator_test.cpp tests/sim/rig_batch_test.cpp
     tests/sim/rig_closed_loop_test.cpp tests/sim/sensor_test.cpp PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
 endif()
 

@@ -3,7 +3,7 @@
 // DTSMC with z' neglected, PDPRL (13), standard super-twisting observer, d = 0.2 sin t,
 // RK4 with u held over Ts, the same metrics as the library. It is the yardstick of
 // `smctune bench` (ratio library / tight loop) and is checked against the library in
-// tests/tight_loop_test.cpp, so both compute the same thing.
+// tests/cli/tight_loop_test.cpp, so both compute the same thing.
 namespace smctune::bench {
 
 struct TightLoopParams {

@@ -11,7 +11,7 @@
 //    < 1): tanh_sinh, which clusters nodes at the end points. Pieces in [1, inf) are
 //    integrated in y = ln s (ds = e^y dy), where the far field of every law is smooth
 //    and at most exponentially decaying, with adaptive Gauss-Kronrod. Target: 1e-10
-//    relative (checked against closed forms in tests/reaching_time_test.cpp).
+//    relative (checked against closed forms in tests/sim/reaching_time_test.cpp).
 //  * reaching_time_simulated: s' = -R(s) integrated with the project's rk4_step and a
 //    step proportional to the local time scale |s|/R(|s|) (so the stiff far field of
 //    DPRL at s0 = 1e6 and the finite-time collapse at 0 are both resolved).

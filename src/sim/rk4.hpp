@@ -1,6 +1,6 @@
 #pragma once
 // Classic fixed-step fourth-order Runge-Kutta step for y' = f(t, y), y a std::array.
-// Global error O(h^4) on smooth right-hand sides (tested in tests/rk4_test.cpp).
+// Global error O(h^4) on smooth right-hand sides (tested in tests/sim/rk4_test.cpp).
 // f must be callable as f(t, y) -> std::array<T, N>, T = double or an xsimd batch (every
 // lane takes the same step h at the same t). No allocation.
 #include <array>
