@@ -25,6 +25,7 @@
 #include "report/evaluation_log.hpp"
 #include "report/pareto_report.hpp"
 #include "study/study_problems.hpp"
+#include "util/upper_case.hpp"
 
 namespace smctune::cli {
 namespace {
@@ -35,12 +36,6 @@ struct ParetoOptions {
   bool resume = false;
   int repeats = 1;  // --repeats R: R search seeds on the same problem
 };
-
-std::string upper(std::string_view s) {
-  std::string u(s);
-  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return u;
-}
 
 void print_summary(const nlohmann::json& doc, const std::filesystem::path& out_dir) {
   std::printf("pareto %s: %s (speed) against %s (chattering), means over the tuning set; reference point (%g, %g)\n",
@@ -61,15 +56,15 @@ void print_summary(const nlohmann::json& doc, const std::filesystem::path& out_d
     char paper[64];
     std::snprintf(paper, sizeof paper, "%.4g, %.4g%s", law["paper"]["speed"].get<double>(),
                   law["paper"]["chattering"].get<double>(), law["paper"]["feasible"].get<bool>() ? "" : " (infeasible)");
-    std::printf("%-6s %6zu %12.5f %22s %22s\n", upper(law["law"].get<std::string>()).c_str(),
+    std::printf("%-6s %6zu %12.5f %22s %22s\n", upper_case(law["law"].get<std::string>()).c_str(),
                 law["front_size"].get<std::size_t>(), law["hypervolume"].get<double>(), knee, paper);
   }
   std::printf("\nshare of the row law's front dominated by the column law's front:\n%-6s", "");
-  for (const auto& law : doc["laws"]) std::printf(" %6s", upper(law["law"].get<std::string>()).c_str());
+  for (const auto& law : doc["laws"]) std::printf(" %6s", upper_case(law["law"].get<std::string>()).c_str());
   std::printf("\n");
   for (const auto& row : doc["laws"]) {
     const std::string r = row["law"].get<std::string>();
-    std::printf("%-6s", upper(r).c_str());
+    std::printf("%-6s", upper_case(r).c_str());
     for (const auto& col : doc["laws"]) {
       const std::string c = col["law"].get<std::string>();
       if (c == r) std::printf(" %6s", "-");

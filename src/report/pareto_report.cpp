@@ -7,6 +7,7 @@
 #include "report/tune_report.hpp"
 #include "sim/controller_parameters.hpp"
 #include "util/number_text.hpp"
+#include "util/upper_case.hpp"
 
 namespace smctune {
 namespace {
@@ -169,17 +170,11 @@ std::string hypervolume_dat(const ParetoResult& r) {
 
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
-std::string upper(std::string_view s) {
-  std::string u(s);
-  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return u;
-}
-
 std::string fronts_script(const ParetoResult& r) {
   std::string plot;
   const std::size_t L = r.laws.size();
   for (std::size_t i = 0; i < L; ++i) {
-    const std::string law = upper(to_string(r.laws[i].law));
+    const std::string law = upper_case(to_string(r.laws[i].law));
     char b[512];
     std::snprintf(b, sizeof b,
                   "%s'pareto_fronts.dat' index %zu using 1:2 with linespoints lw 2 pt 7 ps 0.8 lc rgb '%s' title '%s "
@@ -202,7 +197,7 @@ std::string hypervolume_script(const ParetoResult& r) {
                      " title 'Hypervolume (reference box normalised) against evaluations'\n"
                      "set xlabel 'evaluations'\nset ylabel 'hypervolume'\nset key bottom right\nset yrange [0:*]\n";
   for (std::size_t i = 0; i < L; ++i) {
-    body += "set title '" + upper(to_string(r.laws[i].law)) + "'\nplot ";
+    body += "set title '" + upper_case(to_string(r.laws[i].law)) + "'\nplot ";
     bool first = true;
     for (std::size_t k = 0; k < r.runs.size(); ++k) {
       if (r.runs[k].law != r.laws[i].law) continue;
@@ -219,6 +214,38 @@ std::string hypervolume_script(const ParetoResult& r) {
 }
 
 }  // namespace
+
+std::string pareto_verdict_text(const ParetoVerdict& v) {
+  if (v.outcome == VerdictOutcome::not_assessed)
+    return "the claim needs the PDPRL and at least one other law in [pareto].laws";
+  const auto percent = [](double share) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f %%", 100.0 * share);
+    return std::string(b);
+  };
+  std::string text = v.outcome == VerdictOutcome::supported ? "PDPRL's tuned front beats every other law's"
+                     : v.outcome == VerdictOutcome::refuted ? "another law's tuned front beats PDPRL's"
+                                                            : "no law's tuned front beats the others on both hypervolume and dominance";
+  for (const LawComparison& c : v.against) {
+    const std::string law = upper_case(to_string(c.law));
+    char b[256];
+    std::snprintf(b, sizeof b, "; against %s: hypervolume %.4f vs %.4f, %s of %s's front dominated by PDPRL's, %s of PDPRL's by %s's",
+                  law.c_str(), c.pdprl_hypervolume, c.hypervolume, percent(c.dominated_by_pdprl).c_str(), law.c_str(),
+                  percent(c.dominating_pdprl).c_str(), law.c_str());
+    text += b;
+  }
+  if (!v.segments.empty()) {
+    text += "; lowest chattering for a given speed (all-law front):";
+    for (std::size_t i = 0; i < v.segments.size(); ++i) {
+      char b[160];
+      std::snprintf(b, sizeof b, "%s %s on speed %.4g..%.4g (%zu points)", i ? "," : "",
+                    upper_case(to_string(v.segments[i].law)).c_str(), v.segments[i].speed_from, v.segments[i].speed_to,
+                    v.segments[i].points);
+      text += b;
+    }
+  }
+  return text;
+}
 
 nlohmann::json pareto_json(const ParetoResult& r) {
   nlohmann::json runs = nlohmann::json::array();
@@ -265,8 +292,8 @@ nlohmann::json pareto_json(const ParetoResult& r) {
           {"segments", segments},
           {"verdict",
            {{"claim", "the PDPRL beats FPRL and DPRL once each is tuned"},
-            {"outcome", r.verdict.outcome},
-            {"text", r.verdict.text}}}};
+            {"outcome", to_string(r.verdict.outcome)},
+            {"text", pareto_verdict_text(r.verdict)}}}};
 }
 
 nlohmann::json write_pareto_result(const std::filesystem::path& directory, const ParetoResult& r) {

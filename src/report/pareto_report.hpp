@@ -22,6 +22,10 @@ namespace smctune {
 
 nlohmann::json pareto_json(const ParetoResult& result);
 
+/// The verdict as pareto.json's "text": the outcome's sentence, then per other law the
+/// hypervolumes and dominated shares, then the all-law front's segments.
+std::string pareto_verdict_text(const ParetoVerdict& verdict);
+
 /// Writes the files above into `directory`; returns pareto.json's document.
 nlohmann::json write_pareto_result(const std::filesystem::path& directory, const ParetoResult& result);
 

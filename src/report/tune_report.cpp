@@ -19,6 +19,30 @@
 namespace smctune {
 namespace {
 
+// A requirement check as tuned.json writes it: every limit's value, g, margin and whether it holds.
+nlohmann::json requirement_check_json(const RequirementCheck& check) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const RequirementMargin& m : check.margins) {
+    const ResolvedLimit& l = m.limit;
+    nlohmann::json written = l.written.relative_to_baseline
+                                 ? nlohmann::json{{"baseline", l.written.value}}
+                                 : nlohmann::json(l.written.value);
+    rows.push_back({{"requirement", l.label()},
+                    {"objective", objective_catalog()[l.objective].name},
+                    {"unit", objective_catalog()[l.objective].unit},
+                    {"aggregate", to_string(l.aggregate)},
+                    {"sense", to_string(l.sense)},
+                    {"limit_as_written", written},
+                    {"limit", l.limit},
+                    {"value", m.value},
+                    {"g", m.g},
+                    {"margin", -m.g},
+                    {"holds", m.holds}});
+  }
+  return {{"feasible", check.feasible}, {"total_violation", check.total_violation}, {"limits", rows}};
+}
+
+
 nlohmann::json residuals_json(const ControllerSpec& c, const ParameterSpace& space) {
   return {{"continuity_k_k1_k2_minus_eps1_eps2", continuity_residual(c.gains)},
           {"eps2", c.gains.eps2},

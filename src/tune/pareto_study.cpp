@@ -1,7 +1,6 @@
 #include "tune/pareto_study.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -39,58 +38,35 @@ double prefix_hypervolume(const std::vector<ParetoSample>& samples, std::size_t 
   return normalised_hypervolume(front, reference);
 }
 
-std::string percent(double share) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.0f %%", 100.0 * share);
-  return b;
-}
-
-std::string upper(LawKind law) {
-  std::string s(to_string(law));
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 }  // namespace
+
+std::string_view to_string(VerdictOutcome outcome) {
+  switch (outcome) {
+    case VerdictOutcome::supported: return "supported";
+    case VerdictOutcome::refuted: return "refuted";
+    case VerdictOutcome::mixed: return "mixed";
+    case VerdictOutcome::not_assessed: return "not assessed";
+  }
+  return "not assessed";
+}
 
 ParetoVerdict pareto_verdict(const std::vector<LawKind>& laws, const std::vector<double>& hypervolumes,
                              const std::vector<std::vector<double>>& share, const std::vector<FrontSegment>& segments) {
   ParetoVerdict v;
   const auto it = std::find(laws.begin(), laws.end(), LawKind::pdprl);
-  if (it == laws.end() || laws.size() < 2) {
-    v.outcome = "not assessed";
-    v.text = "the claim needs the PDPRL and at least one other law in [pareto].laws";
-    return v;
-  }
+  if (it == laws.end() || laws.size() < 2) return v;
   const std::size_t p = static_cast<std::size_t>(it - laws.begin());
   bool beats_all = true, beaten = false;
-  std::string detail;
   for (std::size_t j = 0; j < laws.size(); ++j) {
     if (j == p) continue;
     const bool pdprl_beats = hypervolumes[p] > hypervolumes[j] && share[j][p] > share[p][j];
     const bool other_beats = hypervolumes[j] > hypervolumes[p] && share[p][j] > share[j][p];
     beats_all = beats_all && pdprl_beats;
     beaten = beaten || other_beats;
-    char b[256];
-    std::snprintf(b, sizeof b, "; against %s: hypervolume %.4f vs %.4f, %s of %s's front dominated by PDPRL's, %s of PDPRL's by %s's",
-                  upper(laws[j]).c_str(), hypervolumes[p], hypervolumes[j], percent(share[j][p]).c_str(),
-                  upper(laws[j]).c_str(), percent(share[p][j]).c_str(), upper(laws[j]).c_str());
-    detail += b;
+    v.against.push_back({laws[j], hypervolumes[p], hypervolumes[j], share[j][p], share[p][j]});
   }
-  v.outcome = beats_all ? "supported" : beaten ? "refuted" : "mixed";
-  v.text = std::string(beats_all ? "PDPRL's tuned front beats every other law's"
-                       : beaten  ? "another law's tuned front beats PDPRL's"
-                                 : "no law's tuned front beats the others on both hypervolume and dominance") +
-           detail;
-  if (!segments.empty()) {
-    v.text += "; lowest chattering for a given speed (all-law front):";
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-      char b[160];
-      std::snprintf(b, sizeof b, "%s %s on speed %.4g..%.4g (%zu points)", i ? "," : "", upper(segments[i].law).c_str(),
-                    segments[i].speed_from, segments[i].speed_to, segments[i].points);
-      v.text += b;
-    }
-  }
+  v.outcome = beats_all ? VerdictOutcome::supported : beaten ? VerdictOutcome::refuted : VerdictOutcome::mixed;
+  v.segments = segments;
   return v;
 }
 

@@ -113,9 +113,26 @@ struct FrontSegment {
   std::size_t points = 0;
 };
 
+/// One other law's tuned front against the PDPRL's (the verdict's evidence).
+struct LawComparison {
+  LawKind law = LawKind::fprl;
+  double pdprl_hypervolume = 0.0;  // normalised, of the PDPRL's front
+  double hypervolume = 0.0;        // normalised, of this law's front
+  double dominated_by_pdprl = 0.0; // share of this law's front dominated by the PDPRL's
+  double dominating_pdprl = 0.0;   // share of the PDPRL's front dominated by this law's
+};
+
+enum class VerdictOutcome { supported, refuted, mixed, not_assessed };
+std::string_view to_string(VerdictOutcome outcome);  // "supported" | "refuted" | "mixed" | "not assessed"
+
+/// The claim "the PDPRL beats FPRL and DPRL once each is tuned" judged on the fronts:
+/// supported when the PDPRL beats every other law on both hypervolume and dominance,
+/// refuted when another law beats it on both, mixed otherwise; not assessed without the
+/// PDPRL and another law. The sentence is report/'s (pareto_verdict_text).
 struct ParetoVerdict {
-  std::string outcome;  // supported | refuted | mixed | not assessed
-  std::string text;
+  VerdictOutcome outcome = VerdictOutcome::not_assessed;
+  std::vector<LawComparison> against;  // every other law, in result order
+  std::vector<FrontSegment> segments;  // lowest chattering for a given speed (all-law front)
 };
 
 struct ParetoResult {

@@ -30,26 +30,4 @@ std::vector<double> constraint_values(const std::vector<ResolvedLimit>& limits, 
   return g;
 }
 
-nlohmann::json requirement_check_json(const RequirementCheck& check) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const RequirementMargin& m : check.margins) {
-    const ResolvedLimit& l = m.limit;
-    nlohmann::json written = l.written.relative_to_baseline
-                                 ? nlohmann::json{{"baseline", l.written.value}}
-                                 : nlohmann::json(l.written.value);
-    rows.push_back({{"requirement", l.label()},
-                    {"objective", objective_catalog()[l.objective].name},
-                    {"unit", objective_catalog()[l.objective].unit},
-                    {"aggregate", to_string(l.aggregate)},
-                    {"sense", to_string(l.sense)},
-                    {"limit_as_written", written},
-                    {"limit", l.limit},
-                    {"value", m.value},
-                    {"g", m.g},
-                    {"margin", -m.g},
-                    {"holds", m.holds}});
-  }
-  return {{"feasible", check.feasible}, {"total_violation", check.total_violation}, {"limits", rows}};
-}
-
 }  // namespace smctune

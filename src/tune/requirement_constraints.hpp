@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "evaluate/requirements.hpp"
 
 namespace smctune {
@@ -21,10 +19,5 @@ std::vector<std::string> constraint_names(const RequirementsSpec& spec);
 
 /// g_i of an evaluation, in limit order.
 std::vector<double> constraint_values(const std::vector<ResolvedLimit>& limits, const Evaluation& evaluation);
-
-/// One requirement check as JSON: feasible, total violation and, per limit, its label,
-/// objective, aggregate, sense, limit as written and resolved, value, g, margin (= -g,
-/// >= 0 holds, a fraction of the limit) and holds.
-nlohmann::json requirement_check_json(const RequirementCheck& check);
 
 }  // namespace smctune
