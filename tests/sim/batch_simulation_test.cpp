@@ -179,7 +179,7 @@ TEST_CASE("batch and scalar agree on every objective of the robust set, statuses
 TEST_CASE("batch evaluations are byte-identical at 1 and 2 threads", "[batch][evaluator]") {
   const Study study = robust_study(1.0);
   const Evaluator evaluator = make_evaluator(study, {EvaluatorBackend::batch, 0});
-  if (evaluator.backend() != EvaluatorBackend::batch) SUCCEED("no batch width on this CPU");
+  if (evaluator.backend() != EvaluatorBackend::batch) WARN("no batch width on this CPU: the scalar path is compared instead");
   std::vector<std::string> prints;
   for (int threads : {1, 2}) {
     tbb::global_control control(tbb::global_control::max_allowed_parallelism, threads);
@@ -337,7 +337,12 @@ TEST_CASE("the scalar backend has no width, an unavailable width is refused", "[
 TEST_CASE("every vector width gives the same statuses and agrees to the tolerance", "[batch][width]") {
   const Study study = robust_study(1.0);
   const std::vector<int> widths = available_batch_widths();
-  if (widths.size() < 2) SUCCEED("fewer than two widths on this CPU");
+  if (widths.size() < 2) {
+    // Catch2 2.x has no SKIP: the warning is printed with the results, never a silent pass
+    // (this build compiled one width only, as `make sanitize` does, or the CPU runs one).
+    WARN("skipped: " << widths.size() << " batch width(s) in this build on this CPU, nothing to compare");
+    return;
+  }
   const double Ts = study.simulation.Ts;
   std::vector<std::vector<Evaluation>> runs;
   for (int width : widths) {
