@@ -30,8 +30,9 @@ constexpr char kEvaluateManyRequest = 'M';  // {id, law, split, controllers} -> 
 
 // How evaluate_many spreads m candidates x n scenarios over R ranks: by scenario block
 // (every rank its block_of(n, r, R) of every candidate) when n >= 8 R, where the blocks
-// balance as one evaluation's do; else by candidate (rank r runs candidates
-// block_of(m, r, R) over all n scenarios): a set of few scenarios has too little to split.
+// balance as one evaluation's do, or when m < R (whole candidates would leave ranks
+// idle); else by candidate (rank r runs candidates block_of(m, r, R) over all n
+// scenarios): a set of few scenarios has too little to split.
 enum class ManySplit : std::uint8_t { by_scenario, by_candidate };
 
 // One piece of a rank's share: candidate j over the scenarios of `block`.
@@ -298,23 +299,26 @@ struct Evaluator::Impl {
       });
       return slots;
     }
-    const ManySplit split = n >= 8 * static_cast<std::size_t>(ranks) ? ManySplit::by_scenario : ManySplit::by_candidate;
+    const auto R = static_cast<std::size_t>(ranks);
+    const ManySplit split = n >= 8 * R || m < R ? ManySplit::by_scenario : ManySplit::by_candidate;
     ByteWriter request;
     request.put(rank_id);
     request.put(law);
     request.put(split);
     request.put_vector(cs);
     const auto place = [&](int r, const std::vector<ScenarioOutcome>& outcomes) {
+      const std::vector<SharePiece> pieces = share_of(split, m, n, r, ranks);
+      std::size_t expected = 0;
+      for (const SharePiece& piece : pieces) expected += piece.block.size();
+      if (outcomes.size() != expected)
+        throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
+                        " outcomes for a share of " + std::to_string(expected));
       std::size_t k = 0;
-      for (const SharePiece& piece : share_of(split, m, n, r, ranks)) {
-        if (k + piece.block.size() > outcomes.size()) break;
+      for (const SharePiece& piece : pieces) {
         std::copy_n(outcomes.begin() + static_cast<std::ptrdiff_t>(k), piece.block.size(),
                     slots[piece.candidate].begin() + static_cast<std::ptrdiff_t>(piece.block.begin));
         k += piece.block.size();
       }
-      if (k != outcomes.size())
-        throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
-                        " outcomes for a share of another size");
     };
     const std::vector<std::string> replies = exchange_with_ranks(kEvaluateManyRequest, request.take(), [&] {
       const std::vector<SharePiece> pieces = share_of(split, m, n, 0, ranks);

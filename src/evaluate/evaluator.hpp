@@ -81,8 +81,9 @@ class Evaluator {
   /// evaluate(controllers[j], law) for every j, the same bits, as one pool of work: in
   /// one process the candidates are TBB tasks whose scenarios are tasks too; with several
   /// MPI ranks one exchange for all of them, each rank a share (its scenario block of every
-  /// candidate when there are at least 8 scenarios per rank, else whole candidates,
-  /// block_of(m, r, ranks)). Thread-safe; throws what evaluate() throws.
+  /// candidate when there are at least 8 scenarios per rank or fewer candidates than
+  /// ranks, else whole candidates, block_of(m, r, ranks)). Thread-safe; throws what
+  /// evaluate() throws.
   std::vector<Evaluation> evaluate_many(const std::vector<ControllerSpec>& controllers, LawKind law) const;
 
   /// evaluate(study's controller, law): the baseline (the paper's gains).

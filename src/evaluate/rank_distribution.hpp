@@ -9,10 +9,14 @@
 // Protocol: every exchange is collective over MPI_COMM_WORLD, in one fixed order, so
 // there are no tags and no message can overtake another:
 //   1. rank 0 broadcasts the request (a header {kind, thread limit, payload size} with
-//      MPI_Bcast, then the payload bytes);
+//      MPI_Ibcast, which the workers wait for without spinning, then the payload bytes
+//      with MPI_Bcast);
 //   2. every rank, rank 0 included, handles it; an exception becomes an error reply;
-//   3. rank 0 gathers every reply in rank order (MPI_Gather of {ok, size}, then
-//      MPI_Gatherv of the bytes: the payload, or the error message).
+//   3. rank 0 gathers every reply in rank order (MPI_Igather of {ok, size}, the workers
+//      again waiting without spinning, then MPI_Gatherv of the bytes: the payload, or the
+//      error message).
+// The evaluator's requests (evaluate/evaluator.cpp): set up a scenario set, evaluate one
+// controller (each rank its block), evaluate a generation (each rank its share), release.
 // Rank 0 then rethrows the first failure (lowest rank) as RankError; the workers stay
 // in their loop, so a failure anywhere ends the run through rank 0 (exit 1, message on
 // stderr), never by a hang. The stop request (sent by ~RankSession on rank 0, on every

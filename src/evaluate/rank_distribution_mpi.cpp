@@ -60,9 +60,11 @@ int count_of(std::size_t bytes) {
 // worker waiting in MPI_Bcast for the next request (while rank 0 runs the optimiser,
 // writes results or runs gnuplot) kept its core at 100 %. Here: a few hundred MPI_Test
 // calls (a request that follows at once costs no sleep), then sleeps that double from
-// 20 us to 250 us between tests: a request waits at most 250 us for the waiting rank to
-// see it (measured on a one-scenario tune over 2 ranks: the idle rank's core at a few
-// per cent instead of 100 %, the tune's wall time within the machine's noise).
+// 20 us to 250 us between tests: a request waits at most 250 us for a waiting rank to
+// see it (more over many ranks if Open MPI forwards the broadcast along a tree of
+// sleeping ranks: one such delay per level). Measured on a one-scenario tune over 2
+// ranks: the idle rank's core at a few per cent instead of 100 %, the tune's wall time
+// within the machine's noise.
 void wait_without_spinning(MPI_Request& request, const char* call) {
   int done = 0;
   std::chrono::microseconds pause{20};
@@ -107,11 +109,13 @@ struct Reply {
 std::vector<Reply> gather_replies(const Reply& mine) {
   std::int64_t head[2] = {mine.ok ? 1 : 0, static_cast<std::int64_t>(mine.bytes.size())};
   std::vector<std::int64_t> heads(g_rank == 0 ? 2 * static_cast<std::size_t>(g_size) : 0);
-  // Whoever finished its block first waits here for the others: without spinning.
+  // A worker that finished its block waits here for rank 0 without spinning; rank 0,
+  // on the critical path, waits in MPI_Wait (no added latency per exchange).
   MPI_Request request = MPI_REQUEST_NULL;
   demand_mpi(MPI_Igather(head, 2, MPI_INT64_T, heads.data(), 2, MPI_INT64_T, 0, MPI_COMM_WORLD, &request),
              "MPI_Igather(reply)");
-  wait_without_spinning(request, "MPI_Test(reply)");
+  if (g_rank == 0) demand_mpi(MPI_Wait(&request, MPI_STATUS_IGNORE), "MPI_Wait(reply)");
+  else wait_without_spinning(request, "MPI_Test(reply)");
   std::vector<int> counts, displacements;
   std::string all;
   if (g_rank == 0) {

@@ -24,7 +24,7 @@ GenerationReplay::Key GenerationReplay::key_of(const std::vector<double>& y) {
 pagmo::vector_double GenerationReplay::commit(const pagmo::vector_double& y) {
   Key key = key_of(y);
   pagmo::vector_double f = commit_(y);
-  ready_.erase(key);
+  unused_.erase(key);
   committed_.emplace_back(std::move(key), f);
   return f;
 }
@@ -57,12 +57,20 @@ void GenerationReplay::run(const std::function<void()>& procedure) {
     } catch (const GenerationGathered&) {
     }
     if (gathering_.empty()) return;
+    // Each point once (clamping at the box or a copied parent can repeat one).
     std::vector<pagmo::vector_double> points;
-    for (pagmo::vector_double& y : gathering_)
-      if (ready_.insert(key_of(y)).second) points.push_back(std::move(y));
+    std::set<Key> fresh;
+    for (pagmo::vector_double& y : gathering_) {
+      Key key = key_of(y);
+      if (!ready_.contains(key) && fresh.insert(key).second) points.push_back(std::move(y));
+    }
     gathering_.clear();
+    prefetch_(points);  // what it throws leaves the replay as it was
+    for (const Key& key : fresh) {
+      ready_.insert(key);
+      unused_.insert(key);
+    }
     prefetched_ += points.size();
-    prefetch_(points);
   }
 }
 

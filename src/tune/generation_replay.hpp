@@ -3,10 +3,12 @@
 // algorithm's results bit for bit.
 //
 // pagmo 2.18's cmaes, xnes, sade, pso and moead take no batch fitness evaluator: they
-// ask for one point at a time. But cmaes, xnes, sade and nsga2 draw a generation's
-// points from their own random stream and the previous generation alone, so once the
-// first point of a generation is asked for, the rest of the generation's requests do not
-// depend on its answers. GenerationReplay uses that without changing pagmo:
+// ask for one point at a time. But cmaes, xnes, sade (with jDE adaptation,
+// variant_adptv = 1, as the tuner builds it) and nsga2 draw a generation's points from
+// their own random stream and the previous generation alone, so once the first point of
+// a generation is asked for, the rest of the generation's requests do not depend on its
+// answers. (nsga2 alone has pagmo's set_bfe; it goes the same way as the others here, so
+// that every population method shares one path.) GenerationReplay uses that without changing pagmo:
 //
 //   1. it runs the `procedure` (build the population, evolve it) from its start; every
 //      fitness call k is answered from the committed answers when k has one;
@@ -64,7 +66,7 @@ class GenerationReplay {
   void run(const std::function<void()>& procedure);
 
   /// Points evaluated by prefetch that no commit used (speculation that did not hold).
-  std::size_t unused_prefetches() const { return ready_.size(); }
+  std::size_t unused_prefetches() const { return unused_.size(); }
   std::size_t prefetched() const { return prefetched_; }
   std::size_t replays() const { return replays_; }
 
@@ -80,7 +82,8 @@ class GenerationReplay {
   Prefetch prefetch_;
   Limit limit_;
   std::vector<std::pair<Key, pagmo::vector_double>> committed_;  // call k's point and answer
-  std::set<Key> ready_;                                          // prefetched, not committed
+  std::set<Key> ready_;                                          // prefetched (kept: a point may be asked for again)
+  std::set<Key> unused_;                                         // prefetched, never committed
   std::vector<pagmo::vector_double> gathering_;
   std::size_t gather_limit_ = 0;
   std::size_t calls_ = 0;  // calls of the current run of the procedure

@@ -87,10 +87,9 @@ const ParetoSample& ParetoRunLog::evaluate(std::span<const double> y) {
     s.g.assign(replay->objectives.begin() + 2, replay->objectives.end());
     for (double g : s.g) s.violation += std::max(0.0, g);
   } else if (const auto it = prefetched_.find(GenerationReplay::key_of(decision)); it != prefetched_.end()) {
-    Prefetched p = std::move(it->second);
-    prefetched_.erase(it);
-    if (p.error) std::rethrow_exception(p.error);
-    s = std::move(p.sample);
+    // kept for the run: a point asked for twice takes it twice
+    if (it->second.error) std::rethrow_exception(it->second.error);
+    s = it->second.sample;
   } else {
     s = evaluate_point(problem_, problem_.space.controller(decision));
   }

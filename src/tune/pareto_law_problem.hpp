@@ -54,6 +54,7 @@ struct ParetoLawProblem {
   std::size_t speed = 0, chattering = 0;        // catalogue indices
   ObjectivePair reference{1.0, 1.0};            // hypervolume reference, objective units
   /// Replaces the evaluator when set (tests: functions with a known front, e.g. ZDT1).
+  /// Called from several TBB threads at once (a generation's points): thread-safe.
   std::function<ParetoSample(const ControllerSpec&)> evaluate;
 };
 

@@ -129,7 +129,9 @@ struct RunState {
   }
 
   // Evaluates `points` together (TuningCost::evaluate_many); their evaluations in the
-  // sequential order then take the outcomes (sample_at) instead of simulating.
+  // sequential order then take the outcomes (sample_at) instead of simulating. Should
+  // evaluate_many throw or answer with another count, every point is evaluated alone, so
+  // a failure is still reported at its own evaluation.
   void prefetch(const std::vector<std::vector<double>>& points) {
     std::vector<ControllerSpec> controllers;
     std::vector<std::size_t> which;
@@ -141,20 +143,34 @@ struct RunState {
         prefetched[GenerationReplay::key_of(points[i])].error = std::current_exception();
       }
     }
-    std::vector<CostOutcome> outcomes = cost.evaluate_many(controllers);
+    std::vector<CostOutcome> outcomes;
+    try {
+      outcomes = cost.evaluate_many(controllers);
+    } catch (...) {
+      outcomes.clear();
+    }
+    if (outcomes.size() != controllers.size()) {
+      outcomes.assign(controllers.size(), CostOutcome{});
+      for (std::size_t j = 0; j < controllers.size(); ++j) {
+        try {
+          outcomes[j].sample = cost.evaluate(controllers[j]);
+        } catch (...) {
+          outcomes[j].error = std::current_exception();
+        }
+      }
+    }
     for (std::size_t j = 0; j < which.size(); ++j)
       prefetched[GenerationReplay::key_of(points[which[j]])] = std::move(outcomes[j]);
   }
 
-  // The cost at y: prefetched (and then forgotten), else evaluated now.
+  // The cost at y: prefetched (kept until the stage ends: a point the algorithm asks for
+  // twice takes it twice), else evaluated now.
   CostSample sample_at(const std::vector<double>& y) {
     if (!prefetched.empty()) {
       const auto it = prefetched.find(GenerationReplay::key_of(y));
       if (it != prefetched.end()) {
-        CostOutcome outcome = std::move(it->second);
-        prefetched.erase(it);
-        if (outcome.error) std::rethrow_exception(outcome.error);
-        return std::move(outcome.sample);
+        if (it->second.error) std::rethrow_exception(it->second.error);
+        return it->second.sample;
       }
     }
     return cost.evaluate(space.controller(y));
@@ -182,9 +198,11 @@ struct RunState {
   }
 
   const EvaluationRecord* evaluate_record(const std::vector<double>& y) {
-    // A SIGINT stops the run at the next point that is not evaluated yet: the points of a
-    // generation evaluated together are "the evaluation in progress" and are all logged.
-    if (options.interrupt && options.interrupt->load() && !is_prefetched(y)) {
+    // A SIGINT or a time budget stops the run at the next point that is not evaluated yet:
+    // the points of a generation evaluated together are "the evaluation in progress" and
+    // are all logged.
+    const bool ready = is_prefetched(y);
+    if (options.interrupt && options.interrupt->load() && !ready) {
       stop(TuneTermination::interrupted);
       return nullptr;
     }
@@ -193,7 +211,7 @@ struct RunState {
       return nullptr;
     }
     const auto now = Clock::now();
-    if (now >= run_deadline || now >= stage_deadline) {
+    if ((now >= run_deadline || now >= stage_deadline) && !ready) {
       stop(TuneTermination::time_budget);
       return nullptr;
     }
@@ -237,7 +255,7 @@ struct RunState {
                                summary.best_cost, stage, static_cast<int>(settings.stages.size()),
                                settings.stages[static_cast<std::size_t>(stage)].algorithm, replayed);
     // A SIGINT that arrived during the evaluation stops the run now (the record is
-    // logged), or once the rest of its generation is logged.
+    // logged); in a pagmo stage the next point that is not evaluated yet stops it.
     if (options.interrupt && options.interrupt->load() && prefetched.empty()) stop(TuneTermination::interrupted);
     return &summary.history.back();
   }
@@ -495,7 +513,7 @@ void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, Sta
   } catch (const PagmoStageStopped&) {
     ss.termination = {state.stop_reason.value_or(TuneTermination::forced_stop), {}};
   }
-  state.prefetched.clear();  // gathered points no evaluation asked for
+  state.prefetched.clear();  // the stage's prefetched outcomes (an NLopt stage has none)
   ss.evaluations = state.stage_evaluations;
   ss.best_cost = state.summary.best_cost;
 }

@@ -20,9 +20,13 @@ bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == s
 void check_same(const Evaluation& a, const Evaluation& b) {
   CHECK(same_bits(a.cost, b.cost));
   CHECK(a.failures == b.failures);
+  CHECK(same_bits(a.success_rate, b.success_rate));
+  REQUIRE(a.term_values.size() == b.term_values.size());
+  for (std::size_t j = 0; j < a.term_values.size(); ++j) CHECK(same_bits(a.term_values[j], b.term_values[j]));
   for (std::size_t k = 0; k < objective_count; ++k) {
     CHECK(same_bits(a.aggregated[k].mean, b.aggregated[k].mean));
     CHECK(same_bits(a.aggregated[k].max, b.aggregated[k].max));
+    CHECK(same_bits(a.aggregated[k].p90, b.aggregated[k].p90));
     CHECK(same_bits(a.aggregated[k].cvar90, b.aggregated[k].cvar90));
   }
   REQUIRE(a.scenarios.size() == b.scenarios.size());
@@ -44,6 +48,7 @@ TEST_CASE("evaluate_many gives each controller's evaluate() bits at any thread c
       inputs.backend.backend = backend == "batch" ? EvaluatorBackend::batch : EvaluatorBackend::scalar;
       const Evaluator evaluator(inputs);
       REQUIRE(evaluator.scenario_set().scenarios.size() == 64);
+      CHECK((evaluator.backend() == EvaluatorBackend::batch) == (backend == "batch"));  // x86-64 has SSE2 at least
       // Five candidates: the paper's gains, two stronger, one weaker, one that falls.
       std::vector<ControllerSpec> cs(5, evaluator.baseline_controller());
       cs[1].gains.k *= 2.0;

@@ -375,7 +375,7 @@ TEST_CASE("mpirun tune: SIGUSR1 to mpirun is forwarded, rank 0 stops as on SIGIN
 
 // A generation pool (Evaluator::evaluate_many) over ranks: whole candidates per rank on a
 // set of 4 scenarios (fewer than 8 per rank), scenario blocks of every candidate on one
-// of 24 (3 ranks: 8 each).
+// of 24 (3 ranks: 8 each) and for a generation of fewer candidates than ranks.
 const std::string kGenerationSets = R"([[scenarios.sets.wide]]
 x1_deg = [-40.0, -30.0, -20.0, -10.0, 10.0, 20.0, 30.0, 40.0]
 [[scenarios.sets.wide]]
@@ -387,7 +387,8 @@ TEST_CASE("mpirun tune (cmaes) and pareto (nsga2): whole generations over 2 and 
   const std::string dir = test::temporary_directory("mpi-generation");
   for (const std::string set : {"four", "wide"}) {
     INFO("tuning set " << set);
-    std::string study = kStudy + kGenerationSets + "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 26\n";
+    // 23 = 7 + 7 + 7 + 2: the last generation, cut by the cap, has fewer candidates than 3 ranks.
+    std::string study = kStudy + kGenerationSets + "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 23\n";
     const std::size_t at = study.find("scenario_set = \"four\"");
     study.replace(at, std::string("scenario_set = \"four\"").size(), "scenario_set = \"" + set + "\"");
     test::write_text(dir + "/" + set + ".toml", study);

@@ -170,6 +170,22 @@ TEST_CASE("a generation evaluated over threads gives the same path at any thread
   }
 }
 
+TEST_CASE("an evaluate_many that throws falls back to one point at a time, on the same path", "[tune][generation]") {
+  const test::ToyProblem p = problem("xnes", 120);
+  CountingCost one, failing;
+  make_cost(one, false);
+  make_cost(failing, true);
+  failing.cost.evaluate_many = [&failing](const std::vector<ControllerSpec>& cs) -> std::vector<CostOutcome> {
+    failing.batches.push_back(cs.size());
+    throw std::runtime_error("the pool is down");
+  };
+  const TuneSummary a = run_tuner(p.space, one.cost, p.settings, TuneRunOptions{});
+  const TuneSummary b = run_tuner(p.space, failing.cost, p.settings, TuneRunOptions{});
+  check_same_history(a, b);
+  CHECK(failing.single == 120);  // every point evaluated alone, once
+  CHECK_FALSE(failing.batches.empty());
+}
+
 TEST_CASE("an evaluation that throws inside a generation is reported at its place in the sequence", "[tune][generation]") {
   const test::ToyProblem p = problem("cmaes", 300);
   // Throws at the 40th point the sequential run asks for (inside the sixth generation of
@@ -257,10 +273,38 @@ TEST_CASE("GenerationReplay commits in call order and refuses a procedure that i
   replay.run([&] { procedure(0); });
   CHECK(committed == sequence);  // each point once, in the algorithm's order
   CHECK(sequence.back() == 13.0);  // bests 0 -> 3 -> 6 -> 9 -> 10 (+ 0..3): the run with true answers
-  CHECK(batches == std::vector<std::size_t>(5, 4));
-  CHECK(evaluations == 20);
+  // Each distinct point evaluated once: a generation's first point is the previous best,
+  // already evaluated, so the later batches hold 3; the last generation's 10, 11, 12 are
+  // ready and its 13 (one point left in the generation) is committed alone.
+  CHECK(batches == std::vector<std::size_t>{4, 3, 3, 3});
+  CHECK(evaluations == 13);
   CHECK(replay.unused_prefetches() == 0);
   CHECK_THROWS_AS(replay.run([&] { procedure(1); }), std::logic_error);
+}
+
+TEST_CASE("GenerationReplay evaluates a point asked for twice once", "[tune][generation]") {
+  std::vector<double> committed;
+  std::vector<std::vector<double>> prefetched;
+  GenerationReplay replay(
+      1,
+      [&](const pagmo::vector_double& y) {
+        committed.push_back(y[0]);
+        return pagmo::vector_double{y[0]};
+      },
+      [&](const std::vector<pagmo::vector_double>& points) {
+        for (const auto& y : points) prefetched.push_back(y);
+      },
+      [](std::size_t k) { return 4 - k % 4; });
+  // Two generations of 4, each with a repeated point (a point clamped to the box, a
+  // parent copied whole).
+  replay.run([&] {
+    for (double y : {0.5, 1.0, 1.0, 0.25, 1.0, 0.75, 0.75, 1.0}) replay.fitness({y});
+  });
+  CHECK(committed == std::vector<double>{0.5, 1.0, 1.0, 0.25, 1.0, 0.75, 0.75, 1.0});
+  REQUIRE(prefetched.size() == 4);  // 0.5, 1, 0.25; then 0.75 (1 was ready)
+  CHECK(replay.prefetched() == 4);
+  CHECK(replay.replays() == 3);
+  CHECK(replay.unused_prefetches() == 0);
 }
 
 TEST_CASE("a SIGINT during a generation stops the run once that generation is logged, and --resume completes it",
