@@ -388,7 +388,9 @@ endif()
 add_test(NAME export_software_in_the_loop
          COMMAND ${CMAKE_COMMAND} -DSMCTUNE=$<TARGET_FILE:smctune> -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_sil -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen/export_sil.cmake)
-set_tests_properties(export_software_in_the_loop PROPERTIES TIMEOUT 600)
+# It builds and runs C with two compilers (8 s in Release, 55 s under the sanitizers):
+# started first, so it does not run alone at the end of `ctest -j2`.
+set_tests_properties(export_software_in_the_loop PROPERTIES TIMEOUT 600 COST 1000)
 # The Python module smctune and its tests (docs/python.md): built when pybind11 and
 # Python 3 are found (option SMCTUNE_PYTHON).
 include(cmake/SmctunePython.cmake)
