@@ -52,6 +52,13 @@ std::vector<SharePiece> share_of(ManySplit split, std::size_t m, std::size_t n, 
   return pieces;
 }
 
+// The outcome slots a share fills: the sum of its pieces' blocks.
+std::size_t slots_of(const std::vector<SharePiece>& pieces) {
+  std::size_t size = 0;
+  for (const SharePiece& piece : pieces) size += piece.block.size();
+  return size;
+}
+
 static_assert(std::is_trivially_copyable_v<ScenarioOutcome>);
 static_assert(std::is_trivially_copyable_v<ControllerSpec>);
 static_assert(std::is_trivially_copyable_v<SimulationOptions>);
@@ -237,9 +244,15 @@ struct Evaluator::Impl {
   // contiguous block (block_of) and rank 0 places the replies by block: slot i is
   // scenario i's outcome whichever rank ran it, so every reduction after this sees the
   // same values in the same order as one process.
-  std::vector<ScenarioOutcome> run(const ControllerSpec& given, LawKind law) const {
+  // The controller as the set runs it: the ideal loop measures x exactly.
+  ControllerSpec as_run(const ControllerSpec& given) const {
     ControllerSpec c = given;
-    if (ideal_loop) c.velocity.kind = VelocityEstimate::exact;  // the ideal loop measures x exactly
+    if (ideal_loop) c.velocity.kind = VelocityEstimate::exact;
+    return c;
+  }
+
+  std::vector<ScenarioOutcome> run(const ControllerSpec& given, LawKind law) const {
+    const ControllerSpec c = as_run(given);
     const std::size_t n = set.scenarios.size();
     std::vector<ScenarioOutcome> slots(n);
     if (rank_id == 0) {
@@ -287,9 +300,8 @@ struct Evaluator::Impl {
   // exchange, each rank its share (ManySplit), placed by rank 0 piece by piece. Slot i of
   // candidate j is the same bits as run(cs[j], law)'s slot i.
   std::vector<std::vector<ScenarioOutcome>> run_many(const std::vector<ControllerSpec>& given, LawKind law) const {
-    std::vector<ControllerSpec> cs = given;
-    if (ideal_loop)
-      for (ControllerSpec& c : cs) c.velocity.kind = VelocityEstimate::exact;
+    std::vector<ControllerSpec> cs;
+    for (const ControllerSpec& c : given) cs.push_back(as_run(c));
     const std::size_t n = set.scenarios.size(), m = cs.size();
     std::vector<std::vector<ScenarioOutcome>> slots(m, std::vector<ScenarioOutcome>(n));
     const int ranks = rank_count();
@@ -308,8 +320,7 @@ struct Evaluator::Impl {
     request.put_vector(cs);
     const auto place = [&](int r, const std::vector<ScenarioOutcome>& outcomes) {
       const std::vector<SharePiece> pieces = share_of(split, m, n, r, ranks);
-      std::size_t expected = 0;
-      for (const SharePiece& piece : pieces) expected += piece.block.size();
+      const std::size_t expected = slots_of(pieces);
       if (outcomes.size() != expected)
         throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
                         " outcomes for a share of " + std::to_string(expected));
@@ -322,9 +333,7 @@ struct Evaluator::Impl {
     };
     const std::vector<std::string> replies = exchange_with_ranks(kEvaluateManyRequest, request.take(), [&] {
       const std::vector<SharePiece> pieces = share_of(split, m, n, 0, ranks);
-      std::size_t size = 0;
-      for (const SharePiece& piece : pieces) size += piece.block.size();
-      std::vector<ScenarioOutcome> mine(size);
+      std::vector<ScenarioOutcome> mine(slots_of(pieces));
       run_share(cs, law, pieces, mine);
       place(0, mine);
       return std::string();
@@ -578,9 +587,7 @@ int Evaluator::serve_ranks(RankSession& session) {
         if (split != ManySplit::by_scenario && split != ManySplit::by_candidate)
           throw std::runtime_error("rank message: unknown split of evaluate_many");
         const std::vector<SharePiece> pieces = share_of(split, cs.size(), m.set.scenarios.size(), this_rank(), rank_count());
-        std::size_t size = 0;
-        for (const SharePiece& piece : pieces) size += piece.block.size();
-        std::vector<ScenarioOutcome> slots(size);
+        std::vector<ScenarioOutcome> slots(slots_of(pieces));
         m.run_share(cs, law, pieces, slots);
         ByteWriter w;
         w.put_vector(slots);

@@ -74,22 +74,12 @@ TuningCost tuning_cost(const TuneProblem& problem, const std::vector<ResolvedLim
     return sample_of(c, problem.tuning->evaluate(c, problem.settings.law));
   };
   // A generation at once: one pool of candidates x scenarios over threads and ranks
-  // (Evaluator::evaluate_many). Should it throw, each candidate again alone, so that a
-  // failure is reported at its own evaluation.
-  cost.evaluate_many = [&problem, sample_of, single = cost.evaluate](const std::vector<ControllerSpec>& cs) {
+  // (Evaluator::evaluate_many). Should it throw, the tuner evaluates each candidate
+  // alone, so that a failure is reported at its own evaluation.
+  cost.evaluate_many = [&problem, sample_of](const std::vector<ControllerSpec>& cs) {
+    const std::vector<Evaluation> es = problem.tuning->evaluate_many(cs, problem.settings.law);
     std::vector<CostOutcome> out(cs.size());
-    try {
-      const std::vector<Evaluation> es = problem.tuning->evaluate_many(cs, problem.settings.law);
-      for (std::size_t j = 0; j < cs.size(); ++j) out[j].sample = sample_of(cs[j], es[j]);
-    } catch (...) {
-      for (std::size_t j = 0; j < cs.size(); ++j) {
-        try {
-          out[j].sample = single(cs[j]);
-        } catch (...) {
-          out[j].error = std::current_exception();
-        }
-      }
-    }
+    for (std::size_t j = 0; j < cs.size(); ++j) out[j].sample = sample_of(cs[j], es[j]);
     return out;
   };
   return cost;

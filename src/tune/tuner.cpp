@@ -98,7 +98,8 @@ struct RunState {
   std::vector<double> error_point;
   std::optional<TuneTermination> stop_reason;  // why we force-stopped NLopt (nothing if we did not)
   // Costs evaluated ahead of their turn (a pagmo generation, tune/generation_replay.hpp),
-  // by the point's bits: each is taken by its evaluation in the sequential order.
+  // by the point's bits, taken by their evaluations in the sequential order; cleared when
+  // the stage ends.
   std::map<GenerationReplay::Key, CostOutcome> prefetched;
 
   void stop(TuneTermination reason) {
@@ -120,18 +121,21 @@ struct RunState {
   // The next evaluation replays the --resume log.
   bool replaying_log() const { return replay && summary.history.size() < replay->size(); }
 
-  // The next evaluation would stop the run (SIGINT, a time budget or the stage's cap).
-  bool stop_due() const {
-    if (options.interrupt && options.interrupt->load()) return true;
-    if (stage_evaluations >= stage_cap) return true;
+  // Why the next evaluation stops the run, if it does: SIGINT, the stage's cap or a time
+  // budget. A point already evaluated (a generation evaluated together, which is "the
+  // evaluation in progress") is still logged after a SIGINT or the deadline.
+  std::optional<TuneTermination> stop_due(bool evaluated) const {
+    if (options.interrupt && options.interrupt->load() && !evaluated) return TuneTermination::interrupted;
+    if (stage_evaluations >= stage_cap) return TuneTermination::evaluation_budget;
     const auto now = Clock::now();
-    return now >= run_deadline || now >= stage_deadline;
+    if ((now >= run_deadline || now >= stage_deadline) && !evaluated) return TuneTermination::time_budget;
+    return std::nullopt;
   }
 
   // Evaluates `points` together (TuningCost::evaluate_many); their evaluations in the
   // sequential order then take the outcomes (sample_at) instead of simulating. Should
   // evaluate_many throw or answer with another count, every point is evaluated alone, so
-  // a failure is still reported at its own evaluation.
+  // a failure is still reported at its own evaluation (the one fallback for every cost).
   void prefetch(const std::vector<std::vector<double>>& points) {
     std::vector<ControllerSpec> controllers;
     std::vector<std::size_t> which;
@@ -192,27 +196,14 @@ struct RunState {
                                    : settings.nonfinite_cost;
   }
 
-  // Evaluates (or replays) the point; null when the run is stopping instead.
   bool is_prefetched(const std::vector<double>& y) const {
     return !prefetched.empty() && prefetched.contains(GenerationReplay::key_of(y));
   }
 
+  // Evaluates (or replays) the point; null when the run is stopping instead.
   const EvaluationRecord* evaluate_record(const std::vector<double>& y) {
-    // A SIGINT or a time budget stops the run at the next point that is not evaluated yet:
-    // the points of a generation evaluated together are "the evaluation in progress" and
-    // are all logged.
-    const bool ready = is_prefetched(y);
-    if (options.interrupt && options.interrupt->load() && !ready) {
-      stop(TuneTermination::interrupted);
-      return nullptr;
-    }
-    if (stage_evaluations >= stage_cap) {
-      stop(TuneTermination::evaluation_budget);
-      return nullptr;
-    }
-    const auto now = Clock::now();
-    if ((now >= run_deadline || now >= stage_deadline) && !ready) {
-      stop(TuneTermination::time_budget);
+    if (const auto reason = stop_due(is_prefetched(y))) {
+      stop(*reason);
       return nullptr;
     }
     EvaluationRecord record;
@@ -433,8 +424,8 @@ struct PagmoStageStopped {};
 // tolerances: ftol_rel, xtol_rel as pagmo's ftol, xtol; 0: off). Every fitness call is
 // one evaluate() of the tuner, in the algorithm's order, so caps, log, replay and
 // feasibility-first ranking are the NLopt stages' own; the simulations behind a
-// generation run together when the cost has evaluate_many. P: `population`, else 4 + 3 ln n for cmaes and xnes, 20 for sade and
-// pso (sade: at least 7).
+// generation run together when the cost has evaluate_many. P: `population`, else
+// 4 + 3 ln n for cmaes and xnes, 20 for sade and pso (sade: at least 7).
 void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, StageSummary& ss) {
   state.active = nullptr;
   state.stage = static_cast<int>(i);
@@ -479,7 +470,7 @@ void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, Sta
       1, [&cost](const pagmo::vector_double& y) { return pagmo::vector_double{cost(y)}; },
       [&state](const std::vector<pagmo::vector_double>& points) { state.prefetch(points); },
       [&state, size, generational](std::size_t k) -> std::size_t {
-        if (!state.cost.evaluate_many || state.replaying_log() || state.stop_due()) return 1;
+        if (!state.cost.evaluate_many || state.replaying_log() || state.stop_due(false)) return 1;
         const std::size_t in_generation = !generational && k >= size ? 1 : size - k % size;
         return std::min(in_generation, static_cast<std::size_t>(state.stage_cap - state.stage_evaluations));
       });

@@ -11,8 +11,9 @@
 //
 // evaluate_many (optional) evaluates several controllers at once, outcome i being what
 // evaluate(controllers[i]) returns or throws, the same bits: the tuner's pagmo stages
-// hand it whole generations (tune/generation_replay.hpp). Empty: one at a time. Called
-// from the optimising thread only, as evaluate().
+// hand it whole generations (tune/generation_replay.hpp). It may throw instead: the
+// tuner then evaluates each controller alone. Empty: one at a time. Called from the
+// optimising thread only, as evaluate().
 #include <exception>
 #include <functional>
 #include <string>
