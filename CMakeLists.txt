@@ -7,7 +7,7 @@ project(smctune VERSION 0.1.0 LANGUAGES CXX)
 # Module layering: one static library per module, dependencies one way only (an arrow
 # reads "may include"):
 #
-#   cli -> report -> study -> tune -> fit -> scenario
+#   cli -> report -> analysis -> study -> tune -> fit -> scenario
 #                             tune -> evaluate -> scenario -> sim -> {control, objectives} -> model -> util
 #
 #   util        seed mixing and hashing, RuleViolation, StudyError, argument errors
@@ -20,7 +20,9 @@ project(smctune VERSION 0.1.0 LANGUAGES CXX)
 #   fit         reaching-time models and the gain surrogate (Ceres), [fit] settings
 #   tune        parameter space, NLopt and pagmo tuner, Pareto fronts, [tune] and [pareto] settings
 #   study       the study file: TOML -> typed settings (toml++ is private to it)
-#   report      JSON, CSV, figures, the evaluation log file, the paper reproduction
+#   analysis    what reports show, computed: a run folder read back and checked, its
+#               scenarios resolved and responses re-simulated, the paper reproduction
+#   report      formats typed results: JSON, CSV, Markdown, figures, the evaluation log file
 #   cli         the smctune executable, provenance
 #
 # Each module sees only its own headers and those of the modules below it: its include
@@ -245,12 +247,13 @@ find_library(CMARK_GFM_LIBRARY cmark-gfm REQUIRED)
 find_library(CMARK_GFM_EXTENSIONS_LIBRARY cmark-gfm-extensions REQUIRED)
 # C code of the discrete controller and its check in the loop (docs/export.md).
 smctune_module(codegen DEPENDS scenario)
-smctune_module(report DEPENDS study PUBLIC nlohmann_json::nlohmann_json
+smctune_module(analysis DEPENDS study PUBLIC nlohmann_json::nlohmann_json)
+smctune_module(report DEPENDS analysis PUBLIC nlohmann_json::nlohmann_json
   PRIVATE ${CMARK_GFM_EXTENSIONS_LIBRARY} ${CMARK_GFM_LIBRARY})
 
 # The library as one target (what tests, tools and find_package(smctune) users link).
 add_library(smctune_lib INTERFACE)
-target_link_libraries(smctune_lib INTERFACE smctune_report smctune_codegen smctune_study smctune_tune smctune_fit smctune_evaluate
+target_link_libraries(smctune_lib INTERFACE smctune_report smctune_analysis smctune_codegen smctune_study smctune_tune smctune_fit smctune_evaluate
   smctune_scenario smctune_sim smctune_objectives smctune_control smctune_model smctune_util)
 add_library(smctune::smctune ALIAS smctune_lib)
 set_target_properties(smctune_lib PROPERTIES EXPORT_NAME smctune)

@@ -1,5 +1,5 @@
 // libFuzzer target: the readers `smctune report` applies to a run folder's files
-// (src/report/run_record.hpp, src/report/run_report_sections.hpp): the JSON reader with
+// (src/analysis/run_file_reading.hpp, run_csv.hpp, run_gains_check.hpp): the JSON reader with
 // its depth limit and the gains rule of tuned.json, and the CSV reader with the layout
 // of each CSV a verb writes.
 //
@@ -25,8 +25,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/run_record.hpp"
-#include "report/run_report_sections.hpp"
+#include "analysis/run_csv.hpp"
+#include "analysis/run_file_reading.hpp"
+#include "analysis/run_gains_check.hpp"
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 

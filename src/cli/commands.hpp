@@ -63,6 +63,10 @@ std::string output_directory(const CommonOptions& options, const Study& study);
 /// Adds --no-report to a verb that writes a run report (report/run_report.hpp).
 void add_report_option(CLI::App& command, CommonOptions& options);
 
+/// The report of the run folder `dir` written into it: the folder read back and its
+/// review computed (analysis/run_review.hpp), then formatted (report/run_report.hpp).
+void write_folder_report(const std::filesystem::path& dir);
+
 /// The end of a tune, pareto, fit or evaluate run: copies the study and writes run.json
 /// into `out_dir` (report/run_record.hpp), then, unless --no-report, the report
 /// (report.md, report.html, report/). `options`: the verb's own choices; `wall_time_s`

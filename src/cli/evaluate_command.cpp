@@ -50,7 +50,7 @@ void run_evaluate(const EvaluateOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json runs = nlohmann::json::array();
-  for (const Evaluation& e : evaluations) runs.push_back(evaluation_to_json(e, evaluator));
+  for (const Evaluation& e : evaluations) runs.push_back(evaluation_to_json(e, evaluator.cost(), evaluator.scenario_set()));
   nlohmann::json document = {{"study", study.name},
                              {"seed", study.seed},
                              {"scenario_set", evaluator.scenario_set().name},
@@ -63,7 +63,7 @@ void run_evaluate(const EvaluateOptions& o) {
   // One result set: staged beside `out`, then put in place whole (report/atomic_file.hpp).
   ResultFolder folder(out);
   const std::string staging = folder.staging().string();
-  write_evaluation_files(staging, evaluator, evaluations);
+  write_evaluation_files(staging, evaluator.scenario_set(), evaluations);
   write_file_atomic(staging + "/evaluate.json", document.dump(2) + "\n");
   finish_run_folder("evaluate", o.common, study, staging,
                     {{"scenario_set", o.scenario_set}, {"laws", o.laws}}, seconds, simulator_json(evaluator));
@@ -84,7 +84,7 @@ void run_evaluate(const EvaluateOptions& o) {
               study.name.c_str(), set.name.c_str(), set.scenarios.size(), factors.empty() ? "nothing" : factors.c_str(),
               study.simulation.horizon, std::string(to_string(study.controller.observer)).c_str(),
               std::string(to_string(study.controller.zdot)).c_str());
-  std::fputs(evaluation_table(evaluations, evaluator).c_str(), stdout);
+  std::fputs(evaluation_table(evaluations, evaluator.cost()).c_str(), stdout);
   const double sims = static_cast<double>(set.scenarios.size() * evaluations.size());
   std::printf("\n%.0f simulations in %.3f s (%.1f per second, %s backend", sims, seconds, sims / seconds,
               std::string(to_string(evaluator.backend())).c_str());

@@ -61,7 +61,7 @@ void finish_repeats(RepeatSummary& summary, const CommonOptions& common, const s
                     const nlohmann::json& first_document) {
   summarise_repeats(summary);
   write_repeats(main_dir, summary);
-  if (!common.no_report) write_run_report(main_dir);
+  if (!common.no_report) write_folder_report(main_dir);
   if (common.json) {
     nlohmann::json d = first_document;
     d["repeats"] = repeats_json(summary);

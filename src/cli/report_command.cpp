@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/provenance.hpp"
+#include "analysis/run_review.hpp"
 #include "report/atomic_file.hpp"
 #include "report/provenance_json.hpp"
 #include "report/run_record.hpp"
@@ -21,6 +22,8 @@ namespace smctune::cli {
 void add_report_option(CLI::App& command, CommonOptions& options) {
   command.add_flag("--no-report", options.no_report, "do not write report.md, report.html and report/ at the end");
 }
+
+void write_folder_report(const std::filesystem::path& dir) { write_run_report(review_run_folder(dir), dir); }
 
 nlohmann::json simulator_json(const BackendOptions& backend) {
   const int width = backend.backend == EvaluatorBackend::batch ? resolved_batch_width(backend.batch_width) : 0;
@@ -49,7 +52,7 @@ void finish_run_folder(const std::string& verb, const CommonOptions& common, con
   provenance["wall_time_s"] = wall_time_s;
   record.provenance = provenance;
   write_run_record(out_dir, study, record);
-  if (!common.no_report) write_run_report(out_dir);
+  if (!common.no_report) write_folder_report(out_dir);
 }
 
 void add_report_command(CLI::App& app) {
@@ -59,7 +62,7 @@ void add_report_command(CLI::App& app) {
   cmd->callback([dir] {
     // Read and check everything first (a refusal writes nothing), then the report's
     // files as one set: report/, report.html, report.md replace the old ones together.
-    const PreparedRunReport report = prepare_run_report(*dir);
+    const PreparedRunReport report = prepare_run_report(review_run_folder(*dir), *dir);
     ResultFolder folder(*dir);
     write_prepared_report(report, folder.staging(), *dir);
     folder.commit({"report.md"});

@@ -6,7 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "report/atomic_file.hpp"
-#include "report/paper_reproduction.hpp"
+#include "analysis/paper_reproduction.hpp"
+#include "report/paper_reproduction_report.hpp"
 
 namespace smctune::cli {
 namespace {
@@ -33,9 +34,11 @@ void run_reproduce(const ReproduceOptions& o) {
     inputs.identification.profile_points = 3;
     inputs.identification.profile_evaluations = 5;
   }
-  // One result set: staged beside --out, then put in place whole (report/atomic_file.hpp).
+  // Every case computed first (a refused study writes nothing), then one result set:
+  // staged beside --out, put in place whole (report/atomic_file.hpp).
+  const PaperReproduction reproduction = reproduce_paper(inputs);
   ResultFolder folder(o.out);
-  const nlohmann::json result = write_paper_reproduction(inputs, folder.staging());
+  const nlohmann::json result = write_paper_reproduction(reproduction, folder.staging());
   folder.commit({"reproduce.json"});
   if (o.json) std::cout << result.dump(2) << '\n';
   else std::cout << "wrote " << o.out << "/report.md (figures beside it)\n";

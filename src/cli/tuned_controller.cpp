@@ -3,7 +3,8 @@
 #include <sstream>
 #include <vector>
 
-#include "report/run_record.hpp"
+#include "analysis/run_file_reading.hpp"
+#include "analysis/run_folder.hpp"
 #include "sim/controller_parameters.hpp"
 #include "util/study_error.hpp"
 

@@ -22,7 +22,7 @@
 #include "cli/run_provenance.hpp"
 #include "cli/tuned_controller.hpp"
 #include "report/atomic_file.hpp"
-#include "report/run_record.hpp"
+#include "analysis/run_folder.hpp"
 #include "report/validation_report.hpp"
 #include "util/study_error.hpp"
 #include "study/study_problems.hpp"

@@ -209,7 +209,7 @@ py::dict evaluate_study(const LoadedStudy& s, const std::string& scenario_set,
   py::dict out = to_python(document);
   py::list evaluations;
   for (const Evaluation& e : run.evaluations) {
-    py::dict entry = to_python(evaluation_to_json(e, evaluator));
+    py::dict entry = to_python(evaluation_to_json(e, evaluator.cost(), evaluator.scenario_set()));
     entry["per_scenario"] = per_scenario_arrays(e);
     evaluations.append(entry);
   }

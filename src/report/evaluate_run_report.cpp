@@ -6,11 +6,13 @@
 #include <map>
 #include <numeric>
 
+#include "analysis/evaluate_run_review.hpp"
+#include "analysis/run_csv.hpp"
+#include "analysis/run_file_reading.hpp"
 #include "objectives/objective_catalog.hpp"
 #include "report/gnuplot.hpp"
 #include "report/run_report_sections.hpp"
 #include "sim/plant_registry.hpp"
-#include "study/study.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
@@ -189,13 +191,10 @@ std::string worst_section(const EvaluateMetrics& m, const std::string& ranking, 
 
 }  // namespace
 
-ReportSection evaluate_report_section(const LoadedRun& run, const fs::path& dir) {
+ReportSection evaluate_report_section(const LoadedRun& run, const EvaluateRunReview& review, const fs::path& dir) {
   const fs::path file = dir / "evaluate.json";
-  const json e = read_run_json(file);
-  const json& evaluations = required_field(e, "evaluations", file);
-  const std::string set_name = required_field(e, "scenario_set", file).get<std::string>();
-  parse_run_csv(read_run_text(dir / "scenarios.csv"), dir / "scenarios.csv", scenarios_csv_layout(run.study.plant));
-  const ScenarioSet set = resolve_scenario_set(run.study, set_name == "base" ? std::string() : set_name);
+  const json& evaluations = review.evaluate["evaluations"];  // checked by analysis/evaluate_run_review.cpp
+  const ScenarioSet& set = review.set;
   const EvaluateMetrics metrics = read_metrics(dir, evaluations, file, set);
 
   ReportSection out;

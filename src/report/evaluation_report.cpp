@@ -26,7 +26,7 @@ std::string metrics_csv(std::span<const Evaluation> evaluations) {
   return out;
 }
 
-nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluator) {
+nlohmann::json evaluation_to_json(const Evaluation& e, const WeightedCost& cost, const ScenarioSet& set) {
   nlohmann::json aggregated = nlohmann::json::object();
   const auto catalog = objective_catalog();
   for (std::size_t k = 0; k < objective_count; ++k) {
@@ -38,7 +38,6 @@ nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluato
     aggregated[std::string(catalog[k].name)] = entry;
   }
   nlohmann::json terms = nlohmann::json::array();
-  const WeightedCost& cost = evaluator.cost();
   for (std::size_t j = 0; j < cost.terms.size(); ++j) {
     const CostTerm& t = cost.terms[j];
     terms.push_back({{"objective", catalog[t.objective].name},
@@ -53,7 +52,7 @@ nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluato
           {"failures", e.failures},
           {"success_rate", e.success_rate},
           {"scenarios", e.scenarios.size()},
-          {"scenario_set", evaluator.scenario_set().name},
+          {"scenario_set", set.name},
           {"Ts_min", e.Ts_min},
           {"Ts_max", e.Ts_max},
           {"failure_weight", cost.failure_weight},
@@ -61,7 +60,7 @@ nlohmann::json evaluation_to_json(const Evaluation& e, const Evaluator& evaluato
           {"aggregated", aggregated}};
 }
 
-std::string evaluation_table(std::span<const Evaluation> evaluations, const Evaluator& evaluator) {
+std::string evaluation_table(std::span<const Evaluation> evaluations, const WeightedCost& cost) {
   std::string out;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-26s %-15s", "objective (mean / max)", "unit");
@@ -87,7 +86,6 @@ std::string evaluation_table(std::span<const Evaluation> evaluations, const Eval
     }
     out += "\n";
   }
-  const WeightedCost& cost = evaluator.cost();
   std::snprintf(buf, sizeof buf, "\n%-33s", "cost term w*A(objective)  A / scale");
   out += std::string(buf) + "\n";
   for (std::size_t j = 0; j < cost.terms.size(); ++j) {
@@ -123,9 +121,8 @@ std::string evaluation_table(std::span<const Evaluation> evaluations, const Eval
   return out;
 }
 
-void write_evaluation_files(const std::string& directory, const Evaluator& evaluator,
-                            std::span<const Evaluation> evaluations) {
-  write_file_atomic(directory + "/scenarios.csv", scenarios_csv(evaluator.scenario_set()));
+void write_evaluation_files(const std::string& directory, const ScenarioSet& set, std::span<const Evaluation> evaluations) {
+  write_file_atomic(directory + "/scenarios.csv", scenarios_csv(set));
   write_file_atomic(directory + "/metrics.csv", metrics_csv(evaluations));
 }
 

@@ -16,13 +16,13 @@ std::string metrics_csv(std::span<const Evaluation> evaluations);
 
 /// {"law", "cost", "failures", "success_rate", "scenarios", "aggregated": {objective:
 /// {mean, max, p90, cvar90}}, "terms": [{objective, aggregate, weight, scale, value}]}.
-nlohmann::json evaluation_to_json(const Evaluation& evaluation, const Evaluator& evaluator);
+/// `cost`: the evaluator's weighted cost (its terms), `set`: the scenarios it ran.
+nlohmann::json evaluation_to_json(const Evaluation& evaluation, const WeightedCost& cost, const ScenarioSet& set);
 
 /// Objectives as rows, laws as columns ("mean / max"), then cost and failures.
-std::string evaluation_table(std::span<const Evaluation> evaluations, const Evaluator& evaluator);
+std::string evaluation_table(std::span<const Evaluation> evaluations, const WeightedCost& cost);
 
 /// Writes scenarios.csv and metrics.csv into `directory` (atomically).
-void write_evaluation_files(const std::string& directory, const Evaluator& evaluator,
-                            std::span<const Evaluation> evaluations);
+void write_evaluation_files(const std::string& directory, const ScenarioSet& set, std::span<const Evaluation> evaluations);
 
 }  // namespace smctune

@@ -4,6 +4,7 @@
 // closed-loop check, all from fit.json.
 #include <cstdio>
 
+#include "analysis/run_file_reading.hpp"
 #include "report/run_report_sections.hpp"
 #include "util/study_error.hpp"
 

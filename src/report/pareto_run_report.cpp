@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <set>
 
+#include "analysis/run_csv.hpp"
+#include "analysis/run_file_reading.hpp"
+#include "analysis/run_gains_check.hpp"
 #include "report/run_report_sections.hpp"
 #include "util/study_error.hpp"
 

@@ -7,13 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/run_csv.hpp"
+#include "analysis/run_file_reading.hpp"
+#include "analysis/run_gains_check.hpp"
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/markdown_html.hpp"
 #include "report/repeats_report.hpp"
 #include "report/run_report_sections.hpp"
 #include "sim/plant_registry.hpp"
-#include "study/study.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
@@ -64,135 +66,6 @@ std::string regenerate_command(const json& record, const fs::path& dir) {
 
 }  // namespace
 
-const json& required_field(const json& j, const std::string& key, const fs::path& file) {
-  if (!j.is_object() || !j.contains(key)) throw StudyError(file.string() + ": corrupt: no '" + key + "'");
-  return j[key];
-}
-
-std::vector<std::vector<std::string>> read_run_csv(const fs::path& file) {
-  return parse_run_csv(read_run_text(file), file, RunCsvLayout{{}, false, {}});
-}
-
-RunCsvLayout scenarios_csv_layout(const PlantParams& plant) {
-  RunCsvLayout layout{{"id", "x1_deg", "x1", "x2", "x3", "x4"}, true, {"disturbance", "rig"}};
-  for (const PlantParameter& p : registered_plant(plant.type).parameters) layout.header.emplace_back(p.name);
-  layout.header.insert(layout.header.end(), {"Ts", "disturbance", "disturbance_scale", "rig"});
-  return layout;
-}
-
-std::optional<RunCsvLayout> run_csv_layout(std::string_view name) {
-  // As the writers write them: src/report/tune_report.cpp, src/report/tune_comparison_report.cpp,
-  // src/report/evaluation_report.cpp, src/report/pareto_report.cpp.
-  if (name == "history.csv")
-    return RunCsvLayout{{"evaluation", "stage", "algorithm", "cost", "violation", "best_cost"}, false, {"algorithm"}};
-  if (name == "comparison.csv")
-    return RunCsvLayout{{"set", "role", "kind", "metric", "aggregate", "direction", "unit", "Ts", "baseline", "tuned",
-                         "limit", "relative_improvement", "baseline_margin", "tuned_margin", "tuned_holds"},
-                        true,
-                        {"set", "role", "kind", "metric", "aggregate", "direction", "unit", "tuned_holds"}};
-  if (name == "metrics.csv") return RunCsvLayout{{"law", "scenario", "status", "failed"}, false, {"law", "status"}};
-  if (name == "scenarios.csv") return scenarios_csv_layout(PlantParams{});
-  if (name == "pareto.csv")
-    return RunCsvLayout{{"law", "method", "evaluation", "speed", "chattering", "feasible", "violation"}, false, {"law", "method"}};
-  if (name == "pareto_paper.csv")
-    return RunCsvLayout{{"law", "speed", "chattering", "feasible", "heldout_speed", "heldout_chattering", "heldout_feasible"},
-                        true,
-                        {"law"}};
-  if (name == "robustness.csv")
-    return RunCsvLayout{{"axis", "value", "gains", "chattering_energy", "chattering_tv", "settling_time_x1", "overshoot_x1",
-                         "failures"},
-                        true,
-                        {"axis", "gains"}};
-  if (name == "hypervolume.csv") return RunCsvLayout{{"law", "method", "evaluations", "hypervolume"}, true, {"law", "method"}};
-  return std::nullopt;
-}
-
-std::vector<std::vector<std::string>> read_checked_run_csv(const fs::path& file) {
-  const auto layout = run_csv_layout(file.filename().string());
-  if (!layout) throw std::invalid_argument("read_checked_run_csv: no layout for " + file.string());
-  return parse_run_csv(read_run_text(file), file, *layout);
-}
-
-std::vector<std::vector<std::string>> parse_run_csv(std::string_view text_view, const fs::path& file,
-                                                    const RunCsvLayout& layout) {
-  const std::string text(text_view);
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream cs(line);
-    while (std::getline(cs, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    if (!rows.empty() && cells.size() != rows.front().size())
-      throw StudyError(file.string() + ":" + std::to_string(rows.size() + 1) + ": corrupt: " + std::to_string(cells.size()) +
-                       " columns, the header has " + std::to_string(rows.front().size()));
-    rows.push_back(std::move(cells));
-  }
-  if (rows.empty()) throw StudyError(file.string() + ": corrupt: empty");
-  const auto cut = [](const std::string& cell) {
-    return cell.size() <= 64 ? cell : cell.substr(0, 64) + "... (" + std::to_string(cell.size()) + " characters)";
-  };
-  const std::vector<std::string>& header = rows.front();
-  const bool header_ok = layout.exact ? header == layout.header
-                                      : header.size() >= layout.header.size() &&
-                                            std::equal(layout.header.begin(), layout.header.end(), header.begin());
-  if (!header_ok) {
-    std::string expected;
-    for (const auto& h : layout.header) expected += (expected.empty() ? "" : ",") + h;
-    std::string got;
-    for (const auto& h : header) got += (got.empty() ? "" : ",") + h;
-    throw StudyError(file.string() + ":1: corrupt: rule the header " + expected + (layout.exact ? "" : ",...") + ", got '" +
-                     cut(got) + "'");
-  }
-  for (std::size_t r = 1; r < rows.size(); ++r)
-    for (std::size_t c = 0; c < header.size(); ++c) {
-      const std::string& cell = rows[r][c];
-      if (cell.empty() || std::find(layout.words.begin(), layout.words.end(), header[c]) != layout.words.end()) continue;
-      char* end = nullptr;
-      std::strtod(cell.c_str(), &end);
-      if (end != cell.c_str() + cell.size())
-        throw StudyError(file.string() + ":" + std::to_string(r + 1) + ": corrupt: column '" + cut(header[c]) +
-                         "': rule a number or empty, got '" + cut(cell) + "'");
-    }
-  return rows;
-}
-
-void check_gains_json(const json& gains, const std::string& key, const fs::path& file) {
-  if (!gains.is_object()) throw StudyError(file.string() + ": key '" + key + "': rule an object of gains, got " + gains.type_name());
-  for (const auto& [name, value] : gains.items()) {
-    const std::string at = file.string() + ": key '" + key + "." + name + "': rule ";
-    if (!value.is_number()) throw StudyError(at + "a number, got " + value.type_name());
-    const double v = value.get<double>();
-    if (!std::isfinite(v)) throw StudyError(at + "a finite number, got " + report_number(v));
-    std::optional<std::string> broken;
-    try {
-      broken = real_parameter_rule_violation(name, v);
-    } catch (const std::invalid_argument&) {
-      throw StudyError(at + "a controller parameter (docs/parameters.md), got '" + name + "'");
-    }
-    if (broken) throw StudyError(at + *broken + ", got " + report_number(v));
-  }
-}
-
-void check_every_gains_json(const json& document, const fs::path& file) {
-  std::vector<std::pair<const json*, std::string>> pending{{&document, ""}};
-  while (!pending.empty()) {
-    const auto [node, path] = pending.back();
-    pending.pop_back();
-    if (node->is_object()) {
-      for (const auto& [key, value] : node->items()) {
-        const std::string inner = path.empty() ? key : path + "." + key;
-        if (key == "gains") check_gains_json(value, inner, file);
-        else pending.emplace_back(&value, inner);
-      }
-    } else if (node->is_array()) {
-      for (std::size_t i = 0; i < node->size(); ++i) pending.emplace_back(&(*node)[i], path + "[" + std::to_string(i) + "]");
-    }
-  }
-}
-
 std::string plant_line(const PlantParams& plant) {
   const RegisteredPlant& p = registered_plant(plant.type);
   const auto coordinate = [](const PlantCoordinate& c) { return std::string(c.name) + " (" + std::string(c.unit) + ")"; };
@@ -219,26 +92,24 @@ std::string scenario_table(const ScenarioSet& set) {
 
 namespace {
 
-PreparedRunReport prepare(const fs::path& dir) {
-  // Read and check everything first: a refusal writes nothing.
-  const LoadedRun run = load_run_record(dir);
-  const std::string verb = run.record["verb"].get<std::string>();
+PreparedRunReport prepare(const RunReview& review, const fs::path& dir) {
+  // Everything the sections need was read and checked by analysis/: a refusal writes nothing.
+  const LoadedRun& run = review.run;
+  const std::string& verb = review.verb;
   ReportSection section;
   std::string title;
   if (verb == "tune") {
-    section = tune_report_section(run, dir);
+    section = tune_report_section(run, *review.tune, dir);
     title = "Tuning report";
   } else if (verb == "evaluate") {
-    section = evaluate_report_section(run, dir);
+    section = evaluate_report_section(run, *review.evaluate, dir);
     title = "Evaluation report";
   } else if (verb == "fit") {
     section = fit_report_section(run, dir);
     title = "Reaching-time fit report";
-  } else if (verb == "pareto") {
+  } else {
     section = pareto_report_section(run, dir);
     title = "Pareto report";
-  } else {
-    throw StudyError((dir / "run.json").string() + ": corrupt: verb '" + verb + "' (tune, evaluate, fit or pareto)");
   }
   const json result = read_run_json(result_file(verb, dir));
 
@@ -280,9 +151,9 @@ PreparedRunReport prepare(const fs::path& dir) {
 
 }  // namespace
 
-PreparedRunReport prepare_run_report(const fs::path& dir) {
+PreparedRunReport prepare_run_report(const RunReview& review, const fs::path& dir) {
   try {
-    return prepare(dir);
+    return prepare(review, dir);
   } catch (const nlohmann::json::exception& e) {
     // A field of the folder's JSON of another type than its writer writes (a string
     // where a number goes, ...): a corrupt folder, refused like the others (exit 2).
@@ -303,6 +174,8 @@ RunReport write_prepared_report(const PreparedRunReport& prepared, const fs::pat
   return report;
 }
 
-RunReport write_run_report(const fs::path& dir) { return write_prepared_report(prepare_run_report(dir), dir, dir); }
+RunReport write_run_report(const RunReview& review, const fs::path& dir) {
+  return write_prepared_report(prepare_run_report(review, dir), dir, dir);
+}
 
 }  // namespace smctune

@@ -10,13 +10,15 @@
 //   DIR/report.html   the same Markdown rendered by cmark-gfm, figures embedded (base64)
 //   DIR/report/       each figure's CSV data, gnuplot script, PNG and SVG
 //
-// Every number comes from the folder's JSON or from simulations re-run from its gains;
-// none is typed in. A missing or corrupt input: StudyError naming the file (exit 2),
-// thrown before anything is written.
+// Every number comes from the folder's JSON or from what analysis/run_review.hpp computed
+// from it (resolved scenarios, simulations re-run from its gains); none is typed in, and
+// nothing is computed here. A missing or corrupt input: StudyError naming the file
+// (exit 2), thrown before anything is written.
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "analysis/run_review.hpp"
 #include "report/report_text.hpp"
 
 namespace smctune {
@@ -36,8 +38,9 @@ struct PreparedRunReport {
   std::vector<ReportFigure> figures;
 };
 
-/// Reads and checks DIR's files and builds the report; writes nothing. Throws StudyError.
-PreparedRunReport prepare_run_report(const std::filesystem::path& dir);
+/// Builds the report of the folder DIR that `review` (review_run_folder(DIR)) describes,
+/// reading and checking the files it shows; writes nothing. Throws StudyError.
+PreparedRunReport prepare_run_report(const RunReview& review, const std::filesystem::path& dir);
 
 /// Writes `report` into OUT (OUT/report/ figure data, scripts and figures, then
 /// OUT/report.md and OUT/report.html, figures embedded from OUT, else from `run_dir`,
@@ -45,8 +48,8 @@ PreparedRunReport prepare_run_report(const std::filesystem::path& dir);
 RunReport write_prepared_report(const PreparedRunReport& report, const std::filesystem::path& out,
                                 const std::filesystem::path& run_dir);
 
-/// prepare_run_report(dir), then write_prepared_report(..., dir): what the verbs call on
-/// the staging folder of their result set (report/atomic_file.hpp ResultFolder).
-RunReport write_run_report(const std::filesystem::path& dir);
+/// prepare_run_report(review, dir), then write_prepared_report(..., dir): what the verbs
+/// call on the staging folder of their result set (report/atomic_file.hpp ResultFolder).
+RunReport write_run_report(const RunReview& review, const std::filesystem::path& dir);
 
 }  // namespace smctune

@@ -148,7 +148,7 @@ nlohmann::json requirements_json(const TuneStudyResult& r) {
 }
 
 nlohmann::json set_json(const SetComparison& c, bool tuned) {
-  return evaluation_to_json(tuned ? c.tuned : c.baseline, *c.evaluator);
+  return evaluation_to_json(tuned ? c.tuned : c.baseline, c.evaluator->cost(), c.evaluator->scenario_set());
 }
 
 }  // namespace

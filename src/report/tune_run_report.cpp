@@ -5,17 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 
-#include "objectives/objective_catalog.hpp"
-#include "objectives/failure_penalty.hpp"
+#include "analysis/run_csv.hpp"
+#include "analysis/run_file_reading.hpp"
+#include "analysis/tune_run_review.hpp"
 #include "report/gnuplot.hpp"
 #include "report/run_report_sections.hpp"
 #include "report/validation_report.hpp"
 #include "report/simulation_report.hpp"
-#include "sim/controller_parameters.hpp"
 #include "sim/plant_registry.hpp"
-#include "study/study.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
@@ -30,32 +28,6 @@ double cell_number(const std::string& text, const fs::path& file, std::size_t ro
   if (text.empty() || end != text.c_str() + text.size())
     throw StudyError(file.string() + ": row " + std::to_string(row) + ", column '" + column + "': not a number, got '" + text + "'");
   return v;
-}
-
-ControllerSpec controller_from_json(const Study& study, const json& gains, LawKind law, const fs::path& file) {
-  ControllerSpec c = study.controller;
-  c.law = law;
-  for (const auto& [name, value] : gains.items()) {
-    if (!value.is_number()) throw StudyError(file.string() + ": gain '" + name + "' is not a number");
-    try {
-      controller_parameter(c, name) = value.get<double>();
-    } catch (const std::invalid_argument&) {
-      throw StudyError(file.string() + ": unknown gain '" + name + "'");
-    }
-  }
-  return c;
-}
-
-// The run of one scenario as the evaluator makes it (true plant of the scenario, the
-// controller on the nominal model, the study's metric settings), every 20 ms recorded.
-SimulationResult rerun(const Study& study, const ControllerSpec& controller, const Scenario& scenario) {
-  ClosedLoopSpec spec = study.closed_loop(controller.law);
-  spec.controller = controller;
-  spec = scenario_closed_loop(spec, scenario);
-  spec.model = study.plant;
-  spec.options.metrics = study.objective.metrics;
-  spec.options.record_every = std::max(1, static_cast<int>(std::lround(0.02 / scenario.Ts)));
-  return simulate(spec);
 }
 
 std::string active_bound(const json& free, double value) {
@@ -358,29 +330,12 @@ void convergence_section(const json& t, const TuneHistory& history, ReportSectio
   out.figures.push_back({"convergence", convergence_script(t["stages"].size()), {{"convergence.csv", convergence_csv}}});
 }
 
-// ## Responses of the best, median and worst scenario of the tuning set `set`, ranked by
-// the first cost term, re-simulated for the tuned and the baseline gains.
-void responses_section(const Study& study, const json& t, LawKind law, const ScenarioSet& set, const fs::path& file,
-                       ReportSection& out) {
-  const json& per_scenario = required_field(t["tuning_set"], "per_scenario", file);
-  if (per_scenario.size() != set.scenarios.size())
-    throw StudyError(file.string() + ": tuning_set.per_scenario has " + std::to_string(per_scenario.size()) +
-                     " entries, the study's set '" + set.name + "' " + std::to_string(set.scenarios.size()));
-  const json& terms = required_field(t["tuning_set"], "terms", file);
-  const std::string ranking = terms.empty() ? std::string("settling_time_x1") : terms[0]["objective"].get<std::string>();
-  const auto ranking_index = find_objective(ranking);
-  if (!ranking_index) throw StudyError(file.string() + ": unknown objective '" + ranking + "'");
-  std::vector<std::size_t> order(set.scenarios.size());
-  std::iota(order.begin(), order.end(), 0);
-  const auto value_of = [&](std::size_t i) { return per_scenario[i]["objectives"][ranking].get<double>(); };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value_of(a) < value_of(b); });
-  const std::pair<const char*, std::size_t> picks[] = {
-      {"best", order.front()}, {"median", order[(order.size() - 1) / 2]}, {"worst", order.back()}};
-  const ControllerSpec tuned = controller_from_json(study, t["gains"], law, file);
-  const ControllerSpec baseline = controller_from_json(study, t["baseline_gains"], law, file);
-
+// ## Responses of the best, median and worst scenario of the tuning set, ranked by the
+// first cost term, re-simulated for the tuned and the baseline gains (analysis/).
+void responses_section(const Study& study, const TuneRunReview& review, ReportSection& out) {
+  const std::string& ranking = review.ranking;
   std::string& md = out.markdown;
-  md += "## Responses\n\nScenarios of the tuning set `" + set.name + "` ranked by the tuned gains' `" + ranking +
+  md += "## Responses\n\nScenarios of the tuning set `" + review.tuning_set.name + "` ranked by the tuned gains' `" + ranking +
         "` (the first cost term); re-simulated here from tuned.json's gains (every 20 ms plotted) by the scalar "
         "backend, which records trajectories. tuned.json's value comes from the tuning backend (batch by default): the "
         "two agree to the backends' tolerance in the ideal loop, and drift apart where a rig quantises the "
@@ -388,20 +343,15 @@ void responses_section(const Study& study, const json& t, LawKind law, const Sce
   const std::string x3_label = "x3 (" + std::string(registered_plant(study.plant.type).coordinates[1].unit) + ")";
   ReportFigure responses{"responses", responses_script(x3_label), {}};
   std::vector<std::vector<std::string>> pick_rows;
-  for (const auto& [role, index] : picks) {
-    const Scenario& scenario = set.scenarios[index];
-    const SimulationResult rt = rerun(study, tuned, scenario);
-    const SimulationResult rb = rerun(study, baseline, scenario);
-    const auto value = [&](const SimulationResult& r) {
-      const ObjectiveValues v = objective_values(clamp_to_finite(r.metrics));
-      return v[*ranking_index];
-    };
-    pick_rows.push_back({role, std::to_string(scenario.id), report_number(scenario.x0[0] * 57.29577951308232),
-                         scenario.disturbance_name, report_number(value_of(index)),
-                         report_number(value(rt)) + (per_scenario[index].value("failed", false) ? " (failed run)" : ""),
-                         std::string(to_string(rt.status)), report_number(value(rb)), std::string(to_string(rb.status))});
-    responses.data.push_back({std::string("response_") + role + "_tuned.csv", response_csv(rt.trajectory)});
-    responses.data.push_back({std::string("response_") + role + "_baseline.csv", response_csv(rb.trajectory)});
+  for (const TuneResponse& r : review.responses) {
+    const Scenario& scenario = review.tuning_set.scenarios[r.index];
+    pick_rows.push_back({r.role, std::to_string(scenario.id), report_number(scenario.x0[0] * 57.29577951308232),
+                         scenario.disturbance_name, report_number(r.recorded),
+                         report_number(r.tuned_value) + (r.recorded_failed ? " (failed run)" : ""),
+                         std::string(to_string(r.tuned.status)), report_number(r.baseline_value),
+                         std::string(to_string(r.baseline.status))});
+    responses.data.push_back({"response_" + r.role + "_tuned.csv", response_csv(r.tuned.trajectory)});
+    responses.data.push_back({"response_" + r.role + "_baseline.csv", response_csv(r.baseline.trajectory)});
   }
   md += markdown_table({"scenario", "id", "x1(0) (deg)", "disturbance", ranking + " tuned (tuned.json)",
                         ranking + " tuned (re-simulated)", "tuned run", ranking + " baseline (re-simulated)", "baseline run"},
@@ -412,22 +362,12 @@ void responses_section(const Study& study, const json& t, LawKind law, const Sce
 
 }  // namespace
 
-ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
+ReportSection tune_report_section(const LoadedRun& run, const TuneRunReview& review, const fs::path& dir) {
   const fs::path file = dir / "tuned.json";
-  const json t = read_run_json(file);
-  for (const char* key : {"law", "status", "termination", "evaluations", "evaluation_budget", "best_evaluation", "cost",
-                          "gains", "baseline_gains", "searched", "settings", "stages", "comparison", "tuning_set",
-                          "residuals"})
-    required_field(t, key, file);
-  // The gains by the rules of a study file (a k of -5 is refused, as in the study).
-  check_gains_json(t["gains"], "gains", file);
-  check_gains_json(t["baseline_gains"], "baseline_gains", file);
+  const json& t = review.tuned;  // read and checked by analysis/tune_run_review.cpp
   const TuneHistory history = read_history(dir, t);
   read_checked_run_csv(dir / "comparison.csv");  // not shown, but part of the run: checked
-  const auto law = parse_law_kind(t["law"].get<std::string>());
-  if (!law) throw StudyError(file.string() + ": unknown law '" + t["law"].get<std::string>() + "'");
   const Study& study = run.study;
-  const json& settings = t["settings"];
 
   ReportSection out;
   std::string& md = out.markdown;
@@ -444,16 +384,12 @@ ReportSection tune_report_section(const LoadedRun& run, const fs::path& dir) {
   // Worst cases (`smctune validate`), when the folder has them for these gains.
   if (fs::exists(dir / "validate.json")) md += validation_markdown(read_run_json(dir / "validate.json"));
   convergence_section(t, history, out);
-  const ScenarioSet set = resolve_scenario_set(study, settings.value("scenario_set", std::string()));
-  responses_section(study, t, *law, set, file, out);
+  responses_section(study, review, out);
 
+  const ScenarioSet& set = review.tuning_set;
   md += "## Scenarios\n\n" + plant_line(study.plant) + "The tuning set `" + set.name +
         "` as resolved from the study:\n\n" + scenario_table(set);
-  const std::string heldout = settings.value("heldout_set", std::string());
-  if (!heldout.empty() && heldout != set.name) {
-    const ScenarioSet held = resolve_scenario_set(study, heldout);
-    md += "The held-out set `" + held.name + "`:\n\n" + scenario_table(held);
-  }
+  if (review.heldout_set) md += "The held-out set `" + review.heldout_set->name + "`:\n\n" + scenario_table(*review.heldout_set);
   return out;
 }
 

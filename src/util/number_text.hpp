@@ -14,4 +14,12 @@ inline std::string number_text(double value) {
   return text;
 }
 
+/// `value` as printf's `format` prints one double ("%.4g", "%.6g", ...): a number for a
+/// reader, not for reading back. `format` must convert exactly one double.
+inline std::string number_text(double value, const char* format) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
 }  // namespace smctune

@@ -24,7 +24,7 @@ Study robust_study(double horizon) {
 
 std::string fingerprint(const Evaluator& evaluator, const std::vector<Evaluation>& evaluations) {
   std::string s = metrics_csv(evaluations);
-  for (const Evaluation& e : evaluations) s += evaluation_to_json(e, evaluator).dump();
+  for (const Evaluation& e : evaluations) s += evaluation_to_json(e, evaluator.cost(), evaluator.scenario_set()).dump();
   return s;
 }
 

@@ -45,7 +45,7 @@ Evaluator make_evaluator(const Study& study, BackendOptions backend) {
 
 std::string fingerprint(const Evaluator& evaluator, const std::vector<Evaluation>& evaluations) {
   std::string s = metrics_csv(evaluations);
-  for (const Evaluation& e : evaluations) s += evaluation_to_json(e, evaluator).dump();
+  for (const Evaluation& e : evaluations) s += evaluation_to_json(e, evaluator.cost(), evaluator.scenario_set()).dump();
   return s;
 }
 

@@ -13,8 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "report/cost_input.hpp"
-#include "report/run_record.hpp"
-#include "report/run_report_sections.hpp"
+#include "analysis/run_csv.hpp"
+#include "analysis/run_file_reading.hpp"
+#include "analysis/run_gains_check.hpp"
 #include "study/study.hpp"
 #include "util/study_error.hpp"
 #include "support/cli_runner.hpp"
