@@ -1,19 +1,12 @@
 #include "analysis/run_folder.hpp"
 
 #include <cstdint>
-#include <cstdio>
 
 #include "analysis/run_file_reading.hpp"
 #include "util/seed_mixing.hpp"
 #include "util/study_error.hpp"
 
 namespace smctune {
-
-std::string fnv1a64_hex(std::string_view bytes) {
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
-  return hash;
-}
 
 LoadedRun load_run_record(const std::filesystem::path& dir) {
   const std::filesystem::path run_file = dir / "run.json";

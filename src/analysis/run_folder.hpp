@@ -14,9 +14,6 @@
 
 namespace smctune {
 
-/// FNV-1a 64 of `bytes` as 16 hex digits (the hash provenance objects print).
-std::string fnv1a64_hex(std::string_view bytes);
-
 /// A run folder's record, read back and checked.
 struct LoadedRun {
   nlohmann::json record;                 // run.json

@@ -16,7 +16,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
-#include "cli/run_provenance.hpp"
+#include "cli/provenance.hpp"
 #include "report/evaluation_report.hpp"
 #include "evaluate/evaluator.hpp"
 #include "report/atomic_file.hpp"

@@ -11,7 +11,6 @@
 #include "cli/provenance.hpp"
 #include "analysis/run_review.hpp"
 #include "report/atomic_file.hpp"
-#include "report/provenance_json.hpp"
 #include "report/run_record.hpp"
 #include "report/run_report.hpp"
 
@@ -41,16 +40,7 @@ void finish_run_folder(const std::string& verb, const CommonOptions& common, con
   record.verb = verb;
   record.overrides = common.overrides;
   record.options = options;
-  nlohmann::json provenance = provenance_json(gather_provenance(common.threads, false, study));
-  provenance.erase("resumed");
-  provenance.erase("backend");
-  provenance.erase("batch_width");
-  if (simulator.is_object())
-    for (const auto& [key, value] : simulator.items()) provenance[key] = value;
-  provenance["command_line"] = command_line();
-  provenance["rig"] = rig_json(study.simulation.rig, study.controller.velocity);
-  provenance["wall_time_s"] = wall_time_s;
-  record.provenance = provenance;
+  record.provenance = run_record_provenance(common, study, simulator, wall_time_s);
   write_run_record(out_dir, study, record);
   if (!common.no_report) write_folder_report(out_dir);
 }

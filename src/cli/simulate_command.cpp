@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/run_provenance.hpp"
+#include "cli/provenance.hpp"
 #include "report/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/simulation_report.hpp"

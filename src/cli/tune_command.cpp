@@ -117,7 +117,7 @@ TuneOutcome run_tune_once(const TuneOptions& o, TunePrint print, bool validate_a
   TuneOutcome outcome;
   outcome.out_dir = out_dir;
   outcome.scenario_seed = study.seed;
-  outcome.document = write_tune_result(folder.staging(), result, provenance);
+  outcome.document = write_tune_result(folder.staging(), result, tune_provenance_json(provenance, result.summary));
   const nlohmann::json& d = outcome.document;
   // [validate] run_after_tune: the worst cases of these gains, in the same set (and so in
   // its report).

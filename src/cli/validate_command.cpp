@@ -19,7 +19,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
-#include "cli/run_provenance.hpp"
+#include "cli/provenance.hpp"
 #include "cli/tuned_controller.hpp"
 #include "report/atomic_file.hpp"
 #include "analysis/run_folder.hpp"

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/run_folder.hpp"
 #include "report/atomic_file.hpp"
+#include "util/seed_mixing.hpp"
 
 namespace smctune {
 namespace {

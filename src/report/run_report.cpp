@@ -11,6 +11,7 @@
 #include "analysis/run_file_reading.hpp"
 #include "analysis/run_gains_check.hpp"
 #include "report/atomic_file.hpp"
+#include "util/seed_mixing.hpp"
 #include "report/gnuplot.hpp"
 #include "report/markdown_html.hpp"
 #include "report/repeats_report.hpp"

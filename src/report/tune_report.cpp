@@ -7,7 +7,6 @@
 #include "objectives/objective_catalog.hpp"
 #include "report/atomic_file.hpp"
 #include "report/evaluation_report.hpp"
-#include "report/provenance_json.hpp"
 #include "report/tune_comparison_report.hpp"
 #include "sim/controller_parameters.hpp"
 #include "tune/constraint_residuals.hpp"
@@ -124,13 +123,6 @@ nlohmann::json reach_time_json(const ReachTimeCheck& c) {
   return j;
 }
 
-nlohmann::json provenance_json(const TuneSummary& summary, const Provenance& p) {
-  nlohmann::json j = smctune::provenance_json(p);
-  j["wall_time_s"] = summary.wall_time;
-  j["replayed_evaluations"] = summary.replayed;
-  return j;
-}
-
 // The study's [requirements] on each set (docs/requirements.md).
 nlohmann::json requirements_json(const TuneStudyResult& r) {
   nlohmann::json req = {{"status", to_string(r.status)},
@@ -159,7 +151,7 @@ nlohmann::json controller_gains_json(const ControllerSpec& c) {
   return g;
 }
 
-nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& provenance) {
+nlohmann::json tune_result_json(const TuneStudyResult& r, const nlohmann::json& provenance) {
   const TuneSummary& summary = r.summary;
   nlohmann::json searched = nlohmann::json::object();
   const auto values = r.space.values(summary.best_decision);
@@ -200,7 +192,7 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const Provenance& prov
     doc["reach_time_constraint"] = reach_time_json(*r.reach_time);
     doc["baseline_reach_time_constraint"] = reach_time_json(*r.baseline_reach_time);
   }
-  doc["provenance"] = provenance_json(summary, provenance);
+  doc["provenance"] = provenance;
   return doc;
 }
 
@@ -244,7 +236,7 @@ std::string robustness_csv(const RobustnessCurves& curves) {
 }
 
 nlohmann::json write_tune_result(const std::filesystem::path& directory, const TuneStudyResult& result,
-                                 const Provenance& provenance) {
+                                 const nlohmann::json& provenance) {
   const nlohmann::json doc = tune_result_json(result, provenance);
   write_file_atomic(directory / "history.csv", tune_history_csv(result));
   write_file_atomic(directory / "comparison.csv", tune_comparison_csv(result));

@@ -19,7 +19,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/provenance.hpp"
 #include "tune/tune_study.hpp"
 
 namespace smctune {
@@ -27,8 +26,8 @@ namespace smctune {
 /// Every tunable controller parameter by name (sim/controller_parameters.hpp order).
 nlohmann::json controller_gains_json(const ControllerSpec& controller);
 
-/// tuned.json's document.
-nlohmann::json tune_result_json(const TuneStudyResult& result, const Provenance& provenance);
+/// tuned.json's document; `provenance` (cli/provenance.hpp) goes in as its "provenance".
+nlohmann::json tune_result_json(const TuneStudyResult& result, const nlohmann::json& provenance);
 std::string tune_history_csv(const TuneStudyResult& result);
 std::string tune_comparison_csv(const TuneStudyResult& result);
 /// robustness.csv: axis, value, gains (tuned | baseline), the four metrics' means, failures.
@@ -39,6 +38,6 @@ std::string tune_comparison_table(const TuneStudyResult& result);
 /// Writes tuned.json, history.csv, comparison.csv (and robustness.csv on a rig) into
 /// `directory`; returns tuned.json's document.
 nlohmann::json write_tune_result(const std::filesystem::path& directory, const TuneStudyResult& result,
-                                 const Provenance& provenance);
+                                 const nlohmann::json& provenance);
 
 }  // namespace smctune

@@ -10,6 +10,8 @@
 //
 // No failure modes: every function is total on its domain.
 #include <cstdint>
+#include <cstdio>
+#include <string>
 #include <string_view>
 
 namespace smctune {
@@ -48,6 +50,14 @@ constexpr std::uint64_t fnv1a64(std::string_view text, std::uint64_t basis = fnv
   std::uint64_t h = basis;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
   return h;
+}
+
+/// fnv1a64(bytes) as 16 lowercase hex digits: how provenance objects and run.json print a
+/// file's hash.
+inline std::string fnv1a64_hex(std::string_view bytes) {
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
+  return hash;
 }
 
 }  // namespace smctune

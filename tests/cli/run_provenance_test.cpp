@@ -1,4 +1,4 @@
-// Provenance of simulate and evaluate (cli/run_provenance.hpp): simulate.json and
+// Provenance of simulate and evaluate (cli/provenance.hpp, run_provenance): simulate.json and
 // evaluate.json carry a "provenance" object with the study's files and their FNV-1a 64
 // hashes (the study and every base it extends), every --set, the seed, the version and
 // the git commit; outside it two runs are byte-identical.
