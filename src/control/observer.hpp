@@ -26,6 +26,7 @@
 #include <string_view>
 
 #include "util/lane_math.hpp"
+#include "util/rule_violation.hpp"
 
 namespace smctune {
 
@@ -36,6 +37,9 @@ std::string_view to_string(ObserverKind kind);
 struct ObserverGains {
   double obs_a = 0.6;  // a: gain of the square-root term (sqrt(rad/s)/s)
   double obs_b = 1.0;  // b: gain of the integral (sign) term (rad/s^3)
+
+  /// The first broken rule: obs_a, obs_b > 0.
+  Validation Validate() const { return first_violation(rule_positive("obs_a", obs_a), rule_positive("obs_b", obs_b)); }
 };
 
 // The estimate and derivative are templates over the lane type T (double, or a batch

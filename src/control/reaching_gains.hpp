@@ -5,6 +5,8 @@
 // does; eps1, eps2, alpha*, beta* belong to the PDPRL only; r, r1 to FPRL/DPRL.
 #include <utility>
 
+#include "util/rule_violation.hpp"
+
 #include "control/double_power_law.hpp"
 #include "control/fast_power_law.hpp"
 #include "control/piecewise_double_power_law.hpp"
@@ -23,6 +25,11 @@ struct ReachingGains {
   double beta2 = 0.4;   // PDPRL, (0, 1)
   double r = 2.0;       // DPRL far-field power, > 1
   double r1 = 0.4;      // FPRL/DPRL near-field power, (0, 1)
+
+  /// The first broken rule of docs/parameters.md: k, k1, k2, eps1, eps2 > 0;
+  /// 0 < alpha1 < 1 < alpha2; beta1 > 1; 0 < beta2 < 1; r > 1; 0 < r1 < 1. Continuity
+  /// (k + k1 + k2 = eps1 + eps2, the PDPRL's) is the study's rule: it depends on the laws run.
+  Validation Validate() const;
 };
 
 inline FastPowerLaw make_fast_power_law(const ReachingGains& g) { return {g.k, g.k2, g.r1}; }

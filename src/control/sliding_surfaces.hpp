@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "util/lane_math.hpp"
+#include "util/rule_violation.hpp"
 
 #include "model/affine_plant.hpp"
 #include "util/lane_math.hpp"
@@ -28,6 +29,9 @@ struct SurfaceParams {
   double gamma2 = 1.05;  // terminal power of s2, (1, 2); not in the paper
   double p = 0.6;        // amplitude of z (rad), (0, 1); not in the paper
   double phi_s = 3.0;    // boundary layer of s2 (units of x4), > 0; not in the paper
+
+  /// The first broken rule: lambda1, lambda2 > 0; 1 < gamma1, gamma2 < 2; 0 < p < 1; phi_s > 0.
+  Validation Validate() const;
 };
 
 /// The surfaces and factors at one state; T = double, or a batch (one state per lane).

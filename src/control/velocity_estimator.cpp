@@ -1,6 +1,5 @@
 #include "control/velocity_estimator.hpp"
 
-#include <sstream>
 #include <string>
 
 namespace smctune {
@@ -16,19 +15,9 @@ std::string_view to_string(VelocityEstimate v) {
 }
 
 Validation VelocityEstimatorSettings::Validate() const {
-  const auto positive = [](const char* key, double v, const char* unit) -> Validation {
-    if (v > 0.0 && std::isfinite(v)) return std::nullopt;
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return RuleViolation{key, std::string("0 < ") + key + " < inf (" + unit + ")", os.str()};
-  };
-  if (auto v = positive("velocity_tau", tau, "s")) return v;
-  if (auto v = positive("levant_lambda0", levant_lambda0, "1")) return v;
-  if (auto v = positive("levant_lambda1", levant_lambda1, "1")) return v;
-  if (auto v = positive("levant_L1", levant_L1, "rad/s^2")) return v;
-  if (auto v = positive("levant_L3", levant_L3, "m/s^2")) return v;
-  return std::nullopt;
+  return first_violation(rule_positive("velocity_tau", tau), rule_positive("levant_lambda0", levant_lambda0),
+                         rule_positive("levant_lambda1", levant_lambda1), rule_positive("levant_L1", levant_L1),
+                         rule_positive("levant_L3", levant_L3));
 }
 
 }  // namespace smctune

@@ -103,21 +103,22 @@ std::array<double, 3> nonnegative_least_squares(const std::vector<GainSample>& t
 
 }  // namespace
 
-void GainSamplingRanges::validate() const {
-  const auto range = [](const char* key_min, double lo, double hi, double floor, double ceiling) {
+Validation GainSamplingRanges::Validate() const {
+  const auto range = [](const char* key_min, double lo, double hi, double floor, double ceiling) -> Validation {
     if (!(lo > floor) || !(hi < ceiling) || !(lo <= hi) || !std::isfinite(hi))
-      refuse(key_min,
-             "lo <= hi inside (" + std::to_string(floor) + ", " + std::to_string(ceiling) + ")", lo);
+      return RuleViolation{key_min, "lo <= hi inside (" + std::to_string(floor) + ", " + std::to_string(ceiling) + ")",
+                           number_text(lo)};
+    return std::nullopt;
   };
-  range("gain_min", gain_min, gain_max, 0.0, HUGE_VAL);
-  range("alpha1_min", alpha1_min, alpha1_max, 0.0, 1.0);
-  range("beta2_min", beta2_min, beta2_max, 0.0, 1.0);
-  range("split_min", split_min, split_max, 0.0, 1.0);
+  return first_violation(range("gain_min", gain_min, gain_max, 0.0, HUGE_VAL),
+                         range("alpha1_min", alpha1_min, alpha1_max, 0.0, 1.0),
+                         range("beta2_min", beta2_min, beta2_max, 0.0, 1.0),
+                         range("split_min", split_min, split_max, 0.0, 1.0));
 }
 
 std::vector<ReachingGains> sample_admissible_gains(std::size_t n, std::uint64_t seed,
                                                    const GainSamplingRanges& ranges) {
-  ranges.validate();
+  if (auto broken = ranges.Validate()) throw_invalid_argument(*broken);
   std::mt19937_64 rng(seed);
   std::vector<ReachingGains> out;
   out.reserve(n);

@@ -47,7 +47,9 @@ struct GainSamplingRanges {
   double beta2_min = 0.1, beta2_max = 0.9;     // beta2; beta1 = 2 - beta2
   double split_min = 0.1, split_max = 0.9;     // eps1 / (k + k1 + k2)
 
-  void validate() const;  // throws std::invalid_argument naming the field
+  /// The first range that is not lo <= hi inside its open domain; sampling throws
+  /// std::invalid_argument with it.
+  Validation Validate() const;
 };
 
 /// n admissible PDPRL gain sets from `seed` (r, r1 left at their defaults).

@@ -76,6 +76,20 @@ void check_data(std::span<const double> s0, std::span<const double> t) {
   }
 }
 
+// Dense QR Levenberg-Marquardt to tolerances near machine precision, on one thread
+// (deterministic, and the residuals' invalid-evaluation counter is not shared), silent.
+ceres::Solver::Options solver_options_of(const ReachingTimeFitOptions& options) {
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.function_tolerance = 1e-15;
+  solver_options.gradient_tolerance = 1e-15;
+  solver_options.parameter_tolerance = 1e-14;
+  solver_options.num_threads = 1;
+  solver_options.logging_type = ceres::SILENT;
+  return solver_options;
+}
+
 template <std::size_t N>
 ReachingTimeModelFit solve(ReachingTimeModelForm form, std::span<const double> s0, std::span<const double> t,
                            std::vector<double> params, const ReachingTimeFitOptions& options) {
@@ -100,16 +114,8 @@ ReachingTimeModelFit solve(ReachingTimeModelForm form, std::span<const double> s
     ceres::LossFunction* loss = options.robust ? new ceres::CauchyLoss(options.robust_scale) : nullptr;
     problem.AddResidualBlock(cost, loss, params.data());
   }
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.function_tolerance = 1e-15;
-  solver_options.gradient_tolerance = 1e-15;
-  solver_options.parameter_tolerance = 1e-14;
-  solver_options.num_threads = 1;  // deterministic, and the invalid counter is not shared
-  solver_options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
+  ceres::Solve(solver_options_of(options), &problem, &summary);
   fit.termination = summary.BriefReport();
   fit.final_cost = summary.final_cost;
 
@@ -206,10 +212,11 @@ std::optional<double> evaluate_reaching_time_model(ReachingTimeModelForm form, s
   return value;
 }
 
-void ReachingTimeFitOptions::validate() const {
+Validation ReachingTimeFitOptions::Validate() const {
   if (!(robust_scale > 0.0) || !std::isfinite(robust_scale))
-    refuse("robust_scale", "a positive finite relative residual", robust_scale);
-  if (max_iterations < 1) refuse("max_iterations", "at least 1", max_iterations);
+    return RuleViolation{"robust_scale", "a positive finite relative residual", number_text(robust_scale)};
+  if (max_iterations < 1) return RuleViolation{"max_iterations", "at least 1", std::to_string(max_iterations)};
+  return std::nullopt;
 }
 
 std::vector<double> ReachingTimeModelFit::values() const {
@@ -255,7 +262,7 @@ ReachingTimeModelFit fit_reaching_time_model(ReachingTimeModelForm form, std::sp
                                              std::span<const double> t, std::span<const double> initial,
                                              const ReachingTimeFitOptions& options) {
   check_data(s0, t);
-  options.validate();
+  if (auto broken = options.Validate()) throw_invalid_argument(*broken);
   std::vector<double> params(initial.begin(), initial.end());
   if (params.empty()) params = initial_parameters(form, s0, t);
   if (params.size() != parameter_count(form))

@@ -115,7 +115,9 @@ struct ReachingTimeFitOptions {
   double robust_scale = 0.02;  // relative residual at which the Cauchy loss bends
   int max_iterations = 500;
 
-  void validate() const;  // throws std::invalid_argument naming the field
+  /// The first broken rule (robust_scale positive and finite, max_iterations >= 1); the
+  /// fit throws std::invalid_argument with it.
+  Validation Validate() const;
 };
 
 struct ParameterEstimate {

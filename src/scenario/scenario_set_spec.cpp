@@ -30,28 +30,28 @@ const FactorInfo* find_factor(std::string_view name) {
   return nullptr;
 }
 
-// Domain of each numeric factor: returns the rule text when v breaks it.
-std::optional<std::string> domain_problem(FactorKey key, double v) {
-  switch (key) {
+Validation factor_domain_violation(const FactorInfo& factor, double v) {
+  const auto broken = [&](const char* rule) { return RuleViolation{std::string(factor.name), rule, number_text(v)}; };
+  switch (factor.key) {
     case FactorKey::x1_deg:
-      if (!(v > -90.0 && v < 90.0)) return "-90 < x1_deg < 90";
+      if (!(v > -90.0 && v < 90.0)) return broken("-90 < x1_deg < 90");
       break;
     case FactorKey::x1:
-      if (!(v > -std::numbers::pi / 2 && v < std::numbers::pi / 2)) return "-pi/2 < x1 < pi/2";
+      if (!(v > -std::numbers::pi / 2 && v < std::numbers::pi / 2)) return broken("-pi/2 < x1 < pi/2");
       break;
     case FactorKey::x2:
     case FactorKey::x3:
     case FactorKey::x4:
-      if (!std::isfinite(v)) return "finite";
+      if (!std::isfinite(v)) return broken("finite");
       break;
     case FactorKey::plant_parameter:  // finite here; the type's own rules once a set is resolved
-      if (!std::isfinite(v)) return "finite";
+      if (!std::isfinite(v)) return broken("finite");
       break;
     case FactorKey::Ts:
-      if (!(v > 0.0) || !std::isfinite(v)) return "> 0";
+      if (!(v > 0.0) || !std::isfinite(v)) return broken("> 0");
       break;
     case FactorKey::disturbance_scale:
-      if (!(v >= 0.0) || !std::isfinite(v)) return ">= 0";
+      if (!(v >= 0.0) || !std::isfinite(v)) return broken(">= 0");
       break;
     case FactorKey::disturbance:
     case FactorKey::rig: break;

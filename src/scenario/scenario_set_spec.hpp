@@ -90,7 +90,8 @@ std::string known_factors();
 /// The factor named `name` (a plant parameter of any registered type included), nullptr
 /// for any other.
 const FactorInfo* find_factor(std::string_view name);
-/// Domain of each numeric factor: the rule text when v breaks it, nothing when it holds.
-std::optional<std::string> domain_problem(FactorKey key, double v);
+/// Domain of each numeric factor: its broken rule (key: the factor's name), nothing when
+/// v obeys it.
+Validation factor_domain_violation(const FactorInfo& factor, double v);
 
 }  // namespace smctune

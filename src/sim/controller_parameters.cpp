@@ -14,6 +14,11 @@ constexpr std::array<std::string_view, 24> kNames = {
 
 }  // namespace
 
+Validation ControllerSpec::Validate() const {
+  return first_violation(gains.Validate(), surfaces.Validate(), observer_gains.Validate(), rule_positive("u_max", u_max),
+                         velocity.Validate());
+}
+
 std::span<const std::string_view> tunable_controller_parameters() { return kNames; }
 
 bool is_tunable_controller_parameter(std::string_view name) {

@@ -15,13 +15,13 @@ void throw_invalid(const std::string& key, const std::string& expected, double g
 
 }  // namespace reaching_time_detail
 
-void ReachingSimulationOptions::validate() const {
-  using reaching_time_detail::throw_invalid;
-  if (!(eta > 0.0 && eta <= 0.1)) throw_invalid("eta", "a number in (0, 0.1]", eta);
-  if (!(h_max > 0.0) || !std::isfinite(h_max)) throw_invalid("h_max", "a positive finite step", h_max);
+Validation ReachingSimulationOptions::Validate() const {
+  if (!(eta > 0.0 && eta <= 0.1)) return RuleViolation{"eta", "a number in (0, 0.1]", number_text(eta)};
+  if (!(h_max > 0.0) || !std::isfinite(h_max)) return RuleViolation{"h_max", "a positive finite step", number_text(h_max)};
   if (!(threshold > 0.0) || !std::isfinite(threshold))
-    throw_invalid("threshold", "a positive finite number", threshold);
-  if (max_steps == 0) throw_invalid("max_steps", "at least 1", 0.0);
+    return RuleViolation{"threshold", "a positive finite number", number_text(threshold)};
+  if (max_steps == 0) return RuleViolation{"max_steps", "at least 1", "0"};
+  return std::nullopt;
 }
 
 double reaching_time_quadrature(LawKind kind, const ReachingGains& gains, double s0) {

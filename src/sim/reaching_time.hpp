@@ -39,6 +39,7 @@
 #include "control/reaching_gains.hpp"
 #include "control/reaching_law.hpp"
 #include "sim/rk4.hpp"
+#include "util/argument_error.hpp"
 
 namespace smctune {
 
@@ -54,8 +55,9 @@ struct ReachingSimulationOptions {
                                // for the paper's gains and is not added
   std::size_t max_steps = 20'000'000;  // guard; exceeding it throws std::runtime_error
 
-  /// Throws std::invalid_argument naming the field when a control is out of range.
-  void validate() const;
+  /// The first control out of range (eta in (0, 0.1], h_max and threshold positive and
+  /// finite, max_steps >= 1); the solvers throw std::invalid_argument with it.
+  Validation Validate() const;
 };
 
 namespace reaching_time_detail {
@@ -183,7 +185,7 @@ template <ReachingLaw L>
 ReachingSimulation simulate_reaching(const L& law, double s0, const ReachingSimulationOptions& options = {}) {
   using namespace reaching_time_detail;
   require_finite_s0(s0);
-  options.validate();
+  if (auto broken = options.Validate()) throw_invalid_argument(*broken);
   ReachingSimulation out;
   // Work with |s| (R odd): the dynamics of s0 < 0 mirror those of |s0|.
   double s = std::abs(s0);

@@ -27,6 +27,11 @@ struct ControllerSpec {
   double u_max = std::numeric_limits<double>::infinity();  // actuator limit (units of u)
   VelocityEstimatorSettings velocity;  // x2, x4 from measured positions on a rig ([rig] velocity keys)
   ControllerImplementation implementation = ControllerImplementation::continuous;  // [controller] implementation
+
+  /// The first broken rule of its parameters (docs/parameters.md), keyed by their study
+  /// names: the gains' (ReachingGains), the surfaces' (SurfaceParams), the observer's
+  /// (ObserverGains), u_max > 0 (+inf: none), the velocity estimator's.
+  Validation Validate() const;
 };
 
 struct ClosedLoopSpec {

@@ -46,6 +46,12 @@ struct SimulationOptions {
   /// RK4 steps of one run, horizon / Ts * substeps (a double: it cannot overflow).
   double rk4_steps() const { return horizon / Ts * static_cast<double>(substeps); }
   double observer_window() const { return observer_window_start >= 0.0 ? observer_window_start : 0.5 * horizon; }
+
+  /// The first broken rule, keyed by the [simulation] names: Ts > 0, 1 <= substeps <= 1e9,
+  /// horizon > 0, 0 < fall_limit < pi/2, record_every >= 0 (trajectory_every; 0: none
+  /// kept), observer_window_start finite (< 0: horizon / 2), then the rig's (RigSettings).
+  /// The run's size (horizon / Ts * substeps <= 1e9) is the study's rule, over scenarios.
+  Validation Validate() const;
 };
 
 /// Why a run ended (Drake simulator_status / Odeint step result style).

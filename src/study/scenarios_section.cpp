@@ -99,7 +99,7 @@ void parse_fixed_factor(ScenarioFactor& f, const toml::node& node, const std::st
   }
   if (!f.relative)
     for (double v : f.numbers)
-      if (auto broken = domain_problem(f.info->key, v)) refuse(f.at, f.path, f.path + " " + *broken, number_text(v));
+      if (auto broken = factor_domain_violation(*f.info, v)) refuse(f.at, f.path, f.path + " " + broken->rule, broken->value);
 }
 
 void parse_random_factor(ScenarioFactor& f, const toml::node& node, const std::string& origin) {
@@ -112,7 +112,7 @@ void parse_random_factor(ScenarioFactor& f, const toml::node& node, const std::s
       else f.numbers.push_back(require_number(e, origin, f.path));
     }
     for (double v : f.numbers)
-      if (auto broken = domain_problem(f.info->key, v)) refuse(f.at, f.path, f.path + " " + *broken, number_text(v));
+      if (auto broken = factor_domain_violation(*f.info, v)) refuse(f.at, f.path, f.path + " " + broken->rule, broken->value);
     return;
   }
   const auto* t = node.as_table();
@@ -128,7 +128,8 @@ void parse_random_factor(ScenarioFactor& f, const toml::node& node, const std::s
     f.hi = require_number(*arr->get(1), origin, f.path + ".uniform");
     if (!(f.lo <= f.hi)) refuse(where(origin, *u), f.path + ".uniform", "lo <= hi", number_text(f.lo) + ", " + number_text(f.hi));
     for (double v : {f.lo, f.hi})
-      if (auto broken = domain_problem(f.info->key, v)) refuse(where(origin, *u), f.path, f.path + " " + *broken, number_text(v));
+      if (auto broken = factor_domain_violation(*f.info, v))
+        refuse(where(origin, *u), f.path, f.path + " " + broken->rule, broken->value);
   } else if (const auto* rel = t->get("relative")) {
     if (!f.info->relative_allowed)
       refuse(where(origin, *rel), f.path + ".relative", "relative uncertainty only for plant parameters and Ts", node_text(*rel));

@@ -51,54 +51,53 @@ double as_real(const Value& v) {
   return static_cast<double>(std::get<std::int64_t>(v));
 }
 
-// A rule returns the text of the rule when `v` breaks it, nothing when it holds.
+// A rule returns the text of the rule when `v` breaks it, nothing when it holds. Every
+// text comes from util/rule_violation.hpp (rule_positive, rule_between, ...): a key kept
+// in a settings struct is checked by the struct's own Validate() (struct_rule below); the
+// rules here are of a file's own form of a value (degrees, counts per revolution, 0 for
+// "no rate limit", the seed).
 using Rule = std::function<std::optional<std::string>(const Value&)>;
 
-Rule any() { return [](const Value&) { return std::nullopt; }; }
-Rule positive(std::string name) {
-  return [name](const Value& v) -> std::optional<std::string> {
-    const double x = as_real(v);
-    if (x > 0.0 && !std::isnan(x)) return std::nullopt;
-    return name + " > 0";
-  };
+std::optional<std::string> rule_text(const Validation& broken) {
+  if (broken) return broken->rule;
+  return std::nullopt;
 }
+
+Rule any() { return [](const Value&) { return std::nullopt; }; }
 Rule finite_number(std::string name) {
-  return [name](const Value& v) -> std::optional<std::string> {
-    if (std::isfinite(as_real(v))) return std::nullopt;
-    return name + " finite";
-  };
+  return [name](const Value& v) { return rule_text(rule_finite(name, as_real(v))); };
 }
 Rule open_interval(std::string name, double lo, double hi) {
-  return [=](const Value& v) -> std::optional<std::string> {
-    const double x = as_real(v);
-    if (x > lo && x < hi) return std::nullopt;
-    std::ostringstream os;
-    os << lo << " < " << name << " < " << hi;
-    return os.str();
-  };
+  return [=](const Value& v) { return rule_text(rule_between(name, as_real(v), lo, hi)); };
 }
-Rule greater_than(std::string name, double lo) {
-  return [=](const Value& v) -> std::optional<std::string> {
-    const double x = as_real(v);
-    if (x > lo && !std::isnan(x)) return std::nullopt;
-    std::ostringstream os;
-    os << name << " > " << lo;
-    return os.str();
-  };
-}
-Rule integer_at_least(std::string name, std::int64_t lo) {
-  return [=](const Value& v) -> std::optional<std::string> {
-    if (std::get<std::int64_t>(v) >= lo) return std::nullopt;
-    return name + " >= " + std::to_string(lo);
-  };
+Rule at_least_zero(std::string name) {
+  return [name](const Value& v) { return rule_text(rule_at_least_zero(name, as_real(v))); };
 }
 Rule integer_between(std::string name, std::int64_t lo, std::int64_t hi) {
-  return [=](const Value& v) -> std::optional<std::string> {
-    const std::int64_t x = std::get<std::int64_t>(v);
-    if (x >= lo && x <= hi) return std::nullopt;
-    return std::to_string(lo) + " <= " + name + " <= " + std::to_string(hi);
+  return [=](const Value& v) { return rule_text(rule_integer_between(name, std::get<std::int64_t>(v), lo, hi)); };
+}
+Rule integer_at_least(std::string name, std::int64_t lo) {
+  return integer_between(std::move(name), lo, std::numeric_limits<std::int64_t>::max());
+}
+
+// The rule of `key`, a field of a settings struct S: S's own Validate(), run on a default
+// S with only this key set by `set`; its violation of this key, if any. (A default S obeys
+// every rule; the rules across keys run once every key is read.)
+template <class S>
+Rule struct_rule(std::string key, std::function<void(S&, const Value&)> set) {
+  return [key, set](const Value& v) -> std::optional<std::string> {
+    S scratch{};
+    set(scratch, v);
+    const Validation broken = scratch.Validate();
+    if (broken && broken->key == key) return broken->rule;
+    return std::nullopt;
   };
 }
+// A controller parameter by its name (sim/controller_parameters.hpp): ControllerSpec::Validate.
+Rule controller_rule(const std::string& name) {
+  return struct_rule<ControllerSpec>(name, [name](ControllerSpec& c, const Value& v) { controller_parameter(c, name) = as_real(v); });
+}
+
 Rule one_of(std::vector<std::string> choices) {
   return [choices](const Value& v) -> std::optional<std::string> {
     const auto check = [&](const std::string& s) {
@@ -132,20 +131,19 @@ struct ParameterSpec {
 
 #define REAL_FIELD(expr) [](Study& s, const Value& v) { s.expr = as_real(v); }
 
-Rule at_least_zero(std::string name) {
-  return [name](const Value& v) -> std::optional<std::string> {
-    const double x = as_real(v);
-    if (x >= 0.0) return std::nullopt;
-    return name + " >= 0";
-  };
-}
-
 // [rig] (sim/rig_settings.hpp): the sensors, the controller's velocity estimator and the
-// actuator of docs/model.md "The rig". Counts per revolution set the resolution 2 pi / N.
+// actuator of docs/model.md "The rig". Counts per revolution set the resolution 2 pi / N;
+// rate_limit 0 is "none" (+inf in RigSettings); every other key is its struct's field,
+// checked by RigSettings::Validate or (the velocity estimator's) ControllerSpec::Validate.
 void add_rig_specs(std::vector<ParameterSpec>& p) {
   const auto real = [&](std::string name, Rule rule, std::function<void(Study&, double)> set) {
     p.push_back({"rig", std::move(name), ValueType::real, std::move(rule),
                  [set](Study& s, const Value& v) { set(s, as_real(v)); }});
+  };
+  // A [rig] number kept as it is in RigSettings.
+  const auto rig_field = [&](const std::string& name, double& (*field)(RigSettings&)) {
+    real(name, struct_rule<RigSettings>(name, [field](RigSettings& r, const Value& v) { field(r) = as_real(v); }),
+         [field](Study& s, double v) { field(s.simulation.rig) = v; });
   };
   const auto counts = [&](std::string name, bool x1) {
     const std::string rule_name = name;
@@ -157,13 +155,13 @@ void add_rig_specs(std::vector<ParameterSpec>& p) {
                  }});
   };
   counts("x1_counts_per_rev", true);
-  real("x1_resolution", at_least_zero("x1_resolution"), [](Study& s, double v) { s.simulation.rig.measurement.x1.resolution = v; });
-  real("x1_noise_std", at_least_zero("x1_noise_std"), [](Study& s, double v) { s.simulation.rig.measurement.x1.noise_std = v; });
-  real("x1_bias", finite_number("x1_bias"), [](Study& s, double v) { s.simulation.rig.measurement.x1.bias = v; });
+  rig_field("x1_resolution", [](RigSettings& r) -> double& { return r.measurement.x1.resolution; });
+  rig_field("x1_noise_std", [](RigSettings& r) -> double& { return r.measurement.x1.noise_std; });
+  rig_field("x1_bias", [](RigSettings& r) -> double& { return r.measurement.x1.bias; });
   counts("x3_counts_per_rev", false);
-  real("x3_resolution", at_least_zero("x3_resolution"), [](Study& s, double v) { s.simulation.rig.measurement.x3.resolution = v; });
-  real("x3_noise_std", at_least_zero("x3_noise_std"), [](Study& s, double v) { s.simulation.rig.measurement.x3.noise_std = v; });
-  real("x3_bias", finite_number("x3_bias"), [](Study& s, double v) { s.simulation.rig.measurement.x3.bias = v; });
+  rig_field("x3_resolution", [](RigSettings& r) -> double& { return r.measurement.x3.resolution; });
+  rig_field("x3_noise_std", [](RigSettings& r) -> double& { return r.measurement.x3.noise_std; });
+  rig_field("x3_bias", [](RigSettings& r) -> double& { return r.measurement.x3.bias; });
   p.push_back({"rig", "velocity", ValueType::text, one_of({"exact", "difference", "filtered_difference", "levant"}),
                [](Study& s, const Value& v) {
                  const auto& t = std::get<std::string>(v);
@@ -173,8 +171,14 @@ void add_rig_specs(std::vector<ParameterSpec>& p) {
                                                                            : VelocityEstimate::exact;
                }});
   for (const char* name : {"velocity_tau", "levant_lambda0", "levant_lambda1", "levant_L1", "levant_L3"})
-    real(name, positive(name), [name = std::string(name)](Study& s, double v) { controller_parameter(s.controller, name) = v; });
-  p.push_back({"rig", "delay_samples", ValueType::integer, integer_between("delay_samples", 0, max_delay_samples),
+    real(name, controller_rule(name), [name = std::string(name)](Study& s, double v) { controller_parameter(s.controller, name) = v; });
+  p.push_back({"rig", "delay_samples", ValueType::integer,
+               struct_rule<RigSettings>("delay_samples",
+                                        [](RigSettings& r, const Value& v) {
+                                          r.measurement.delay_samples = static_cast<int>(std::clamp<std::int64_t>(
+                                              std::get<std::int64_t>(v), std::numeric_limits<int>::min(),
+                                              std::numeric_limits<int>::max()));
+                                        }),
                [](Study& s, const Value& v) {
                  s.simulation.rig.measurement.delay_samples = static_cast<int>(std::get<std::int64_t>(v));
                }});
@@ -183,15 +187,12 @@ void add_rig_specs(std::vector<ParameterSpec>& p) {
   real("rate_limit", at_least_zero("rate_limit"), [](Study& s, double v) {
     s.simulation.rig.actuation.rate_limit = v == 0.0 ? std::numeric_limits<double>::infinity() : v;
   });
-  real("dead_zone", at_least_zero("dead_zone"), [](Study& s, double v) { s.simulation.rig.actuation.dead_zone = v; });
-  real("lag_tau", at_least_zero("lag_tau"), [](Study& s, double v) { s.simulation.rig.actuation.lag_tau = v; });
-  real("viscous_friction", at_least_zero("viscous_friction"),
-       [](Study& s, double v) { s.simulation.rig.actuation.viscous_friction = v; });
-  real("coulomb_friction", at_least_zero("coulomb_friction"),
-       [](Study& s, double v) { s.simulation.rig.actuation.coulomb_friction = v; });
-  real("static_friction", at_least_zero("static_friction"),
-       [](Study& s, double v) { s.simulation.rig.actuation.static_friction = v; });
-  real("stick_velocity", positive("stick_velocity"), [](Study& s, double v) { s.simulation.rig.actuation.stick_velocity = v; });
+  rig_field("dead_zone", [](RigSettings& r) -> double& { return r.actuation.dead_zone; });
+  rig_field("lag_tau", [](RigSettings& r) -> double& { return r.actuation.lag_tau; });
+  rig_field("viscous_friction", [](RigSettings& r) -> double& { return r.actuation.viscous_friction; });
+  rig_field("coulomb_friction", [](RigSettings& r) -> double& { return r.actuation.coulomb_friction; });
+  rig_field("static_friction", [](RigSettings& r) -> double& { return r.actuation.static_friction; });
+  rig_field("stick_velocity", [](RigSettings& r) -> double& { return r.actuation.stick_velocity; });
 }
 
 using section_input::node_text;
@@ -239,19 +240,31 @@ void add_initial_and_simulation_specs(std::vector<ParameterSpec>& p) {
   real("initial", "x2", finite_number("x2"), REAL_FIELD(x0[1]));
   real("initial", "x3", finite_number("x3"), REAL_FIELD(x0[2]));
   real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
-  // [simulation]
-  real("simulation", "Ts", positive("Ts"), REAL_FIELD(simulation.Ts));
+  // [simulation]: SimulationOptions::Validate's rules (u_max: ControllerSpec's); the
+  // file's own form for trajectory_every (>= 1; the struct's 0 is "none kept") and
+  // observer_window_start (>= 0; the struct's < 0 is "horizon / 2").
+  const auto options_rule = [](const std::string& key, double SimulationOptions::*field) {
+    return struct_rule<SimulationOptions>(key, [field](SimulationOptions& o, const Value& v) { o.*field = as_real(v); });
+  };
+  real("simulation", "Ts", options_rule("Ts", &SimulationOptions::Ts), REAL_FIELD(simulation.Ts));
   p.push_back({"simulation", "substeps", ValueType::integer,
-               integer_between("substeps", 1, static_cast<std::int64_t>(max_rk4_steps)),
+               struct_rule<SimulationOptions>("substeps",
+                                              [](SimulationOptions& o, const Value& v) {
+                                                o.substeps = static_cast<int>(std::clamp<std::int64_t>(
+                                                    std::get<std::int64_t>(v), std::numeric_limits<int>::min(),
+                                                    std::numeric_limits<int>::max()));
+                                              }),
                [](Study& s, const Value& v) { s.simulation.substeps = static_cast<int>(std::get<std::int64_t>(v)); }});
-  real("simulation", "horizon", positive("horizon"), REAL_FIELD(simulation.horizon));
-  real("simulation", "u_max", positive("u_max"), REAL_FIELD(controller.u_max));
-  real("simulation", "fall_limit", open_interval("fall_limit", 0.0, std::numbers::pi / 2),
+  real("simulation", "horizon", options_rule("horizon", &SimulationOptions::horizon), REAL_FIELD(simulation.horizon));
+  real("simulation", "u_max",
+       struct_rule<ControllerSpec>("u_max", [](ControllerSpec& c, const Value& v) { c.u_max = as_real(v); }),
+       REAL_FIELD(controller.u_max));
+  real("simulation", "fall_limit", options_rule("fall_limit", &SimulationOptions::fall_limit),
        REAL_FIELD(simulation.fall_limit));
   p.push_back({"simulation", "trajectory_every", ValueType::integer,
                integer_between("trajectory_every", 1, std::numeric_limits<int>::max()),
                [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
-  real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
+  real("simulation", "observer_window_start", at_least_zero("observer_window_start"),
        REAL_FIELD(simulation.observer_window_start));
 }
 
@@ -287,31 +300,14 @@ void add_controller_specs(std::vector<ParameterSpec>& p) {
                }});
   p.push_back({"controller", "fixed_time", ValueType::boolean, any(),
                [](Study& s, const Value& v) { s.fixed_time = std::get<bool>(v); }});
-  // The controller's real parameters: the field map is sim/controller_parameters.
-  const std::vector<std::pair<std::string, Rule>> controller_rules = {
-      {"k", positive("k")},
-      {"k1", positive("k1")},
-      {"k2", positive("k2")},
-      {"eps1", positive("eps1")},
-      {"eps2", positive("eps2")},
-      {"alpha1", open_interval("alpha1", 0.0, 1.0)},
-      {"alpha2", greater_than("alpha2", 1.0)},
-      {"beta1", greater_than("beta1", 1.0)},
-      {"beta2", open_interval("beta2", 0.0, 1.0)},
-      {"r", greater_than("r", 1.0)},
-      {"r1", open_interval("r1", 0.0, 1.0)},
-      {"lambda1", positive("lambda1")},
-      {"lambda2", positive("lambda2")},
-      {"gamma1", open_interval("gamma1", 1.0, 2.0)},
-      {"gamma2", open_interval("gamma2", 1.0, 2.0)},
-      {"p", open_interval("p", 0.0, 1.0)},
-      {"phi_s", positive("phi_s")},
-      {"obs_a", positive("obs_a")},
-      {"obs_b", positive("obs_b")},
-  };
-  for (const auto& [name, rule] : controller_rules)
-    real("controller", name, rule,
-         [name = name](Study& s, const Value& v) { controller_parameter(s.controller, name) = as_real(v); });
+  // The controller's real parameters (the field map is sim/controller_parameters), each
+  // by ControllerSpec::Validate's rule.
+  for (const std::string_view name : tunable_controller_parameters()) {
+    const std::string key(name);
+    if (key == "velocity_tau" || key.starts_with("levant_")) continue;  // [rig] keys
+    real("controller", key, controller_rule(key),
+         [key](Study& s, const Value& v) { controller_parameter(s.controller, key) = as_real(v); });
+  }
 }
 
 const std::vector<ParameterSpec>& parameter_specs() {
@@ -333,8 +329,16 @@ std::optional<ParameterSpec> plant_parameter_spec(const Study& study, std::strin
   const RegisteredPlant& plant = registered_plant(study.plant.type);
   const auto index = plant.parameter_index(name);
   if (!index) return std::nullopt;
-  const PlantParameter& parameter = plant.parameters[*index];
-  Rule rule = parameter.positive ? positive(std::string(name)) : finite_number(std::string(name));
+  // validate_plant_params on the type's defaults with this value: the registered type's rule.
+  const std::uint32_t type = study.plant.type;
+  const std::string key(name);
+  Rule rule = [type, key, i = *index](const Value& v) -> std::optional<std::string> {
+    PlantParams scratch = default_plant_params(type);
+    scratch.values[i] = as_real(v);
+    const Validation broken = validate_plant_params(scratch);
+    if (broken && broken->key == key) return broken->rule;
+    return std::nullopt;
+  };
   return ParameterSpec{"plant", std::string(name), ValueType::real, std::move(rule),
                        [i = *index](Study& s, const Value& v) { s.plant.values[i] = as_real(v); }};
 }
@@ -681,6 +685,24 @@ void validate_study(const Study& study) {
   };
   if (auto broken = validate_plant_params(study.plant))
     refuse(at_keys({"plant." + broken->key, "plant.type"}), "plant." + broken->key, broken->rule, broken->value);
+  // Every settings struct's own rules over the whole (each key was checked as it was read;
+  // this is the rules' one statement, and catches a setter that broke another field).
+  const auto section_of = [](const std::string& key) {
+    if (key == "u_max") return std::string("simulation.");
+    if (key == "velocity_tau" || key.starts_with("levant_") || key.starts_with("x1_") || key.starts_with("x3_") ||
+        key == "delay_samples" || key == "rate_limit" || key == "dead_zone" || key == "lag_tau" ||
+        key.ends_with("_friction") || key == "stick_velocity")
+      return std::string("rig.");
+    return std::string("");
+  };
+  if (auto broken = study.controller.Validate()) {
+    const std::string key = (section_of(broken->key).empty() ? "controller." : section_of(broken->key)) + broken->key;
+    refuse(at_keys({key}), key, broken->rule, broken->value);
+  }
+  if (auto broken = study.simulation.Validate()) {
+    const std::string key = (section_of(broken->key).empty() ? "simulation." : section_of(broken->key)) + broken->key;
+    refuse(at_keys({key}), key, broken->rule, broken->value);
+  }
   const ReachingGains& g = study.controller.gains;
   const bool uses_pdprl = std::find(study.laws.begin(), study.laws.end(), LawKind::pdprl) != study.laws.end();
   if (uses_pdprl) {

@@ -418,6 +418,29 @@ void run_stage(RunState& state, nlopt::opt& opt, std::size_t i, const TuneStage&
 // Thrown out of the pagmo fitness when the run stops (cap, time, SIGINT, an error).
 struct PagmoStageStopped {};
 
+// The population of a pagmo stage: `population`, else 4 + 3 ln n for cmaes and xnes (n:
+// the search's dimension), 20 for sade and pso; sade at least 7 (its mutation draws
+// distinct members).
+unsigned pagmo_population_size(const TuneStage& stage, std::size_t n) {
+  const std::string& a = stage.algorithm;
+  unsigned size = stage.population > 0            ? static_cast<unsigned>(stage.population)
+                  : a == "cmaes" || a == "xnes" ? static_cast<unsigned>(4 + std::floor(3.0 * std::log(static_cast<double>(n))))
+                                                : 20u;
+  if (a == "sade") size = std::max(size, 7u);
+  return size;
+}
+
+// The pagmo algorithm of a stage: cmaes and xnes with full adaptation and bounds forced,
+// sade (variant 2, jDE adaptation), pso (variant 5, inertia 0.7298, c1 = c2 = 2.05, velocity
+// at most 0.5 of the box, lbest topology of 4 neighbours).
+pagmo::algorithm pagmo_algorithm(const std::string& a, unsigned generations, double step, double ftol, double xtol,
+                                 unsigned seed) {
+  if (a == "cmaes") return pagmo::algorithm{pagmo::cmaes(generations, -1, -1, -1, -1, step, ftol, xtol, false, true, seed)};
+  if (a == "xnes") return pagmo::algorithm{pagmo::xnes(generations, -1, -1, -1, step, ftol, xtol, false, true, seed)};
+  if (a == "sade") return pagmo::algorithm{pagmo::sade(generations, 2u, 1u, ftol, xtol, false, seed)};
+  return pagmo::algorithm{pagmo::pso(generations, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed)};
+}
+
 // A pagmo stage (cmaes, xnes, sade, pso): a population of P points (the best point so
 // far, then P - 1 drawn from the stage seed: within +-initial_step of it for cmaes and
 // xnes, anywhere in the box for sade and pso), evolved until the stage's cap (or its
@@ -440,10 +463,7 @@ void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, Sta
   const std::size_t n = state.space.dimension();
   const std::string& a = stage.algorithm;
   const bool local_start = a == "cmaes" || a == "xnes";
-  unsigned size = stage.population > 0 ? static_cast<unsigned>(stage.population)
-                  : local_start        ? static_cast<unsigned>(4 + std::floor(3.0 * std::log(static_cast<double>(n))))
-                                       : 20u;
-  if (a == "sade") size = std::max(size, 7u);
+  const unsigned size = pagmo_population_size(stage, n);
   const auto seed = static_cast<unsigned>(ss.nlopt_seed >> 32);
   const double step = stage.initial_step > 0.0 ? stage.initial_step : 0.3;
   const std::function<double(const pagmo::vector_double&)> cost = [&state](const pagmo::vector_double& y) {
@@ -493,12 +513,7 @@ void run_pagmo_stage(RunState& state, std::size_t i, const TuneStage& stage, Sta
           y[d] = local_start ? std::clamp(start[d] + step * (2.0 * draw.uniform() - 1.0), 0.0, 1.0) : draw.uniform();
         pop.push_back(y);
       }
-      pagmo::algorithm algo;
-      if (a == "cmaes") algo = pagmo::algorithm{pagmo::cmaes(generations, -1, -1, -1, -1, step, ftol, xtol, false, true, seed)};
-      else if (a == "xnes") algo = pagmo::algorithm{pagmo::xnes(generations, -1, -1, -1, step, ftol, xtol, false, true, seed)};
-      else if (a == "sade") algo = pagmo::algorithm{pagmo::sade(generations, 2u, 1u, ftol, xtol, false, seed)};
-      else algo = pagmo::algorithm{pagmo::pso(generations, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, seed)};
-      algo.evolve(pop);
+      pagmo_algorithm(a, generations, step, ftol, xtol, seed).evolve(pop);
     });
     ss.termination = {ftol > 0.0 || xtol > 0.0 ? TuneTermination::converged : TuneTermination::evaluation_budget, {}};
   } catch (const PagmoStageStopped&) {

@@ -12,4 +12,8 @@ void throw_invalid_argument(const std::string& key, const std::string& expected,
   throw std::invalid_argument(message.str());
 }
 
+void throw_invalid_argument(const RuleViolation& broken) {
+  throw std::invalid_argument(broken.key + ": expected " + broken.rule + ", got " + broken.value);
+}
+
 }  // namespace smctune
