@@ -1,5 +1,6 @@
 #include "analysis/paper_reproduction.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "analysis/run_csv.hpp"
 #include "analysis/run_file_reading.hpp"
 #include "analysis/run_gains_check.hpp"
 #include "objectives/failure_penalty.hpp"
@@ -91,6 +92,10 @@ TuneRunReview review_tune_run(const LoadedRun& run, const fs::path& dir) {
   // The gains by the rules of a study file (a k of -5 is refused, as in the study).
   check_gains_json(t["gains"], "gains", file);
   check_gains_json(t["baseline_gains"], "baseline_gains", file);
+  // The run's CSVs by their layouts, before anything is simulated (the report checks
+  // history.csv's rows against the evaluations and shows it).
+  read_checked_run_csv(dir / "history.csv");
+  read_checked_run_csv(dir / "comparison.csv");
   const auto law = parse_law_kind(t["law"].get<std::string>());
   if (!law) throw StudyError(file.string() + ": unknown law '" + t["law"].get<std::string>() + "'");
   review.law = *law;

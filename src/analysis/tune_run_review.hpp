@@ -36,7 +36,8 @@ struct TuneRunReview {
   std::vector<TuneResponse> responses;    // best, median, worst
 };
 
-/// Reads dir/tuned.json (StudyError naming a missing field, a gain that breaks its rule, an
+/// Reads dir/tuned.json and checks dir/history.csv and dir/comparison.csv by their layouts
+/// (StudyError naming a missing field, a gain that breaks its rule, a corrupt CSV, an
 /// unknown law or objective, a per-scenario list of another length than the set), resolves
 /// the sets from run.study and re-simulates the three responses.
 TuneRunReview review_tune_run(const LoadedRun& run, const std::filesystem::path& dir);

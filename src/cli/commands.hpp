@@ -76,12 +76,6 @@ void finish_run_folder(const std::string& verb, const CommonOptions& common, con
                        const std::string& out_dir, const nlohmann::json& options, double wall_time_s,
                        const nlohmann::json& simulator = nullptr);
 
-/// {"backend", "batch_width"} of an evaluator built with `backend`: batch at the width it
-/// resolves to on this CPU (0 = the widest), or scalar where no width is available.
-nlohmann::json simulator_json(const BackendOptions& backend);
-/// The same of a built evaluator.
-nlohmann::json simulator_json(const Evaluator& evaluator);
-
 void add_report_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);

@@ -56,8 +56,7 @@ void run_evaluate(const EvaluateOptions& o) {
                              {"scenario_set", evaluator.scenario_set().name},
                              {"scenarios", evaluator.scenario_set().scenarios.size()},
                              {"evaluations", runs}};
-  document["provenance"] = run_provenance(o.common, study);
-  document["provenance"].update(simulator_json(evaluator));
+  document["provenance"] = run_provenance(o.common, study, simulator_json(evaluator));
   const std::string out = output_directory(o.common, study);
   const auto t_outputs = std::chrono::steady_clock::now();
   // One result set: staged beside `out`, then put in place whole (report/atomic_file.hpp).

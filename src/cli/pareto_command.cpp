@@ -19,6 +19,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "cli/interrupt_guard.hpp"
 #include "cli/repeats.hpp"
 #include "report/atomic_file.hpp"

@@ -15,6 +15,7 @@
 #include <tbb/version.h>
 
 #include "evaluate/rank_distribution.hpp"
+#include "sim/batch_simulation.hpp"
 #include "smctune_git_revision.hpp"  // generated at build time (cmake/git_revision.cmake)
 #include "study/study_problems.hpp"
 #include "util/seed_mixing.hpp"
@@ -136,7 +137,16 @@ nlohmann::json tune_provenance_json(const Provenance& provenance, const TuneSumm
   return j;
 }
 
-nlohmann::json run_provenance(const CommonOptions& options, const Study& study) {
+nlohmann::json simulator_json(const BackendOptions& backend) {
+  const int width = backend.backend == EvaluatorBackend::batch ? resolved_batch_width(backend.batch_width) : 0;
+  return {{"backend", width > 0 ? "batch" : "scalar"}, {"batch_width", width}};
+}
+
+nlohmann::json simulator_json(const Evaluator& evaluator) {
+  return {{"backend", std::string(to_string(evaluator.backend()))}, {"batch_width", evaluator.batch_width()}};
+}
+
+nlohmann::json run_provenance(const CommonOptions& options, const Study& study, const nlohmann::json& extra) {
   nlohmann::json files = nlohmann::json::array();
   for (const StudySourceFile& f : study.files)
     files.push_back({{"path", f.path.string()}, {"bytes", f.bytes.size()}, {"fnv1a64", fnv1a64_hex(f.bytes)}});
@@ -149,6 +159,7 @@ nlohmann::json run_provenance(const CommonOptions& options, const Study& study) 
   provenance["scenario_seed_option"] = options.scenario_seed_given;
   provenance["seed_option"] = options.seed_given;
   provenance["rig"] = rig_json(study.simulation.rig, study.controller.velocity);
+  provenance.update(extra);
   return provenance;
 }
 

@@ -62,11 +62,19 @@ nlohmann::json rig_json(const RigSettings& rig, const VelocityEstimatorSettings&
 /// tuned.json's: provenance_json and the run's wall time and replayed evaluations.
 nlohmann::json tune_provenance_json(const Provenance& provenance, const TuneSummary& summary);
 
+/// {"backend", "batch_width"} of an evaluator built with `backend`: batch at the width it
+/// resolves to on this CPU (0 = the widest), or scalar where no width is available.
+nlohmann::json simulator_json(const BackendOptions& backend);
+/// The same of a built evaluator.
+nlohmann::json simulator_json(const Evaluator& evaluator);
+
 /// simulate.json's, evaluate.json's and validate.json's: what was run (the study's files:
 /// path, size, FNV-1a 64 of the bytes as read; every --set in order; the problem seed and
 /// whether --seed and --scenario-seed were given; the rig) and with what
-/// (provenance_json without "resumed": these verbs never resume).
-nlohmann::json run_provenance(const CommonOptions& options, const Study& study);
+/// (provenance_json without "resumed": these verbs never resume), then the fields of
+/// `extra` (evaluate: simulator_json; validate: wall_time_s).
+nlohmann::json run_provenance(const CommonOptions& options, const Study& study,
+                              const nlohmann::json& extra = nlohmann::json::object());
 
 /// run.json's: provenance_json without resumed, backend and batch_width, then `simulator`'s
 /// fields ({"backend", "batch_width"} as the run's evaluator ran them; null: none), the

@@ -24,15 +24,6 @@ void add_report_option(CLI::App& command, CommonOptions& options) {
 
 void write_folder_report(const std::filesystem::path& dir) { write_run_report(review_run_folder(dir), dir); }
 
-nlohmann::json simulator_json(const BackendOptions& backend) {
-  const int width = backend.backend == EvaluatorBackend::batch ? resolved_batch_width(backend.batch_width) : 0;
-  return {{"backend", width > 0 ? "batch" : "scalar"}, {"batch_width", width}};
-}
-
-nlohmann::json simulator_json(const Evaluator& evaluator) {
-  return {{"backend", std::string(to_string(evaluator.backend()))}, {"batch_width", evaluator.batch_width()}};
-}
-
 void finish_run_folder(const std::string& verb, const CommonOptions& common, const Study& study,
                        const std::string& out_dir, const nlohmann::json& options, double wall_time_s,
                        const nlohmann::json& simulator) {

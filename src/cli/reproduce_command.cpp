@@ -34,10 +34,11 @@ void run_reproduce(const ReproduceOptions& o) {
     inputs.identification.profile_points = 3;
     inputs.identification.profile_evaluations = 5;
   }
-  // Every case computed first (a refused study writes nothing), then one result set:
-  // staged beside --out, put in place whole (report/atomic_file.hpp).
-  const PaperReproduction reproduction = reproduce_paper(inputs);
+  // One result set: staged beside --out (an --out that cannot be one is refused before
+  // anything runs), put in place whole (report/atomic_file.hpp); a refused study leaves
+  // nothing (the staging folder goes with the exception).
   ResultFolder folder(o.out);
+  const PaperReproduction reproduction = reproduce_paper(inputs);
   const nlohmann::json result = write_paper_reproduction(reproduction, folder.staging());
   folder.commit({"reproduce.json"});
   if (o.json) std::cout << result.dump(2) << '\n';

@@ -91,8 +91,8 @@ bool validate_into(const Study& study, const std::string& out, const std::filesy
   const ValidationResult result = validate_gains(problem);
   nlohmann::json document = validation_json(result);
   document["tuned_gains_from"] = fs::exists(tuned_file) ? tuned_file.string() : std::string("the study (no tuned.json)");
-  document["provenance"] = run_provenance(common, study);
-  document["provenance"]["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  document["provenance"] =
+      run_provenance(common, study, {{"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}});
   write_file_atomic(out + "/validate.json", document.dump(2) + "\n");
   write_file_atomic(out + "/validate.md", "# " + study.name + ": worst cases\n\n" + validation_markdown(document));
   if (common.json) std::cout << document.dump(2) << '\n';

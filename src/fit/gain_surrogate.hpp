@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "control/reaching_gains.hpp"
+#include "util/rule_violation.hpp"
 
 namespace smctune {
 

@@ -19,6 +19,7 @@
 #include <tbb/task_arena.h>
 
 #include "cli/commands.hpp"
+#include "cli/provenance.hpp"
 #include "objectives/objective_catalog.hpp"
 #include "python_bindings.hpp"
 #include "report/evaluation_report.hpp"

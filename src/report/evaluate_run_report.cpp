@@ -14,6 +14,7 @@
 #include "report/run_report_sections.hpp"
 #include "sim/plant_registry.hpp"
 #include "util/study_error.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
@@ -177,7 +178,7 @@ std::string worst_section(const EvaluateMetrics& m, const std::string& ranking, 
       if (id >= set.scenarios.size()) throw StudyError(m.file.string() + ": corrupt: scenario " + std::to_string(id));
       const Scenario& s = set.scenarios[id];
       std::vector<std::string> row{law, std::to_string(id), m.rows[rows[i]][2], report_number(m.value(rows[i], rc)),
-                                   report_number(s.x0[0] * 57.29577951308232)};
+                                   report_number(s.x0[0] * degrees_per_radian)};
       for (std::size_t k : shown) row.push_back(report_number(s.plant.values[k]));
       row.push_back(s.disturbance_name);
       worst_rows.push_back(std::move(row));

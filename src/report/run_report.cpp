@@ -18,6 +18,7 @@
 #include "report/run_report_sections.hpp"
 #include "sim/plant_registry.hpp"
 #include "util/study_error.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
@@ -79,7 +80,7 @@ std::string scenario_table(const ScenarioSet& set) {
   const RegisteredPlant& plant = registered_plant(set.scenarios.empty() ? 0 : set.scenarios.front().plant.type);
   std::vector<std::vector<std::string>> rows;
   for (const Scenario& s : set.scenarios) {
-    std::vector<std::string> row{std::to_string(s.id), report_number(s.x0[0] * 57.29577951308232), report_number(s.x0[1]),
+    std::vector<std::string> row{std::to_string(s.id), report_number(s.x0[0] * degrees_per_radian), report_number(s.x0[1]),
                                  report_number(s.x0[2]), report_number(s.x0[3])};
     for (std::size_t k = 0; k < plant.parameters.size(); ++k) row.push_back(report_number(s.plant.values[k]));
     row.insert(row.end(), {report_number(s.Ts), s.disturbance_name, report_number(s.disturbance_scale)});
@@ -99,18 +100,21 @@ PreparedRunReport prepare(const RunReview& review, const fs::path& dir) {
   const std::string& verb = review.verb;
   ReportSection section;
   std::string title;
-  if (verb == "tune") {
+  if (verb == "tune" && review.tune) {
     section = tune_report_section(run, *review.tune, dir);
     title = "Tuning report";
-  } else if (verb == "evaluate") {
+  } else if (verb == "evaluate" && review.evaluate) {
     section = evaluate_report_section(run, *review.evaluate, dir);
     title = "Evaluation report";
   } else if (verb == "fit") {
     section = fit_report_section(run, dir);
     title = "Reaching-time fit report";
-  } else {
+  } else if (verb == "pareto") {
     section = pareto_report_section(run, dir);
     title = "Pareto report";
+  } else {
+    throw std::invalid_argument("prepare_run_report: a review of verb '" + verb +
+                                "' without its part (review_run_folder builds it)");
   }
   const json result = read_run_json(result_file(verb, dir));
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "report/gnuplot.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 
@@ -56,7 +57,7 @@ std::string trajectory_plot_script(const std::vector<std::string>& laws, const s
   std::string body;
   body += "set datafile separator ','\nset key autotitle columnhead\nset grid\nset xlabel 't (s)'\n";
   body += "set multiplot layout 2,2 title " + gnuplot_quote(title) + "\n";
-  body += "set ylabel 'x1 (deg)'\n" + plot_column(2, 57.29577951308232);
+  body += "set ylabel 'x1 (deg)'\n" + plot_column(2, degrees_per_radian);
   body += "set ylabel 'x3 (" + std::string(x3_unit) + ")'\n" + plot_column(4, 1.0);
   body += "set ylabel 'u'\n" + plot_column(6, 1.0);
   body += "set ylabel 's1'\n" + plot_column(7, 1.0);

@@ -15,6 +15,7 @@
 #include "report/simulation_report.hpp"
 #include "sim/plant_registry.hpp"
 #include "util/study_error.hpp"
+#include "util/angle_units.hpp"
 
 namespace smctune {
 namespace {
@@ -67,7 +68,7 @@ std::string responses_script(const std::string& x3_label) {
     int column;
     double scale;
     const char* label;
-  } rows[] = {{2, 57.29577951308232, "x1 (deg)"}, {3, 1.0, x3_label.c_str()}, {4, 1.0, "u"}, {5, 1.0, "s1"}};
+  } rows[] = {{2, degrees_per_radian, "x1 (deg)"}, {3, 1.0, x3_label.c_str()}, {4, 1.0, "u"}, {5, 1.0, "s1"}};
   for (const auto& row : rows) {
     for (const char* role : roles) {
       char buf[512];
@@ -177,7 +178,7 @@ std::string robustness_script() {
   for (int m = 0; m < 4; ++m)
     for (const auto& a : axes) {
       char buf[900];
-      const double scale = m == 3 ? 57.29577951308232 : 1.0;
+      const double scale = m == 3 ? degrees_per_radian : 1.0;
       std::snprintf(buf, sizeof buf,
                     "%s\nset xlabel '%s'\nset ylabel '%s'\n"
                     "plot 'robustness.csv' using ((strcol(1) eq '%s' && strcol(3) eq 'baseline') ? $2 : 1/0):($%d*%g) "
@@ -345,7 +346,7 @@ void responses_section(const Study& study, const TuneRunReview& review, ReportSe
   std::vector<std::vector<std::string>> pick_rows;
   for (const TuneResponse& r : review.responses) {
     const Scenario& scenario = review.tuning_set.scenarios[r.index];
-    pick_rows.push_back({r.role, std::to_string(scenario.id), report_number(scenario.x0[0] * 57.29577951308232),
+    pick_rows.push_back({r.role, std::to_string(scenario.id), report_number(scenario.x0[0] * degrees_per_radian),
                          scenario.disturbance_name, report_number(r.recorded),
                          report_number(r.tuned_value) + (r.recorded_failed ? " (failed run)" : ""),
                          std::string(to_string(r.tuned.status)), report_number(r.baseline_value),

@@ -33,12 +33,9 @@ const FactorInfo* find_factor(std::string_view name) {
 Validation factor_domain_violation(const FactorInfo& factor, double v) {
   const auto broken = [&](const char* rule) { return RuleViolation{std::string(factor.name), rule, number_text(v)}; };
   switch (factor.key) {
-    case FactorKey::x1_deg:
-      if (!(v > -90.0 && v < 90.0)) return broken("-90 < x1_deg < 90");
-      break;
-    case FactorKey::x1:
-      if (!(v > -std::numbers::pi / 2 && v < std::numbers::pi / 2)) return broken("-pi/2 < x1 < pi/2");
-      break;
+    // The initial angle: [initial]'s rules, their text from util/rule_violation.hpp.
+    case FactorKey::x1_deg: return rule_between("x1_deg", v, -90.0, 90.0);
+    case FactorKey::x1: return rule_between("x1", v, -std::numbers::pi / 2, std::numbers::pi / 2);
     case FactorKey::x2:
     case FactorKey::x3:
     case FactorKey::x4:

@@ -14,6 +14,7 @@
 
 #include "sim/disturbance.hpp"
 #include "sim/rig_settings.hpp"
+#include "util/rule_violation.hpp"
 
 namespace smctune {
 

@@ -114,15 +114,16 @@ std::size_t index_of(const PlantParams& p, std::string_view name) {
 double plant_parameter(const PlantParams& p, std::string_view name) { return p.values[index_of(p, name)]; }
 double& plant_parameter(PlantParams& p, std::string_view name) { return p.values[index_of(p, name)]; }
 
+Validation plant_parameter_violation(const PlantParameter& parameter, double v) {
+  if (auto broken = rule_finite(parameter.name, v)) return broken;
+  if (parameter.positive) return rule_positive(parameter.name, v);
+  return std::nullopt;
+}
+
 Validation validate_plant_params(const PlantParams& p) {
   const RegisteredPlant& plant = registered_plant(p.type);
-  for (std::size_t i = 0; i < plant.parameters.size(); ++i) {
-    const PlantParameter& spec = plant.parameters[i];
-    const double v = p.values[i];
-    if (!std::isfinite(v)) return RuleViolation{std::string(spec.name), std::string(spec.name) + " finite", number_text(v)};
-    if (spec.positive && !(v > 0.0))
-      return RuleViolation{std::string(spec.name), std::string(spec.name) + " > 0", number_text(v)};
-  }
+  for (std::size_t i = 0; i < plant.parameters.size(); ++i)
+    if (auto broken = plant_parameter_violation(plant.parameters[i], p.values[i])) return broken;
   return plant.validate(std::span<const double>(p.values.data(), plant.parameters.size()));
 }
 

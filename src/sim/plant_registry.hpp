@@ -73,7 +73,9 @@ PlantParams default_plant_params(std::uint32_t type);
 /// type's parameters when it has none of that name.
 double plant_parameter(const PlantParams& p, std::string_view name);
 double& plant_parameter(PlantParams& p, std::string_view name);
-/// Every value finite, the positive ones > 0, then the type's own Validate. The key of a
+/// One parameter's own rule: "<name> finite", and "<name> > 0" for a positive one.
+Validation plant_parameter_violation(const PlantParameter& parameter, double value);
+/// Every value by plant_parameter_violation, then the type's own Validate. The key of a
 /// violation is the parameter's name.
 Validation validate_plant_params(const PlantParams& p);
 

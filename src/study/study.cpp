@@ -77,7 +77,10 @@ Rule integer_between(std::string name, std::int64_t lo, std::int64_t hi) {
   return [=](const Value& v) { return rule_text(rule_integer_between(name, std::get<std::int64_t>(v), lo, hi)); };
 }
 Rule integer_at_least(std::string name, std::int64_t lo) {
-  return integer_between(std::move(name), lo, std::numeric_limits<std::int64_t>::max());
+  return [=](const Value& v) { return rule_text(rule_integer_at_least(name, std::get<std::int64_t>(v), lo)); };
+}
+Rule greater_than(std::string name, double lo) {
+  return [=](const Value& v) { return rule_text(rule_greater_than(name, as_real(v), lo)); };
 }
 
 // The rule of `key`, a field of a settings struct S: S's own Validate(), run on a default
@@ -242,7 +245,8 @@ void add_initial_and_simulation_specs(std::vector<ParameterSpec>& p) {
   real("initial", "x4", finite_number("x4"), REAL_FIELD(x0[3]));
   // [simulation]: SimulationOptions::Validate's rules (u_max: ControllerSpec's); the
   // file's own form for trajectory_every (>= 1; the struct's 0 is "none kept") and
-  // observer_window_start (>= 0; the struct's < 0 is "horizon / 2").
+  // observer_window_start (> -1e-300, i.e. >= 0 up to a denormal; the struct's < 0 is
+  // "horizon / 2").
   const auto options_rule = [](const std::string& key, double SimulationOptions::*field) {
     return struct_rule<SimulationOptions>(key, [field](SimulationOptions& o, const Value& v) { o.*field = as_real(v); });
   };
@@ -264,7 +268,7 @@ void add_initial_and_simulation_specs(std::vector<ParameterSpec>& p) {
   p.push_back({"simulation", "trajectory_every", ValueType::integer,
                integer_between("trajectory_every", 1, std::numeric_limits<int>::max()),
                [](Study& s, const Value& v) { s.simulation.record_every = static_cast<int>(std::get<std::int64_t>(v)); }});
-  real("simulation", "observer_window_start", at_least_zero("observer_window_start"),
+  real("simulation", "observer_window_start", greater_than("observer_window_start", -1e-300),
        REAL_FIELD(simulation.observer_window_start));
 }
 
@@ -329,15 +333,10 @@ std::optional<ParameterSpec> plant_parameter_spec(const Study& study, std::strin
   const RegisteredPlant& plant = registered_plant(study.plant.type);
   const auto index = plant.parameter_index(name);
   if (!index) return std::nullopt;
-  // validate_plant_params on the type's defaults with this value: the registered type's rule.
-  const std::uint32_t type = study.plant.type;
-  const std::string key(name);
-  Rule rule = [type, key, i = *index](const Value& v) -> std::optional<std::string> {
-    PlantParams scratch = default_plant_params(type);
-    scratch.values[i] = as_real(v);
-    const Validation broken = validate_plant_params(scratch);
-    if (broken && broken->key == key) return broken->rule;
-    return std::nullopt;
+  // The registered parameter's own rule (plant_parameter_violation, the text
+  // validate_plant_params uses); the type's rules across parameters once all are read.
+  Rule rule = [type = study.plant.type, i = *index](const Value& v) {
+    return rule_text(plant_parameter_violation(registered_plant(type).parameters[i], as_real(v)));
   };
   return ParameterSpec{"plant", std::string(name), ValueType::real, std::move(rule),
                        [i = *index](Study& s, const Value& v) { s.plant.values[i] = as_real(v); }};

@@ -66,6 +66,12 @@ inline Validation rule_integer_between(std::string_view key, std::int64_t v, std
                        std::to_string(v)};
 }
 
+/// key >= lo, integers.
+inline Validation rule_integer_at_least(std::string_view key, std::int64_t v, std::int64_t lo) {
+  if (v >= lo) return std::nullopt;
+  return RuleViolation{std::string(key), std::string(key) + " >= " + std::to_string(lo), std::to_string(v)};
+}
+
 /// The first broken rule of `checks`, in order.
 template <class... Checks>
 Validation first_violation(const Checks&... checks) {

@@ -48,10 +48,16 @@ json tuned_document(const std::vector<double>& recorded) {
           {"residuals", json::object()}};
 }
 
-fs::path folder_with(const json& tuned) {
+// A folder with `tuned` and the two CSVs the review checks (headers only, as the
+// writers' layouts have them; `history` replaces history.csv's text).
+fs::path folder_with(const json& tuned, const std::string& history = "evaluation,stage,algorithm,cost,violation,best_cost\n") {
   const fs::path dir = fs::temp_directory_path() / ("smctune-tune-review-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "tuned.json") << tuned.dump(2);
+  std::ofstream(dir / "history.csv") << history;
+  std::ofstream(dir / "comparison.csv")
+      << "set,role,kind,metric,aggregate,direction,unit,Ts,baseline,tuned,limit,relative_improvement,baseline_margin,"
+         "tuned_margin,tuned_holds\n";
   return dir;
 }
 
@@ -128,6 +134,11 @@ TEST_CASE("tune review: a tuned.json that does not fit the study is refused by n
   json missing = tuned_document({1.0, 2.0, 3.0, 4.0});
   missing.erase("residuals");
   refused(missing, "tuned.json: corrupt: no 'residuals'");
+  {  // A history.csv of another layout: refused by name before anything is simulated.
+    const fs::path dir = folder_with(tuned_document({1.0, 2.0, 3.0, 4.0}), "evaluation,cost\n");
+    CHECK_THROWS_WITH(review_tune_run(run, dir), Catch::Contains("history.csv:1: corrupt: rule the header"));
+    fs::remove_all(dir);
+  }
   json objective = tuned_document({1.0, 2.0, 3.0, 4.0});
   objective["tuning_set"]["terms"][0]["objective"] = "happiness";
   refused(objective, "unknown objective 'happiness'");
