@@ -59,6 +59,10 @@ TEST_CASE("study refusals of [simulation] and [rig] values quote the structs' ru
              Catch::Contains("'rig.delay_samples': rule " +
                              rule_of([](SimulationOptions& o) { o.rig.measurement.delay_samples = 33; })));
   CHECK_THAT(refusal("[simulation]\nu_max = 0.0\n"), Catch::Contains("'simulation.u_max': rule u_max > 0"));
+  // The file's own forms keep their texts: the seed, the observer window.
+  CHECK_THAT(refusal("[study]\nseed = -1\n"), Catch::Contains("'study.seed': rule seed >= 0, got -1"));
+  CHECK_THAT(refusal("[simulation]\nobserver_window_start = -0.5\n"),
+             Catch::Contains("'simulation.observer_window_start': rule observer_window_start > -1e-300"));
   // A plant parameter: the registered type's rule (validate_plant_params).
   PlantParams plant;
   plant.values[*registered_plant(plant.type).parameter_index("m1")] = -1.0;
