@@ -129,7 +129,6 @@ nlohmann::json rig_json(const RigSettings& rig, const VelocityEstimatorSettings&
   return j;
 }
 
-
 nlohmann::json tune_provenance_json(const Provenance& provenance, const TuneSummary& summary) {
   nlohmann::json j = provenance_json(provenance);
   j["wall_time_s"] = summary.wall_time;

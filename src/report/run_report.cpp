@@ -116,7 +116,10 @@ PreparedRunReport prepare(const RunReview& review, const fs::path& dir) {
     throw std::invalid_argument("prepare_run_report: a review of verb '" + verb +
                                 "' without its part (review_run_folder builds it)");
   }
-  const json result = read_run_json(result_file(verb, dir));
+  // The verb's result document: the review's copy where it read one, else from the folder.
+  const json result = review.tune       ? review.tune->tuned
+                      : review.evaluate ? review.evaluate->evaluate
+                                        : read_run_json(result_file(verb, dir));
 
   std::string md = "# " + title + ": " + run.study.name + "\n\n";
   if (!run.study.description.empty()) md += run.study.description + "\n\n";

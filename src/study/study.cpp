@@ -686,22 +686,14 @@ void validate_study(const Study& study) {
     refuse(at_keys({"plant." + broken->key, "plant.type"}), "plant." + broken->key, broken->rule, broken->value);
   // Every settings struct's own rules over the whole (each key was checked as it was read;
   // this is the rules' one statement, and catches a setter that broke another field).
-  const auto section_of = [](const std::string& key) {
-    if (key == "u_max") return std::string("simulation.");
-    if (key == "velocity_tau" || key.starts_with("levant_") || key.starts_with("x1_") || key.starts_with("x3_") ||
-        key == "delay_samples" || key == "rate_limit" || key == "dead_zone" || key == "lag_tau" ||
-        key.ends_with("_friction") || key == "stick_velocity")
-      return std::string("rig.");
-    return std::string("");
+  // A violation's key is its study key; its section is the parameter table's.
+  const auto refuse_broken = [&](const RuleViolation& broken, const char* fallback_section) {
+    const ParameterSpec* spec = find_spec({}, broken.key);
+    const std::string key = (spec ? spec->section : std::string(fallback_section)) + "." + broken.key;
+    refuse(at_keys({key}), key, broken.rule, broken.value);
   };
-  if (auto broken = study.controller.Validate()) {
-    const std::string key = (section_of(broken->key).empty() ? "controller." : section_of(broken->key)) + broken->key;
-    refuse(at_keys({key}), key, broken->rule, broken->value);
-  }
-  if (auto broken = study.simulation.Validate()) {
-    const std::string key = (section_of(broken->key).empty() ? "simulation." : section_of(broken->key)) + broken->key;
-    refuse(at_keys({key}), key, broken->rule, broken->value);
-  }
+  if (auto broken = study.controller.Validate()) refuse_broken(*broken, "controller");
+  if (auto broken = study.simulation.Validate()) refuse_broken(*broken, "simulation");
   const ReachingGains& g = study.controller.gains;
   const bool uses_pdprl = std::find(study.laws.begin(), study.laws.end(), LawKind::pdprl) != study.laws.end();
   if (uses_pdprl) {
