@@ -6,15 +6,17 @@
 // On x86-64 with glibc they are glibc's libmvec, the vector variants of libm that the
 // x86-64 vector function ABI names _ZGV<isa>N<W>v_<name>:
 //
-//   width 8, AVX-512  _ZGVeN8v_sin ...    width 4, AVX2  _ZGVdN4v_sin ...
-//   width 2, SSE2     _ZGVbN2v_sin ...
+//   width 4, AVX2     _ZGVdN4v_sin ...    width 2, SSE2  _ZGVbN2v_sin ...
+//   width 8, AVX-512  _ZGVeN8v_sin, _cos, _exp; log by _ZGVdN4v_log per half (below)
 //
 // (glibc's own headers declare them only under -ffast-math, which this project never
 // uses, so they are declared here). glibc documents them to within 4 ulp of the correctly
 // rounded result (docs/batch-backend.md "Agreement"); special values as libm: log(0) =
 // -inf, exp(-inf) = 0, NaN in gives NaN out, so the loop's non-finite checks see them.
-// Measured on the development machine, per element at 8 lanes: sin 0.48 ns (xsimd 8.1:
-// 0.97-1.12 ns), log 0.68 ns (0.85), exp 0.57 ns (0.54); scalar libm sin + cos 10.9 ns.
+// Measured on the development machine, per element at 8 lanes: sin 0.45 ns (xsimd 8.1:
+// 0.94-1.02 ns), exp 0.55 ns (0.50), log 1.06 ns as two AVX2 halves (0.62 ns for
+// glibc's AVX-512 log, 0.60 for xsimd's); scalar libm sin + cos 10-11 ns
+// (tests/bench/vector_math_bench.cpp).
 // Without libmvec (CMake defines SMCTUNE_WITH_LIBMVEC when it finds it; another
 // architecture or C library) xsimd's own functions.
 #include <xsimd/xsimd.hpp>
@@ -46,7 +48,24 @@ SMCTUNE_LIBMVEC_WIDTH(__m128d, _ZGVbN2v_)  // SSE2, 2 lanes: every x86-64
 SMCTUNE_LIBMVEC_WIDTH(__m256d, _ZGVdN4v_)  // AVX2, 4 lanes
 #endif
 #if defined(__AVX512F__)
-SMCTUNE_LIBMVEC_WIDTH(__m512d, _ZGVeN8v_)  // AVX-512, 8 lanes
+// AVX-512, 8 lanes: glibc's AVX-512 sin, cos and exp, and the AVX2 log on each half, so
+// that the 8-lane kernel gives the 4-lane kernel's bits and a result regenerates bit for
+// bit on every machine with AVX2 whether or not it has AVX-512 (the kernels' own
+// arithmetic is the same at every width). glibc's AVX-512 and AVX2 sin, cos and exp gave
+// the same bits on 5e7 random arguments per function and range (exp on [-745, 710], sin and
+// cos on [-1e5, 1e5]); its AVX-512 log differs from the AVX2 log in the last bit for 0.27 %
+// of arguments in (1e-3, 1e3), enough for a chattering trajectory to grow into another
+// tuned optimum (tests/bench/libmvec_width_agreement.cpp, docs/batch-backend.md "Vector width").
+SMCTUNE_LIBMVEC_FUNCTION(__m512d, _ZGVeN8v_, sin)
+SMCTUNE_LIBMVEC_FUNCTION(__m512d, _ZGVeN8v_, cos)
+SMCTUNE_LIBMVEC_FUNCTION(__m512d, _ZGVeN8v_, exp)
+namespace smctune::vector_math_detail {
+static inline __m512d log(__m512d x) {
+  const __m256d low = _ZGVdN4v_log(_mm512_castpd512_pd256(x));
+  const __m256d high = _ZGVdN4v_log(_mm512_extractf64x4_pd(x, 1));
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(low), high, 1);
+}
+}  // namespace smctune::vector_math_detail
 #endif
 #undef SMCTUNE_LIBMVEC_WIDTH
 #undef SMCTUNE_LIBMVEC_FUNCTION

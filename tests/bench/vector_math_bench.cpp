@@ -1,5 +1,6 @@
 // Per-element cost of the batch backend's transcendental functions at 8 lanes (AVX-512):
-// libm (scalar), xsimd 8.1, glibc's libmvec (what util/vector_math.hpp uses) and, when its
+// libm (scalar), xsimd 8.1, glibc's libmvec (its AVX-512 variants, and the AVX2 variant on
+// each half, which util/vector_math.hpp uses) and, when its
 // header is installed (Debian libsleef-dev), SLEEF. The figures of docs/batch-backend.md
 // "Vector maths" come from this program. Not part of the build (it needs an AVX-512 CPU):
 //
@@ -27,9 +28,21 @@ __m512d _ZGVeN8v_exp(__m512d);
 __m512d _ZGVeN8v_log(__m512d);
 __m512d _ZGVeN8v_sin(__m512d);
 __m512d _ZGVeN8v_cos(__m512d);
+__m256d _ZGVdN4v_exp(__m256d);
+__m256d _ZGVdN4v_log(__m256d);
+__m256d _ZGVdN4v_sin(__m256d);
+__m256d _ZGVdN4v_cos(__m256d);
 }
 
 namespace {
+
+// What util/vector_math.hpp does at 8 lanes: each half through the AVX2 variant.
+template <class F4>
+__m512d halves(F4 f, __m512d x) {
+  const __m256d low = f(_mm512_castpd512_pd256(x));
+  const __m256d high = f(_mm512_extractf64x4_pd(x, 1));
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(low), high, 1);
+}
 
 using B = xsimd::batch<double, xsimd::avx512bw>;
 constexpr int n = 4096;
@@ -70,12 +83,14 @@ int main() {
     scalar_case("libm exp", [](double x) { return std::exp(0.01 * x); });
     vector_case("xsimd exp", [](__m512d x) { return static_cast<__m512d>(xsimd::exp(0.01 * B(x))); });
     vector_case("libmvec exp", [](__m512d x) { return _ZGVeN8v_exp(_mm512_mul_pd(_mm512_set1_pd(0.01), x)); });
+    vector_case("libmvec exp 2x AVX2", [](__m512d x) { return halves(_ZGVdN4v_exp, _mm512_mul_pd(_mm512_set1_pd(0.01), x)); });
 #ifdef WITH_SLEEF
     vector_case("sleef exp u10", [](__m512d x) { return Sleef_expd8_u10avx512f(_mm512_mul_pd(_mm512_set1_pd(0.01), x)); });
 #endif
     scalar_case("libm log", [](double x) { return std::log(x); });
     vector_case("xsimd log", [](__m512d x) { return static_cast<__m512d>(xsimd::log(B(x))); });
     vector_case("libmvec log", [](__m512d x) { return _ZGVeN8v_log(x); });
+    vector_case("libmvec log 2x AVX2", [](__m512d x) { return halves(_ZGVdN4v_log, x); });
 #ifdef WITH_SLEEF
     vector_case("sleef log u10", [](__m512d x) { return Sleef_logd8_u10avx512f(x); });
 #endif
@@ -85,6 +100,9 @@ int main() {
       return static_cast<__m512d>(sc.first + sc.second);
     });
     vector_case("libmvec sin + cos", [](__m512d x) { return _mm512_add_pd(_ZGVeN8v_sin(x), _ZGVeN8v_cos(x)); });
+    vector_case("libmvec sin+cos 2x AVX2", [](__m512d x) {
+      return _mm512_add_pd(halves(_ZGVdN4v_sin, x), halves(_ZGVdN4v_cos, x));
+    });
 #ifdef WITH_SLEEF
     vector_case("sleef sincos u10", [](__m512d x) {
       const Sleef___m512d_2 sc = Sleef_sincosd8_u10avx512f(x);
@@ -93,5 +111,6 @@ int main() {
 #endif
     vector_case("xsimd sin", [](__m512d x) { return static_cast<__m512d>(xsimd::sin(B(x))); });
     vector_case("libmvec sin", [](__m512d x) { return _ZGVeN8v_sin(x); });
+    vector_case("libmvec sin 2x AVX2", [](__m512d x) { return halves(_ZGVdN4v_sin, x); });
   }
 }

@@ -365,3 +365,33 @@ TEST_CASE("every vector width gives the same statuses and agrees to the toleranc
         }
       }
 }
+
+// Widths 8 and 4 give the same bits (util/vector_math.hpp: the 8-lane kernel's log is the
+// AVX2 log on each half, its sin, cos and exp agree with AVX2's), so a result made on an
+// AVX2 machine regenerates bit for bit on an AVX-512 one: every law on the robust set, on
+// the ideal model and on tune-pendulum's reference rig (filtered-difference velocities; the
+// PDPRL's and the observer's powers take logs of every sample's surfaces).
+TEST_CASE("widths 8 and 4 give bit-identical evaluations", "[batch][width]") {
+  const std::vector<int> widths = available_batch_widths();
+  const bool both = std::count(widths.begin(), widths.end(), 8) == 1 && std::count(widths.begin(), widths.end(), 4) == 1;
+  if (!both) {
+    WARN("skipped: this build or CPU does not run both the 8- and the 4-lane kernel");
+    return;
+  }
+  for (const bool rig : {false, true}) {
+    Study study = robust_study(2.0);
+    if (rig) {
+      for (const char* o : {"x1_counts_per_rev=4096", "x3_resolution=5e-5", "velocity=filtered_difference", "velocity_tau=5e-3"})
+        apply_override(study, o);
+    }
+    INFO((rig ? "reference rig" : "ideal model"));
+    std::vector<std::string> prints;
+    for (const int width : {8, 4}) {
+      const Evaluator evaluator = make_evaluator(study, {EvaluatorBackend::batch, width});
+      std::vector<Evaluation> e;
+      for (LawKind law : study.laws) e.push_back(evaluator.evaluate(evaluator.baseline_controller(), law));
+      prints.push_back(fingerprint(evaluator, e));
+    }
+    CHECK(prints[0] == prints[1]);
+  }
+}
