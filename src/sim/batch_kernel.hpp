@@ -33,7 +33,14 @@ struct BatchDisturbance {
   T constant;
   std::span<const DisturbanceStepTerm<T>> steps;
   std::span<const DisturbanceSineTerm<T>> sines;
+  const DisturbanceTable* table = nullptr;  // d at the loop's instants (nullptr: none)
   T evaluate(double t) const { return sum_disturbance(t, constant, steps, sines); }
+  /// d at instant t of sample period n: the table's entry (the same bits) where it has one.
+  T evaluate_at(long n, double t) const {
+    if (table != nullptr)
+      if (const double* v = table->find(n, t)) return T::load_unaligned(v);
+    return evaluate(t);
+  }
 };
 
 
@@ -90,7 +97,13 @@ void simulate_batch_kernel(const ScenarioBatch& b, const ControllerSpec& c, cons
   for (std::size_t j = 0; j < b.sine_count; ++j)
     sines[j] = {load<A>(b.sine_amplitude, j * W), load<A>(b.sine_omega, j * W), load<A>(b.sine_phase, j * W),
                 load<A>(b.sine_present, j * W) > T(0.0)};
-  const BatchDisturbance<A> disturbance{load<A>(b.constant), {steps, b.step_count}, {sines, b.sine_count}};
+  BatchDisturbance<A> disturbance{load<A>(b.constant), {steps, b.step_count}, {sines, b.sine_count}};
+  // The sines tabulated once per batch by this kernel (so at its width's bits), then looked up.
+  if (b.sine_count > 0 && b.disturbance_table)
+    disturbance.table = b.disturbance_table->get(options, static_cast<int>(W), [&](DisturbanceTable& table) {
+      for (std::size_t i = 0; i < table.times.size(); ++i)
+        disturbance.evaluate(table.times[i]).store_unaligned(&table.values[i * W]);
+    });
   // The true plant per lane (parameter k of lane i at parameters[k * W + i]); the model shared.
   std::array<T, N> lane_values;
   bool mismatch = false;

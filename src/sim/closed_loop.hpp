@@ -129,14 +129,18 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
   // d(t) of the last two instants asked for. Per sample period the loop asks for t_n
   // (control and k1), t_n + h/2 twice (k2, k3) and t_n + h (k4, and the next t_n when it
   // is the same double); d is a function of t alone, so a repeat is served from here
-  // (the same bits, half the sines of a noise term).
+  // (the same bits, half the sines of a noise term). A batch disturbance may also have
+  // the instants of period n tabulated (evaluate_at; sim/disturbance_table.hpp).
   double memo_t[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   T memo_d[2] = {T(0.0), T(0.0)};
   int memo_next = 0;
+  long period = 0;  // the sample period n being computed
   const auto disturbance_at = [&](double t) -> T {
     if (t == memo_t[0]) return memo_d[0];
     if (t == memo_t[1]) return memo_d[1];
-    const T d = disturbance.evaluate(t);
+    T d;
+    if constexpr (requires { disturbance.evaluate_at(period, t); }) d = disturbance.evaluate_at(period, t);
+    else d = disturbance.evaluate(t);
     memo_t[memo_next] = t;
     memo_d[memo_next] = d;
     memo_next ^= 1;
@@ -227,6 +231,7 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
 
   Mask running(true);
   for (long n = 0;; ++n) {
+    period = n;
     const double t = static_cast<double>(n) * Ts;
     const PlantState<T> x = plant_part(y);
     const auto [sin_x1, cos_x1] = sin_cos(x[0]);
