@@ -214,6 +214,9 @@ foreach(width 8 4 2)
     target_compile_definitions(smctune_sim PRIVATE SMCTUNE_WITHOUT_WIDTH_${width}=1)
   endif()
 endforeach()
+# The instants of a batch's disturbance table (sim/disturbance_table.cpp) must be the
+# kernels' doubles: computed without fused multiply-adds, as the kernels are.
+set_source_files_properties(src/sim/disturbance_table.cpp TARGET_DIRECTORY smctune_sim PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The built-in plants' batch kernels, by the function users call for theirs.
 include(cmake/SmctunePlantKernels.cmake)
 smctune_add_plant_kernels(smctune_sim HEADER model/cart_pendulum.hpp PLANT smctune::BasicCartPendulum)
@@ -347,7 +350,8 @@ if(SMCTUNE_GLUE_AT_O0)
   target_compile_options(smctune_tests PRIVATE -O0)
   set_source_files_properties(tests/sim/batch_simulation_test.cpp tests/sim/closed_loop_test.cpp tests/model/plant_test.cpp
     tests/sim/rk4_test.cpp tests/util/vector_math_test.cpp tests/sim/actuator_test.cpp tests/sim/rig_batch_test.cpp
-    tests/sim/rig_closed_loop_test.cpp tests/sim/sensor_test.cpp PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
+    tests/sim/rig_closed_loop_test.cpp tests/sim/sensor_test.cpp tests/sim/disturbance_table_test.cpp
+    PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 # Multi-rank end-to-end tests (tests/mpi/): `mpirun -np 2` against one process. Their own

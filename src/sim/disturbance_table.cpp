@@ -1,6 +1,7 @@
 #include "sim/disturbance_table.hpp"
 
 #include <atomic>
+#include <memory>
 
 namespace smctune {
 
@@ -10,6 +11,19 @@ std::atomic<std::size_t> tabulated_bytes{0};
 
 }  // namespace
 
+std::size_t DisturbanceTable::per_sample() const { return 3 * static_cast<std::size_t>(substeps); }
+
+const double* DisturbanceTable::find(long n, double t) const {
+  if (n < 0 || n > samples) return nullptr;
+  const std::size_t per = per_sample();
+  const std::size_t base = static_cast<std::size_t>(n) * per;
+  for (std::size_t k = 0; k < per; ++k)
+    if (times[base + k] == t) return &values[(base + k) * static_cast<std::size_t>(width)];
+  return nullptr;
+}
+
+// Compiled with -ffp-contract=off (CMakeLists.txt), as the kernels are: a fused t + j * h
+// would be another double than the kernel's, and every lookup of substeps >= 2 would miss.
 std::vector<double> disturbance_instants(const SimulationOptions& options) {
   const long samples = options.sample_count();
   const double Ts = options.Ts;
@@ -36,6 +50,11 @@ DisturbanceTableCache::~DisturbanceTableCache() {
 
 const DisturbanceTable* DisturbanceTableCache::get(const SimulationOptions& options, int width,
                                                    const std::function<void(DisturbanceTable&)>& fill) const {
+  // The first uses_without_table_ calls compute d themselves (relaxed: which call builds
+  // the table changes no bits, only when the speed-up starts).
+  if (calls_.load(std::memory_order_relaxed) < uses_without_table_ &&
+      calls_.fetch_add(1, std::memory_order_relaxed) < uses_without_table_)
+    return nullptr;
   std::call_once(once_, [&] {
     auto table = std::make_unique<DisturbanceTable>();
     table->Ts = options.Ts;
@@ -48,9 +67,14 @@ const DisturbanceTable* DisturbanceTableCache::get(const SimulationOptions& opti
       tabulated_bytes.fetch_sub(bytes);
       return;  // over the budget: this batch computes d itself
     }
-    table->times = disturbance_instants(options);
-    table->values.assign(entries * static_cast<std::size_t>(width), 0.0);
-    fill(*table);
+    try {
+      table->times = disturbance_instants(options);
+      table->values = std::make_unique_for_overwrite<double[]>(entries * static_cast<std::size_t>(width));
+      fill(*table);
+    } catch (...) {  // nothing kept: the budget back, and call_once lets a later call retry
+      tabulated_bytes.fetch_sub(bytes);
+      throw;
+    }
     bytes_ = bytes;
     table_ = std::move(table);
   });

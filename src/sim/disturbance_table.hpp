@@ -15,9 +15,10 @@
 //     t_j (j >= 1), t_j + 0.5 h (stages 2, 3), t_j + h (stage 4)
 // so 3 substeps entries per period, for n = 0 .. N (N = horizon / Ts).
 //
-// Memory: 3 substeps (N + 1) (W + 1) doubles per batch of W lanes (1.9 MB for 10 s at
+// Memory: 3 substeps (N + 1) (W + 1) doubles per batch of W lanes (2.2 MB for 10 s at
 // 1 kHz and 8 lanes). The tables of a process share a budget (max_table_bytes); past it a
 // batch computes d itself (slower, the same bits).
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -34,18 +35,17 @@ struct DisturbanceTable {
   long samples = 0;  // N: periods 0 .. N
   int width = 0;     // lanes per entry
   std::vector<double> times;   // [n * per_sample + k], the instants above
-  std::vector<double> values;  // [(n * per_sample + k) * width + lane]
+  // [(n * per_sample + k) * width + lane]; not zeroed on allocation (the kernel's fill
+  // writes every entry: a memset of the 1.9 MB was 7 % of a one-off `evaluate`)
+  std::unique_ptr<double[]> values;
 
-  std::size_t per_sample() const { return 3 * static_cast<std::size_t>(substeps); }
+  // Out of line (disturbance_table.cpp, compiled for plain x86-64): an inline member would
+  // also be compiled into each batch kernel with its -m flags, and the linker could hand
+  // the AVX-512 copy to code every x86-64 runs (docs/batch-backend.md "Vector width").
+  std::size_t per_sample() const;
   /// The W lanes of d at instant t of period n, or nullptr when t is not one of that
   /// period's instants (bitwise equality) or n is outside 0 .. N.
-  const double* find(long n, double t) const {
-    if (n < 0 || n > samples) return nullptr;
-    const std::size_t base = static_cast<std::size_t>(n) * per_sample();
-    for (std::size_t k = 0; k < per_sample(); ++k)
-      if (times[base + k] == t) return &values[(base + k) * static_cast<std::size_t>(width)];
-    return nullptr;
-  }
+  const double* find(long n, double t) const;
 };
 
 /// The instants of every period for `options` (header comment), in table order.
@@ -56,20 +56,33 @@ inline constexpr std::size_t max_table_bytes = std::size_t{512} << 20;
 
 /// One batch's table, built on first use by the kernel that needs it (it alone computes d
 /// at its width's bits) and kept for later evaluations; thread-safe (concurrent evaluations
-/// of one batch build it once). A table is for one (Ts, substeps, horizon): a call with
-/// other options, or one past the budget, gets nullptr (the loop then computes d).
+/// of one batch build it once). A table is for one (Ts, substeps, horizon, width): a call
+/// with other options, or one past the budget, gets nullptr (the loop then computes d). It
+/// is not keyed by the disturbance: the batch's terms must not change once it has been
+/// simulated (a ScenarioBatch is built once; its copies share the table).
 class DisturbanceTableCache {
  public:
-  DisturbanceTableCache() = default;
+  /// The table is built at the first get() after `uses_without_table` calls that got
+  /// none: a table costs about as much as a few evaluations (mostly the first touch of its
+  /// pages), so a batch evaluated a few times only (a one-off `evaluate`: one evaluation per
+  /// law) is faster without it (measured: 0.200 s against 0.237 s for tune-pendulum's 384
+  /// simulations), while a tune evaluates each batch hundreds of times.
+  static constexpr int default_uses_without_table = 3;
+  explicit DisturbanceTableCache(int uses_without_table = default_uses_without_table)
+      : uses_without_table_(uses_without_table) {}
   DisturbanceTableCache(const DisturbanceTableCache&) = delete;
   DisturbanceTableCache& operator=(const DisturbanceTableCache&) = delete;
   ~DisturbanceTableCache();
 
-  /// fill(table) receives the instants in table.times and writes table.values.
+  /// fill(table) receives the instants in table.times and writes every entry of table.values.
+  /// An exception of fill (or std::bad_alloc) propagates; nothing is kept and a later call
+  /// tries again.
   const DisturbanceTable* get(const SimulationOptions& options, int width,
                               const std::function<void(DisturbanceTable&)>& fill) const;
 
  private:
+  int uses_without_table_;
+  mutable std::atomic<int> calls_{0};
   mutable std::once_flag once_;
   mutable std::unique_ptr<DisturbanceTable> table_;
   mutable std::size_t bytes_ = 0;

@@ -48,6 +48,9 @@ SMCTUNE_LIBMVEC_WIDTH(__m128d, _ZGVbN2v_)  // SSE2, 2 lanes: every x86-64
 SMCTUNE_LIBMVEC_WIDTH(__m256d, _ZGVdN4v_)  // AVX2, 4 lanes
 #endif
 #if defined(__AVX512F__)
+#if !defined(__AVX2__)
+#error "the 8-lane kernel calls the AVX2 log: compile it with AVX2 enabled (-mavx512f implies it in GCC and Clang)"
+#endif
 // AVX-512, 8 lanes: glibc's AVX-512 sin, cos and exp, and the AVX2 log on each half, so
 // that the 8-lane kernel gives the 4-lane kernel's bits and a result regenerates bit for
 // bit on every machine with AVX2 whether or not it has AVX-512 (the kernels' own
@@ -63,7 +66,7 @@ namespace smctune::vector_math_detail {
 static inline __m512d log(__m512d x) {
   const __m256d low = _ZGVdN4v_log(_mm512_castpd512_pd256(x));
   const __m256d high = _ZGVdN4v_log(_mm512_extractf64x4_pd(x, 1));
-  return _mm512_insertf64x4(_mm512_castpd256_pd512(low), high, 1);
+  return _mm512_insertf64x4(_mm512_zextpd256_pd512(low), high, 1);
 }
 }  // namespace smctune::vector_math_detail
 #endif

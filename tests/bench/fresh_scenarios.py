@@ -22,6 +22,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import tomllib
 
 METRICS = ["settling_time_x1", "settling_time_x3", "overshoot_x1", "max_abs_u", "final_abs_x3",
            "chattering_energy", "chattering_tv"]
@@ -55,6 +56,20 @@ def evaluate(smctune, study, scenario_set, law, overrides, out):
     return scenarios, rows
 
 
+def study_horizon(path):
+    """[simulation] horizon of a study file, following its `extends` chain (the derived
+    file's value wins; the simulation default of 10 s when no file gives one)."""
+    while path:
+        with open(path, "rb") as f:
+            doc = tomllib.load(f)
+        horizon = doc.get("simulation", {}).get("horizon")
+        if horizon is not None:
+            return float(horizon)
+        base = doc.get("study", {}).get("extends")
+        path = os.path.join(os.path.dirname(path), base) if base else None
+    return 10.0
+
+
 def mean(rows, metric):
     return sum(float(r[metric]) for r in rows) / len(rows)
 
@@ -79,7 +94,7 @@ def main():
     gains = sorted(tuned["gains"].items())
     with open(os.path.join(args.run, "run.json")) as f:
         study_copy = os.path.abspath(os.path.join(args.run, json.load(f)["study"]))  # the copied study
-    horizon = None
+    horizon = study_horizon(study_copy)  # a settling time equal to it: never settled
     with tempfile.TemporaryDirectory() as tmp:
         probe = os.path.join(tmp, "fresh.toml")
         with open(probe, "w") as f:
@@ -94,7 +109,6 @@ def main():
             name = f"fresh{seed}"
             scenarios, base = evaluate(args.smctune, probe, name, law, [], os.path.join(tmp, f"b{seed}"))
             _, tune = evaluate(args.smctune, probe, name, law, gains, os.path.join(tmp, f"t{seed}"))
-            horizon = max(float(r["settling_time_x1"]) for r in base + tune)
             lines.append(" | ".join([str(seed)] + [f"{x:.3f}" for x in ratios_of(base, tune)]))
             pooled_base += base
             pooled_tune += tune

@@ -41,7 +41,7 @@ template <class F4>
 __m512d halves(F4 f, __m512d x) {
   const __m256d low = f(_mm512_castpd512_pd256(x));
   const __m256d high = f(_mm512_extractf64x4_pd(x, 1));
-  return _mm512_insertf64x4(_mm512_castpd256_pd512(low), high, 1);
+  return _mm512_insertf64x4(_mm512_zextpd256_pd512(low), high, 1);
 }
 
 using B = xsimd::batch<double, xsimd::avx512bw>;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -130,6 +131,7 @@ TEST_CASE("a batch that looks d up gives the bits of one that computes it", "[di
       lanes.push_back(lane);
     }
     ScenarioBatch tabulated(width, lanes);
+    tabulated.disturbance_table = std::make_shared<DisturbanceTableCache>(0);  // a table from the first run
     ScenarioBatch computed(width, lanes);
     computed.disturbance_table = nullptr;  // d computed at every instant
     std::vector<SimulationResult> a(lanes.size()), b(lanes.size()), again(lanes.size());
@@ -144,6 +146,22 @@ TEST_CASE("a batch that looks d up gives the bits of one that computes it", "[di
       CHECK(same_bits(a[i], b[i]));
       CHECK(same_bits(again[i], b[i]));
     }
+    // The loop does read the table: a batch whose table was filled beforehand with d = 0
+    // at every instant runs as if undisturbed, unlike the disturbed run (every lane has
+    // sines), at every substep count; so a lookup that always missed would fail here.
+    ScenarioBatch poisoned(width, lanes);  // the default cache: no table for the first 3 uses
+    for (int use = 0; use < DisturbanceTableCache::default_uses_without_table; ++use)
+      REQUIRE(poisoned.disturbance_table->get(o, width, [](DisturbanceTable&) { FAIL("filled too early"); }) == nullptr);
+    REQUIRE(poisoned.disturbance_table->get(o, width, [&](DisturbanceTable& table) {
+      for (std::size_t i = 0; i < table.times.size() * static_cast<std::size_t>(width); ++i) table.values[i] = 0.0;
+    }) != nullptr);
+    std::vector<SimulationResult> p(lanes.size());
+    simulate_batch(poisoned, paper.controller, paper.plant, o, p);
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
+      INFO("lane " << i);
+      CHECK(p[i].metrics.observer_rms_error != b[i].metrics.observer_rms_error);
+      CHECK_FALSE(same_bits(p[i], b[i]));
+    }
     // Other options than the table's: no table (d computed), still the same bits as computing it.
     SimulationOptions longer = o;
     longer.horizon = 2.0;
@@ -155,7 +173,7 @@ TEST_CASE("a batch that looks d up gives the bits of one that computes it", "[di
 }
 
 TEST_CASE("a table is for its options and width only", "[disturbance_table]") {
-  DisturbanceTableCache cache;
+  DisturbanceTableCache cache(0);
   SimulationOptions o;
   o.Ts = 1e-2;
   o.horizon = 0.1;
