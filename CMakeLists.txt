@@ -371,6 +371,14 @@ if(SMCTUNE_MPI_ENABLED)
   catch_discover_tests(smctune_mpi_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        PROPERTIES TIMEOUT 300 LABELS mpi)
 endif()
+# No weak symbol of a wide kernel object that plain code could be linked to
+# (tests/sim/kernel_weak_symbols.sh; binutils' nm, with GCC's LTO plugin for -flto objects).
+find_program(SMCTUNE_NM NAMES gcc-nm nm)
+if(SMCTUNE_NM)
+  add_test(NAME batch_kernel_weak_symbols
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim/kernel_weak_symbols.sh ${SMCTUNE_NM}
+                   "$<TARGET_OBJECTS:smctune_sim>")
+endif()
 # The installed package from outside: install into a fresh prefix, build examples/
 # against it with find_package(smctune) alone, run it on a shipped study.
 add_test(NAME installed_package_example

@@ -3,6 +3,8 @@
 #include <string>
 
 namespace smctune {
+
+bool RigSettings::ideal() const { return *this == RigSettings{}; }
 namespace {
 
 // >= 0 (or > 0) and finite: a finite value is refused by its ">= 0" text, inf by "finite".

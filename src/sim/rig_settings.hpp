@@ -76,7 +76,9 @@ struct RigSettings {
   /// True when the sensors give the exact positions at once and u is applied as computed.
   /// With the `exact` velocity estimate too, the simulator runs the paper's loop (the
   /// continuous-observer path, bit for bit as before the rig existed).
-  bool ideal() const { return *this == RigSettings{}; }
+  // Out of line (rig_settings.cpp), as every member the batch kernels call: no kernel
+  // object holds a copy of it or of operator== compiled with its -m flags.
+  bool ideal() const;
   /// F_s as used: max(static_friction, coulomb_friction).
   double breakaway_force() const {
     return actuation.static_friction > actuation.coulomb_friction ? actuation.static_friction

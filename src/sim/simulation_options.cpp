@@ -1,11 +1,22 @@
 // The rules of [simulation] (SimulationOptions::Validate, sim/simulation_types.hpp).
 #include "sim/simulation_types.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace smctune {
+
+long SimulationOptions::sample_count() const {
+  const double samples = horizon / Ts;
+  if (!(samples >= 0.0 && samples <= max_rk4_steps))
+    throw std::invalid_argument("SimulationOptions: horizon / Ts = " + std::to_string(samples) +
+                                " is not a sample count in [0, 1e9]");
+  return std::lround(samples);
+}
 
 Validation SimulationOptions::Validate() const {
   return first_violation(rule_finite("Ts", Ts), rule_positive("Ts", Ts),

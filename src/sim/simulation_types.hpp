@@ -36,13 +36,10 @@ struct SimulationOptions {
   /// horizon / Ts is not a count in [0, max_rk4_steps] (non-finite, negative, huge:
   /// settings study validation refuses) instead of converting an unrepresentable double
   /// to an integer.
-  long sample_count() const {
-    const double samples = horizon / Ts;
-    if (!(samples >= 0.0 && samples <= max_rk4_steps))
-      throw std::invalid_argument("SimulationOptions: horizon / Ts = " + std::to_string(samples) +
-                                  " is not a sample count in [0, 1e9]");
-    return std::lround(samples);
-  }
+  /// Out of line (simulation_options.cpp): the batch kernels call it, and an inline body
+  /// would give each kernel object its own copies of it and of its std::string error path,
+  /// compiled with that kernel's -m flags (docs/batch-backend.md "Vector width").
+  long sample_count() const;
   /// RK4 steps of one run, horizon / Ts * substeps (a double: it cannot overflow).
   double rk4_steps() const { return horizon / Ts * static_cast<double>(substeps); }
   double observer_window() const { return observer_window_start >= 0.0 ? observer_window_start : 0.5 * horizon; }
