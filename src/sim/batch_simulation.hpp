@@ -76,8 +76,8 @@ struct ScenarioBatch {
   std::vector<double> step_t, step_value, step_present;                   // present: 1 or 0
   std::vector<double> sine_amplitude, sine_omega, sine_phase, sine_present;
   std::vector<std::uint64_t> measurement_stream;  // [lane]
-  /// d(t) of every lane at the loop's instants, built by the first evaluation that needs
-  /// it (a batch with sines) and shared by every copy of this batch (sim/disturbance_table.hpp).
+  /// d(t) of every lane at the loop's instants, built at the fourth evaluation of a batch
+  /// with sines and shared by every copy of this batch (sim/disturbance_table.hpp).
   std::shared_ptr<const DisturbanceTableCache> disturbance_table = std::make_shared<DisturbanceTableCache>();
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // A batch's disturbance d(t) of (25) tabulated at every instant the closed loop asks for,
-// computed once per scenario batch and reused by every evaluation of it (every candidate of
-// a tune, every law). d is a function of t alone (sim/disturbance.hpp), so the table holds
+// computed once per scenario batch and reused by its later evaluations (the candidates of
+// a tune, the laws). d is a function of t alone (sim/disturbance.hpp), so the table holds
 // exactly what the loop would compute: the same function, the same lane type, the same
 // instants (the loop looks an instant up by its exact double value, and computes d itself
 // where the table has no entry), hence the same bits. It saves the disturbance's sines:
@@ -54,8 +54,8 @@ std::vector<double> disturbance_instants(const SimulationOptions& options);
 /// The process-wide budget of all tables alive (bytes).
 inline constexpr std::size_t max_table_bytes = std::size_t{512} << 20;
 
-/// One batch's table, built on first use by the kernel that needs it (it alone computes d
-/// at its width's bits) and kept for later evaluations; thread-safe (concurrent evaluations
+/// One batch's table, built by the kernel that uses it (it alone computes d at its width's
+/// bits; see the constructor for when) and kept for later evaluations; thread-safe (concurrent evaluations
 /// of one batch build it once). A table is for one (Ts, substeps, horizon, width): a call
 /// with other options, or one past the budget, gets nullptr (the loop then computes d). It
 /// is not keyed by the disturbance: the batch's terms must not change once it has been
