@@ -15,11 +15,9 @@ std::string_view to_string(VelocityEstimate v) {
 }
 
 Validation VelocityEstimatorSettings::Validate() const {
-  // Each > 0 and finite (a finite value is refused by its "> 0" text; inf by "finite").
-  const auto positive_finite = [](const char* key, double v) { return first_violation(rule_finite(key, v), rule_positive(key, v)); };
-  return first_violation(positive_finite("velocity_tau", tau), positive_finite("levant_lambda0", levant_lambda0),
-                         positive_finite("levant_lambda1", levant_lambda1), positive_finite("levant_L1", levant_L1),
-                         positive_finite("levant_L3", levant_L3));
+  return first_violation(rule_finite_positive("velocity_tau", tau), rule_finite_positive("levant_lambda0", levant_lambda0),
+                         rule_finite_positive("levant_lambda1", levant_lambda1),
+                         rule_finite_positive("levant_L1", levant_L1), rule_finite_positive("levant_L3", levant_L3));
 }
 
 }  // namespace smctune

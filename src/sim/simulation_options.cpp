@@ -19,9 +19,9 @@ long SimulationOptions::sample_count() const {
 }
 
 Validation SimulationOptions::Validate() const {
-  return first_violation(rule_finite("Ts", Ts), rule_positive("Ts", Ts),
+  return first_violation(rule_finite_positive("Ts", Ts),
                          rule_integer_between("substeps", substeps, 1, static_cast<std::int64_t>(max_rk4_steps)),
-                         rule_finite("horizon", horizon), rule_positive("horizon", horizon), rule_between("fall_limit", fall_limit, 0.0, std::numbers::pi / 2),
+                         rule_finite_positive("horizon", horizon), rule_between("fall_limit", fall_limit, 0.0, std::numbers::pi / 2),
                          rule_integer_between("trajectory_every", record_every, 0, std::numeric_limits<int>::max()),
                          rule_finite("observer_window_start", observer_window_start), rig.Validate());
 }

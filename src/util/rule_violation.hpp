@@ -46,6 +46,19 @@ inline Validation rule_finite(std::string_view key, double v) {
   return RuleViolation{std::string(key), std::string(key) + " finite", number_text(v)};
 }
 
+/// key finite and > 0 (one rule for a value where inf means nothing: inf is refused by
+/// "finite", a finite value by "> 0").
+inline Validation rule_finite_positive(std::string_view key, double v) {
+  if (!std::isfinite(v)) return rule_finite(key, v);
+  return rule_positive(key, v);
+}
+
+/// key finite and >= 0 (likewise).
+inline Validation rule_finite_at_least_zero(std::string_view key, double v) {
+  if (!std::isfinite(v)) return rule_finite(key, v);
+  return rule_at_least_zero(key, v);
+}
+
 /// lo < key < hi.
 inline Validation rule_between(std::string_view key, double v, double lo, double hi) {
   if (v > lo && v < hi) return std::nullopt;
