@@ -11,6 +11,11 @@ with the number of scenarios that never settle (settling time = horizon).
 
     python3 tests/bench/fresh_scenarios.py [--smctune build/smctune]
         [--run results/tune-pendulum] [--seeds 99 123 7 2027] [--samples 96]
+        [--baseline-set NAME=VALUE ...] [--tuned-set NAME=VALUE ...]
+
+--baseline-set and --tuned-set are `--set` overrides of one side, applied after its gains:
+e.g. `--tuned-set velocity_tau=0.005` puts the tuned gains behind the reference rig's
+filter, `--baseline-set velocity_tau=0.02` the paper's gains behind the tuned filter.
 
 The run folder gives the study (its copy, `study`) and the tuned gains (`tuned.json`).
 Standard library only; no assertion (the figures are for the closing notes and docs).
@@ -47,7 +52,7 @@ def evaluate(smctune, study, scenario_set, law, overrides, out):
     command = [smctune, "evaluate", study, "--scenarios", scenario_set, "--law", law, "--out", out,
                "--quiet", "--no-report"]
     for name, value in overrides:
-        command += ["--set", f"{name}={value!r}"]
+        command += ["--set", f"{name}={value!r}" if not isinstance(value, str) else f"{name}={value}"]
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(out, "scenarios.csv")) as f:
         scenarios = {row["id"]: row for row in csv.DictReader(f)}
@@ -87,11 +92,16 @@ def main():
     parser.add_argument("--run", default="results/tune-pendulum", help="a tune's run folder")
     parser.add_argument("--seeds", type=int, nargs="+", default=[99, 123, 7, 2027])
     parser.add_argument("--samples", type=int, default=96)
+    parser.add_argument("--baseline-set", action="append", default=[], metavar="NAME=VALUE",
+                        help="a --set override of the baseline's evaluations")
+    parser.add_argument("--tuned-set", action="append", default=[], metavar="NAME=VALUE",
+                        help="a --set override of the tuned gains' evaluations, after them")
     args = parser.parse_args()
     with open(os.path.join(args.run, "tuned.json")) as f:
         tuned = json.load(f)
     law = tuned["law"]
-    gains = sorted(tuned["gains"].items())
+    gains = sorted(tuned["gains"].items()) + [tuple(o.split("=", 1)) for o in args.tuned_set]
+    baseline_overrides = [tuple(o.split("=", 1)) for o in args.baseline_set]
     with open(os.path.join(args.run, "run.json")) as f:
         study_copy = os.path.abspath(os.path.join(args.run, json.load(f)["study"]))  # the copied study
     horizon = study_horizon(study_copy)  # a settling time equal to it: never settled
@@ -100,14 +110,16 @@ def main():
         with open(probe, "w") as f:
             f.write(f'[study]\nextends = "{study_copy}"\nname = "fresh-scenarios"\n')
             f.write(fresh_sets(args.seeds, args.samples))
-        print(f"{args.run}: law {law}, {args.samples} fresh scenarios per seed, tuned / baseline")
+        print(f"{args.run}: law {law}, {args.samples} fresh scenarios per seed, tuned / baseline"
+              + "".join(f"; baseline --set {o}" for o in args.baseline_set)
+              + "".join(f"; tuned --set {o}" for o in args.tuned_set))
         header = " | ".join(["seed"] + [m + " mean" for m in METRICS] + ["max_abs_u max", "overshoot_x1 max"])
         lines = []
         classes = []
         pooled_base, pooled_tune = [], []
         for seed in args.seeds:
             name = f"fresh{seed}"
-            scenarios, base = evaluate(args.smctune, probe, name, law, [], os.path.join(tmp, f"b{seed}"))
+            scenarios, base = evaluate(args.smctune, probe, name, law, baseline_overrides, os.path.join(tmp, f"b{seed}"))
             _, tune = evaluate(args.smctune, probe, name, law, gains, os.path.join(tmp, f"t{seed}"))
             lines.append(" | ".join([str(seed)] + [f"{x:.3f}" for x in ratios_of(base, tune)]))
             pooled_base += base
