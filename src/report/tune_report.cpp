@@ -188,6 +188,12 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const nlohmann::json& 
     doc["heldout_set"]["per_scenario"] = per_scenario_json(r.heldout->tuned);
     doc["baseline_heldout_set"] = set_json(*r.heldout, false);
   }
+  if (r.heldout_same_estimator) {
+    ControllerSpec same_estimator = baseline;
+    same_estimator.velocity = r.tuned.velocity;
+    doc["baseline_same_estimator_gains"] = controller_gains_json(same_estimator);
+    doc["baseline_heldout_same_estimator_set"] = set_json(*r.heldout_same_estimator, false);
+  }
   if (r.reach_time) {
     doc["reach_time_constraint"] = reach_time_json(*r.reach_time);
     doc["baseline_reach_time_constraint"] = reach_time_json(*r.baseline_reach_time);

@@ -129,23 +129,41 @@ std::string answer_section(const json& t) {
   const json* tuning = set_of_role(comparison, "tuning");
   const json* heldout = set_of_role(comparison, "heldout");
   const json* ideal = set_of_role(comparison, "heldout_ideal");
+  const json* same = set_of_role(comparison, "heldout_same_estimator");
   if (heldout)
     md += std::string("; on the held-out set they ") +
           (heldout->value("requirements_hold", false) ? "hold too" : "do **not** all hold") + ".";
   else md += ".";
   md += "\n\n";
+  if (same) {
+    // The tuned velocity estimator's parameters that moved, tuned (baseline).
+    std::string moved;
+    const json& g = t.at("gains");
+    const json& b = t.at("baseline_gains");
+    for (const char* name : {"velocity_tau", "levant_lambda0", "levant_lambda1", "levant_L1", "levant_L3"})
+      if (g.contains(name) && b.contains(name) && g.at(name).get<double>() != b.at(name).get<double>())
+        moved += (moved.empty() ? "" : ", ") + std::string(name) + " " + report_value(g.at(name)) + " (baseline " +
+                 report_value(b.at(name)) + ")";
+    md += "The search also moved the velocity estimator, which is software: " + moved +
+          ". The last column compares the tuned gains with the baseline gains behind the tuned estimator, on the "
+          "held-out set on the rig: what the gains add to the estimator. Against that baseline the requirements " +
+          (same->value("requirements_hold", false) ? std::string("hold too") : std::string("do **not** all hold")) +
+          ".\n\n";
+  }
   const json* shown = heldout ? heldout : tuning;
   if (!shown) return md;
   std::vector<std::string> header = {"metric (mean)", std::string(heldout ? "held-out" : "tuning") + (ideal ? ", on the rig" : "")};
   if (ideal) header.push_back("held-out, ideal model");
+  if (same) header.push_back("held-out, on the rig, baseline behind the tuned estimator");
   std::vector<std::vector<std::string>> rows;
   for (const char* name : kHeadline) {
     const json* o = objective_row(*shown, name);
     if (!o) continue;
     std::vector<std::string> row = {name, report_percent(o->at("relative_improvement").get<double>()) + " (" +
                                               verdict_of(o->at("relative_improvement").get<double>()) + ")"};
-    if (ideal) {
-      const json* oi = objective_row(*ideal, name);
+    for (const json* other : {ideal, same}) {
+      if (!other) continue;
+      const json* oi = objective_row(*other, name);
       row.push_back(oi ? report_percent(oi->at("relative_improvement").get<double>()) + " (" +
                              verdict_of(oi->at("relative_improvement").get<double>()) + ")"
                        : "-");

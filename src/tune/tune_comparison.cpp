@@ -54,7 +54,8 @@ double directed_improvement(double baseline, double tuned, bool lower_is_better)
 std::vector<SetChange> compare_with_baseline(const TuneStudyResult& result) {
   std::vector<SetChange> sets;
   for (const SetComparison* c : {&result.tuning, result.heldout ? &*result.heldout : nullptr,
-                                 result.heldout_ideal ? &*result.heldout_ideal : nullptr})
+                                 result.heldout_ideal ? &*result.heldout_ideal : nullptr,
+                                 result.heldout_same_estimator ? &*result.heldout_same_estimator : nullptr})
     if (c) sets.push_back(set_change(*c));
   return sets;
 }

@@ -40,7 +40,7 @@ struct RequirementChange {
 /// One set: its two evaluations (owned by the TuneStudyResult compared), the changes, and
 /// the dominance verdict.
 struct SetChange {
-  std::string set, role;               // set name; tuning | heldout | heldout_ideal
+  std::string set, role;               // set name; tuning | heldout | heldout_ideal | heldout_same_estimator
   const Evaluation* baseline = nullptr;
   const Evaluation* tuned = nullptr;
   const RequirementCheck* tuned_check = nullptr;
@@ -51,7 +51,8 @@ struct SetChange {
 };
 
 /// The comparison on the result's sets (tuning, then held-out, then held-out in the ideal
-/// loop, when there are). The pointers refer into `result`, which must outlive it.
+/// loop, then held-out against the baseline gains behind the tuned velocity estimator,
+/// when there are). The pointers refer into `result`, which must outlive it.
 std::vector<SetChange> compare_with_baseline(const TuneStudyResult& result);
 
 }  // namespace smctune

@@ -156,6 +156,22 @@ TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& o
   r.tuning = compare_on(problem.tuning, "tuning", r.tuned, std::move(baseline_tuning), tuning_limits, law);
   if (problem.heldout)
     r.heldout = compare_on(problem.heldout, "heldout", r.tuned, std::move(*baseline_heldout), heldout_limits, law);
+  if (problem.heldout && r.tuned.velocity.kind != VelocityEstimate::exact && r.tuned.velocity != baseline.velocity) {
+    // The velocity estimator is software, tuned with the gains: the same held-out set and
+    // rig with the baseline gains behind the tuned estimator separates the two, its
+    // requirement limits resolved on that baseline.
+    ControllerSpec same_estimator = baseline;
+    same_estimator.velocity = r.tuned.velocity;
+    SetComparison c;
+    c.evaluator = problem.heldout;
+    c.role = "heldout_same_estimator";
+    c.tuned = r.heldout->tuned;
+    c.baseline = problem.heldout->evaluate(same_estimator, law);
+    const std::vector<ResolvedLimit> limits = resolve_requirements(problem.requirements, &c.baseline);
+    c.tuned_check = check_requirements(limits, c.tuned);
+    c.baseline_check = check_requirements(limits, c.baseline);
+    r.heldout_same_estimator = std::move(c);
+  }
   if (problem.heldout_ideal) {
     Evaluation baseline_ideal = problem.heldout_ideal->evaluate(baseline, law);
     const std::vector<ResolvedLimit> ideal_limits = resolve_requirements(problem.requirements, &baseline_ideal);

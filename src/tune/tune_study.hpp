@@ -67,7 +67,7 @@ struct TuneStudyOptions {
 /// The tuned or the baseline gains on one scenario set.
 struct SetComparison {
   std::shared_ptr<const Evaluator> evaluator;   // the set (name, cost terms)
-  std::string role;                             // "tuning" | "heldout" | "heldout_ideal"
+  std::string role;                             // "tuning" | "heldout" | "heldout_ideal" | "heldout_same_estimator"
   Evaluation tuned;
   Evaluation baseline;
   RequirementCheck tuned_check;                 // [requirements], limits resolved on this set
@@ -95,6 +95,10 @@ struct TuneStudyResult {
   SetComparison tuning;
   std::optional<SetComparison> heldout;
   std::optional<SetComparison> heldout_ideal;   // role "heldout_ideal": the held-out set without the rig
+  std::optional<SetComparison> heldout_same_estimator;  // role "heldout_same_estimator": the held-out set
+                                                // on the rig, the baseline gains behind the tuned velocity
+                                                // estimator (tau, Levant's gains); only when the search
+                                                // moved it: what the estimator alone accounts for
   std::optional<RobustnessCurves> robustness;   // on a rig: tuned and baseline against encoder, noise, delay
   std::optional<ReachTimeCheck> reach_time;           // tuned gains
   std::optional<ReachTimeCheck> baseline_reach_time;  // baseline gains
