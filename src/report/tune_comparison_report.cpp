@@ -40,6 +40,9 @@ std::string objective_rows(const std::vector<SetChange>& sets) {
   const auto catalog = objective_catalog();
   std::string table = "change = relative improvement of the tuned over the baseline gains, (baseline - tuned) / "
                       "|baseline| for lower-is-better objectives (> 0: tuned better)\n";
+  table += "column groups, left to right: set (role):";
+  for (const SetChange& s : sets) table += (&s == &sets.front() ? " " : ", ") + s.set + " (" + s.role + ")";
+  table += "\n";
   table += row_head("objective (mean over set)", "better", "unit");
   char line[512];
   for (const SetChange& s : sets) {

@@ -189,9 +189,8 @@ nlohmann::json tune_result_json(const TuneStudyResult& r, const nlohmann::json& 
     doc["baseline_heldout_set"] = set_json(*r.heldout, false);
   }
   if (r.heldout_same_estimator) {
-    ControllerSpec same_estimator = baseline;
-    same_estimator.velocity = r.tuned.velocity;
-    doc["baseline_same_estimator_gains"] = controller_gains_json(same_estimator);
+    doc["same_estimator_moved"] = r.moved_estimator_keys;
+    doc["baseline_same_estimator_gains"] = controller_gains_json(*r.same_estimator_baseline);
     doc["baseline_heldout_same_estimator_set"] = set_json(*r.heldout_same_estimator, false);
   }
   if (r.reach_time) {

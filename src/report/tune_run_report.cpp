@@ -136,14 +136,16 @@ std::string answer_section(const json& t) {
   else md += ".";
   md += "\n\n";
   if (same) {
-    // The tuned velocity estimator's parameters that moved, tuned (baseline).
+    // The settings of the velocity estimator the search changed, tuned (baseline).
     std::string moved;
     const json& g = t.at("gains");
     const json& b = t.at("baseline_gains");
-    for (const char* name : {"velocity_tau", "levant_lambda0", "levant_lambda1", "levant_L1", "levant_L3"})
-      if (g.contains(name) && b.contains(name) && g.at(name).get<double>() != b.at(name).get<double>())
-        moved += (moved.empty() ? "" : ", ") + std::string(name) + " " + report_value(g.at(name)) + " (baseline " +
-                 report_value(b.at(name)) + ")";
+    for (const json& key : t.value("same_estimator_moved", json::array())) {
+      const std::string name = key.get<std::string>();
+      moved += (moved.empty() ? "" : ", ") + name;
+      if (g.contains(name) && b.contains(name))
+        moved += " " + report_value(g.at(name)) + " (baseline " + report_value(b.at(name)) + ")";
+    }
     md += "The search also moved the velocity estimator, which is software: " + moved +
           ". The last column compares the tuned gains with the baseline gains behind the tuned estimator, on the "
           "held-out set on the rig: what the gains add to the estimator. Against that baseline the requirements " +

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/velocity_estimator_keys.hpp"
 #include "objectives/objective_catalog.hpp"
 #include "tune/requirement_constraints.hpp"
 
@@ -156,7 +157,8 @@ TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& o
   r.tuning = compare_on(problem.tuning, "tuning", r.tuned, std::move(baseline_tuning), tuning_limits, law);
   if (problem.heldout)
     r.heldout = compare_on(problem.heldout, "heldout", r.tuned, std::move(*baseline_heldout), heldout_limits, law);
-  if (problem.heldout && r.tuned.velocity.kind != VelocityEstimate::exact && r.tuned.velocity != baseline.velocity) {
+  const auto moved = changed_velocity_estimator_keys(baseline.velocity, r.tuned.velocity);
+  if (problem.heldout && !moved.empty()) {
     // The velocity estimator is software, tuned with the gains: the same held-out set and
     // rig with the baseline gains behind the tuned estimator separates the two, its
     // requirement limits resolved on that baseline.
@@ -171,6 +173,8 @@ TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& o
     c.tuned_check = check_requirements(limits, c.tuned);
     c.baseline_check = check_requirements(limits, c.baseline);
     r.heldout_same_estimator = std::move(c);
+    r.same_estimator_baseline = same_estimator;
+    r.moved_estimator_keys.assign(moved.begin(), moved.end());
   }
   if (problem.heldout_ideal) {
     Evaluation baseline_ideal = problem.heldout_ideal->evaluate(baseline, law);

@@ -97,8 +97,10 @@ struct TuneStudyResult {
   std::optional<SetComparison> heldout_ideal;   // role "heldout_ideal": the held-out set without the rig
   std::optional<SetComparison> heldout_same_estimator;  // role "heldout_same_estimator": the held-out set
                                                 // on the rig, the baseline gains behind the tuned velocity
-                                                // estimator (tau, Levant's gains); only when the search
-                                                // moved it: what the estimator alone accounts for
+                                                // estimator; only when the search changed a setting the
+                                                // estimator reads: what the gains add to the estimator
+  std::optional<ControllerSpec> same_estimator_baseline;  // that comparison's baseline controller
+  std::vector<std::string> moved_estimator_keys;  // the settings it changed (velocity_estimator_keys.hpp)
   std::optional<RobustnessCurves> robustness;   // on a rig: tuned and baseline against encoder, noise, delay
   std::optional<ReachTimeCheck> reach_time;           // tuned gains
   std::optional<ReachTimeCheck> baseline_reach_time;  // baseline gains

@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
-"""Tuned gains against the study's own gains on fresh random scenarios, the check issue
-"gains that survive hardware" asks for beyond the held-out set: scenario sets the tuner
-never saw, drawn from the held-out distribution of studies/pendulum-tuning.toml (x1(0)
-uniform in +-60 deg, m1 and L uniform within +-20 %, the four disturbance profiles none /
+"""Tuned gains against the study's own gains on fresh random scenarios, a check beyond the
+held-out set: scenario sets the tuner never saw, drawn from the held-out distribution of
+studies/pendulum-tuning.toml (x1(0) uniform in +-60 deg, m1 and L uniform within +-20 %, the four disturbance profiles none /
 sine / step / noise, each noise scenario its own realisation) with seeds of their own,
 simulated on the study's rig with `smctune evaluate`. Prints, per seed, the ratio tuned /
 baseline of the scenario mean of each requirement's metric (and of the worst scenario
@@ -86,22 +85,30 @@ def ratios_of(base, tune):
     return ratios
 
 
+def assignment(text):
+    """NAME=VALUE for --baseline-set / --tuned-set (VALUE as `--set` takes it)."""
+    name, sep, value = text.partition("=")
+    if not sep or not name or not value:
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    return name, value
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--smctune", default="build/smctune")
     parser.add_argument("--run", default="results/tune-pendulum", help="a tune's run folder")
     parser.add_argument("--seeds", type=int, nargs="+", default=[99, 123, 7, 2027])
     parser.add_argument("--samples", type=int, default=96)
-    parser.add_argument("--baseline-set", action="append", default=[], metavar="NAME=VALUE",
+    parser.add_argument("--baseline-set", action="append", default=[], metavar="NAME=VALUE", type=assignment,
                         help="a --set override of the baseline's evaluations")
-    parser.add_argument("--tuned-set", action="append", default=[], metavar="NAME=VALUE",
+    parser.add_argument("--tuned-set", action="append", default=[], metavar="NAME=VALUE", type=assignment,
                         help="a --set override of the tuned gains' evaluations, after them")
     args = parser.parse_args()
     with open(os.path.join(args.run, "tuned.json")) as f:
         tuned = json.load(f)
     law = tuned["law"]
-    gains = sorted(tuned["gains"].items()) + [tuple(o.split("=", 1)) for o in args.tuned_set]
-    baseline_overrides = [tuple(o.split("=", 1)) for o in args.baseline_set]
+    gains = sorted(tuned["gains"].items()) + args.tuned_set
+    baseline_overrides = args.baseline_set
     with open(os.path.join(args.run, "run.json")) as f:
         study_copy = os.path.abspath(os.path.join(args.run, json.load(f)["study"]))  # the copied study
     horizon = study_horizon(study_copy)  # a settling time equal to it: never settled
@@ -111,8 +118,8 @@ def main():
             f.write(f'[study]\nextends = "{study_copy}"\nname = "fresh-scenarios"\n')
             f.write(fresh_sets(args.seeds, args.samples))
         print(f"{args.run}: law {law}, {args.samples} fresh scenarios per seed, tuned / baseline"
-              + "".join(f"; baseline --set {o}" for o in args.baseline_set)
-              + "".join(f"; tuned --set {o}" for o in args.tuned_set))
+              + "".join(f"; baseline --set {n}={v}" for n, v in args.baseline_set)
+              + "".join(f"; tuned --set {n}={v}" for n, v in args.tuned_set))
         header = " | ".join(["seed"] + [m + " mean" for m in METRICS] + ["max_abs_u max", "overshoot_x1 max"])
         lines = []
         classes = []

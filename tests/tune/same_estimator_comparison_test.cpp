@@ -1,19 +1,23 @@
 // The held-out comparison against the baseline gains behind the tuned velocity estimator
 // (tune/tune_study.hpp, role "heldout_same_estimator"): present exactly when the search
-// moved a filtered-difference or Levant estimator; its baseline is the baseline gains
-// evaluated with the tuned estimator, which a study whose [rig] sets the tuned tau
-// reproduces bit for bit through its own evaluator; its tuned side is the held-out
-// set's; its limits are resolved on its own baseline. The shipped study's rig, search
-// space and requirements on a 1 s horizon, 2 scenarios, a few evaluations.
+// changed a setting the rig's estimator reads (tau of a filtered difference), absent when
+// nothing it reads moved (tau unmoved; tau moved under `exact`, `difference` or `levant`
+// velocities). Its baseline is the search space's baseline gains with the tuned
+// estimator, which an evaluator built from a study whose [rig] sets the tuned tau gives
+// bit for bit; its tuned side is the held-out set's (not the tuning set's); its limits are
+// resolved on its own baseline. The shipped study's rig, search space and requirements on
+// a 1 s horizon, 2 tuning and 2 other held-out scenarios, 12 CMA-ES evaluations (its
+// first generation draws every coordinate anew) or 8 COBYLA ones (its first steps move
+// one coordinate each, tau last: not reached).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <cstring>
 #include <string>
 
+#include "objectives/objective_catalog.hpp"
 #include "study/study.hpp"
 #include "study/study_problems.hpp"
-#include "support/short_tune_pendulum_study.hpp"
 #include "support/cli_runner.hpp"
 #include "tune/tune_comparison.hpp"
 #include "tune/tune_study.hpp"
@@ -30,34 +34,62 @@ std::string exact_text(double v) {
   return buf;
 }
 
-TuneStudyResult short_tune(const Study& study) { return tune_study(tune_problem(study), {}); }
+// tune-pendulum on a 1 s horizon: tuning set "tiny", held-out set "other"; `stage` the
+// search, `extra` more TOML.
+std::string short_study(const std::string& dir, const std::string& name, const std::string& stage,
+                        const std::string& extra = "") {
+  const std::string path = dir + "/" + name + ".toml";
+  test::write_text(path, "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) + "/studies/tune-pendulum.toml\"\nname = \"" +
+                             name + "\"\n[simulation]\nhorizon = 1.0\n[tune]\nscenario_set = \"tiny\"\nheldout_set = \"other\"\n"
+                             "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
+                             "[[scenarios.sets.other]]\nx1_deg = [20.0, -35.0]\ndisturbance = [\"sine\", \"none\"]\n" +
+                             stage + extra);
+  return path;
+}
+
+const std::string cmaes = "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 12\n";
+const std::string cobyla = "[[tune.stage]]\nalgorithm = \"LN_COBYLA\"\nmax_evaluations = 8\ninitial_step = 0.1\n";
+
+ControllerSpec baseline_of(const TuneStudyResult& r) { return r.space.controller(r.space.decision(r.space.baseline())); }
+
+double requirement_baseline(const SetChange& s, const std::string& label) {
+  for (const RequirementChange& q : s.requirements)
+    if (q.tuned.limit.label() == label) return q.baseline.value;
+  FAIL("no requirement " << label);
+  return 0.0;
+}
 
 }  // namespace
 
 TEST_CASE("the held-out set against the baseline gains behind the tuned velocity estimator", "[tune][estimator]") {
   const std::string dir = test::temporary_directory("same-estimator");
-  // One CMA-ES generation (its points are drawn around the start in every coordinate)
-  // after the helper's COBYLA stage.
-  test::write_text(dir + "/s.toml", test::short_tune_pendulum_study(
-                                        "same-estimator", "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 16\n"));
-  const Study study = load_study(dir + "/s.toml");
-  const TuneStudyResult r = short_tune(study);
-  const ControllerSpec baseline = r.space.controller(r.space.decision(r.space.baseline()));
+  const Study study = load_study(short_study(dir, "moved", cmaes));
+  const TuneStudyResult r = tune_study(tune_problem(study), {});
+  const ControllerSpec baseline = baseline_of(r);
   REQUIRE(r.heldout);
   REQUIRE(r.tuned.velocity.kind == VelocityEstimate::filtered_difference);
   REQUIRE(r.tuned.velocity.tau != baseline.velocity.tau);
   REQUIRE(r.heldout_same_estimator);
+  REQUIRE(r.same_estimator_baseline);
+  CHECK(r.moved_estimator_keys == std::vector<std::string>{"velocity_tau"});
   const SetComparison& c = *r.heldout_same_estimator;
   CHECK(c.role == "heldout_same_estimator");
-  CHECK(same_bits(c.tuned.cost, r.heldout->tuned.cost));
 
-  // The same baseline through a study whose rig has the tuned tau, and its own evaluator.
+  // Its baseline: the baseline gains, the tuned estimator, nothing else changed.
+  ControllerSpec expected = baseline;
+  expected.velocity = r.tuned.velocity;
+  CHECK(r.same_estimator_baseline->gains.k == expected.gains.k);
+  CHECK(r.same_estimator_baseline->surfaces.lambda1 == expected.surfaces.lambda1);
+  CHECK(r.same_estimator_baseline->velocity == r.tuned.velocity);
+
+  // The same evaluation from a study whose rig has the tuned tau, through its own evaluator
+  // of the held-out set.
   Study with_tau = study;
   apply_override(with_tau, "velocity_tau=" + exact_text(r.tuned.velocity.tau));
-  const Evaluator evaluator(evaluation_inputs(with_tau, "tiny"));
+  const Evaluator evaluator(evaluation_inputs(with_tau, "other"));
   ControllerSpec paper_behind_tuned_filter = baseline;
   paper_behind_tuned_filter.velocity = evaluator.baseline_controller().velocity;
-  CHECK(paper_behind_tuned_filter.velocity == r.tuned.velocity);
+  REQUIRE(paper_behind_tuned_filter.velocity == r.tuned.velocity);
   const Evaluation independent = evaluator.evaluate(paper_behind_tuned_filter, LawKind::pdprl);
   // (Not the cost: its "baseline" scales are each evaluator's own baseline's.)
   CHECK(independent.failures == c.baseline.failures);
@@ -66,34 +98,45 @@ TEST_CASE("the held-out set against the baseline gains behind the tuned velocity
     INFO("objective " << k);
     CHECK(same_bits(independent.aggregated[k].mean, c.baseline.aggregated[k].mean));
   }
-  // Not the held-out baseline behind the reference filter.
-  CHECK_FALSE(same_bits(c.baseline.cost, r.heldout->baseline.cost));
 
-  // Limits resolved on this baseline: the settling requirement is 0.92 x its mean.
+  // Its tuned side is the held-out set's (the tuning set differs), its limits are resolved
+  // on its own baseline: chattering 0.45 x that baseline's, not the 5 ms baseline's.
   const auto changes = compare_with_baseline(r);
   REQUIRE(changes.size() == 4);
-  CHECK(changes.back().role == "heldout_same_estimator");
-  bool settling_seen = false;
-  for (const RequirementChange& q : changes.back().requirements) {
-    if (q.tuned.limit.label() != "settling_time_x1 mean <= 0.92 x baseline") continue;
-    settling_seen = true;
-    CHECK(q.baseline.value == Approx(q.tuned.limit.limit / 0.92).epsilon(1e-12));
-  }
-  CHECK(settling_seen);
+  CHECK(changes[0].set == "tiny");
+  CHECK(changes[1].set == "other");
+  CHECK(changes[3].set == "other");
+  CHECK(changes[3].role == "heldout_same_estimator");
+  CHECK(same_bits(c.tuned.cost, r.heldout->tuned.cost));
+  CHECK_FALSE(same_bits(c.tuned.cost, r.tuning.tuned.cost));
+  const std::string chattering = "chattering_energy mean <= 0.45 x baseline";
+  const double behind_tuned = requirement_baseline(changes[3], chattering);
+  const double behind_reference = requirement_baseline(changes[1], chattering);
+  const std::size_t k_chattering = *find_objective("chattering_energy");
+  CHECK(same_bits(behind_tuned, c.baseline.aggregated[k_chattering].mean));
+  CHECK(same_bits(behind_reference, r.heldout->baseline.aggregated[k_chattering].mean));
+  CHECK(behind_tuned != behind_reference);
+  for (const RequirementChange& q : changes[3].requirements)
+    if (q.tuned.limit.label() == chattering) CHECK(q.tuned.limit.limit == Approx(0.45 * behind_tuned).epsilon(1e-12));
 }
 
-TEST_CASE("no estimator comparison where the estimator did not move or is exact", "[tune][estimator]") {
+TEST_CASE("no estimator comparison where nothing the estimator reads moved", "[tune][estimator]") {
   const std::string dir = test::temporary_directory("same-estimator-none");
-  // 8 COBYLA evaluations in 17 coordinates: its first steps move one coordinate each, and
-  // tau (the last) is not among them.
-  test::write_text(dir + "/unmoved.toml", test::short_tune_pendulum_study("unmoved-tau"));
-  const TuneStudyResult unmoved = short_tune(load_study(dir + "/unmoved.toml"));
-  REQUIRE(unmoved.tuned.velocity == unmoved.space.controller(unmoved.space.decision(unmoved.space.baseline())).velocity);
-  CHECK_FALSE(unmoved.heldout_same_estimator);
-  CHECK(compare_with_baseline(unmoved).size() == 3);
-
-  test::write_text(dir + "/exact.toml", test::short_tune_pendulum_study("exact", "[rig]\nvelocity = \"exact\"\n"));
-  const TuneStudyResult ideal_velocities = short_tune(load_study(dir + "/exact.toml"));
-  CHECK(ideal_velocities.tuned.velocity.kind == VelocityEstimate::exact);
-  CHECK_FALSE(ideal_velocities.heldout_same_estimator);
+  SECTION("tau not moved") {
+    const TuneStudyResult r = tune_study(tune_problem(load_study(short_study(dir, "unmoved", cobyla))), {});
+    REQUIRE(r.tuned.velocity == baseline_of(r).velocity);
+    CHECK_FALSE(r.heldout_same_estimator);
+    CHECK(r.moved_estimator_keys.empty());
+    CHECK(compare_with_baseline(r).size() == 3);
+  }
+  for (const char* velocity : {"exact", "difference", "levant"}) {
+    DYNAMIC_SECTION("tau moved under " << velocity << " velocities") {
+      const std::string extra = std::string("[rig]\nvelocity = \"") + velocity + "\"\n";
+      const TuneStudyResult r =
+          tune_study(tune_problem(load_study(short_study(dir, std::string("moved-") + velocity, cmaes, extra))), {});
+      REQUIRE(r.tuned.velocity.tau != baseline_of(r).velocity.tau);
+      CHECK_FALSE(r.heldout_same_estimator);
+      CHECK(r.moved_estimator_keys.empty());
+    }
+  }
 }
