@@ -4,6 +4,7 @@
 // `levant` reads levant_lambda0, levant_lambda1, levant_L1, levant_L3; `exact` and
 // `difference` read none. A search may move a key its estimator ignores (a study frees
 // velocity_tau and a --set makes the rig `levant`): such a move changes no simulation.
+// (sim/controller_parameters.hpp compares two controllers' estimators by these keys.)
 #include <string_view>
 #include <vector>
 
@@ -13,11 +14,5 @@ namespace smctune {
 
 /// The [rig] keys `kind` reads, in the order above.
 std::vector<std::string_view> velocity_estimator_keys_read(VelocityEstimate kind);
-
-/// The keys that make `to` estimate differently from `from`: "velocity" when the kinds
-/// differ, else the keys of their kind whose values differ (exactly). Empty: the same
-/// estimator.
-std::vector<std::string_view> changed_velocity_estimator_keys(const VelocityEstimatorSettings& from,
-                                                              const VelocityEstimatorSettings& to);
 
 }  // namespace smctune

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/velocity_estimator_keys.hpp"
+
 namespace smctune {
 namespace {
 
@@ -61,6 +63,14 @@ double& controller_parameter(ControllerSpec& spec, std::string_view name) {
 
 double controller_parameter(const ControllerSpec& spec, std::string_view name) {
   return controller_parameter(const_cast<ControllerSpec&>(spec), name);
+}
+
+std::vector<std::string_view> changed_velocity_estimator_keys(const ControllerSpec& from, const ControllerSpec& to) {
+  if (from.velocity.kind != to.velocity.kind) return {"velocity"};
+  std::vector<std::string_view> changed;
+  for (std::string_view key : velocity_estimator_keys_read(to.velocity.kind))
+    if (controller_parameter(from, key) != controller_parameter(to, key)) changed.push_back(key);
+  return changed;
 }
 
 }  // namespace smctune

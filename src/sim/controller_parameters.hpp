@@ -7,6 +7,7 @@
 // study parser's rules (real_parameter_rule_violation), not restated here.
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "sim/simulation.hpp"
 
@@ -20,5 +21,11 @@ bool is_tunable_controller_parameter(std::string_view name);
 /// The field `name` of `spec`. Throws std::invalid_argument for an unknown name.
 double& controller_parameter(ControllerSpec& spec, std::string_view name);
 double controller_parameter(const ControllerSpec& spec, std::string_view name);
+
+/// The keys that make `to`'s velocity estimator estimate differently from `from`'s:
+/// "velocity" when the kinds differ, else the keys their kind reads
+/// (control/velocity_estimator_keys.hpp) whose values differ (exactly). Empty: the same
+/// estimator, whatever the keys it ignores hold.
+std::vector<std::string_view> changed_velocity_estimator_keys(const ControllerSpec& from, const ControllerSpec& to);
 
 }  // namespace smctune

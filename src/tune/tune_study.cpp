@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "control/velocity_estimator_keys.hpp"
 #include "objectives/objective_catalog.hpp"
+#include "sim/controller_parameters.hpp"
 #include "tune/requirement_constraints.hpp"
 
 namespace smctune {
@@ -31,16 +31,22 @@ TuneSummary run_search(const TuneProblem& problem, const TuningCost& cost, const
   return summary;
 }
 
-SetComparison compare_on(const std::shared_ptr<const Evaluator>& evaluator, std::string role, const ControllerSpec& tuned,
-                         Evaluation baseline, const std::vector<ResolvedLimit>& limits, LawKind law) {
+// Both evaluations on one set, each checked against `limits`.
+SetComparison compared(const std::shared_ptr<const Evaluator>& evaluator, std::string role, Evaluation tuned,
+                       Evaluation baseline, const std::vector<ResolvedLimit>& limits) {
   SetComparison c;
   c.evaluator = evaluator;
   c.role = std::move(role);
-  c.tuned = evaluator->evaluate(tuned, law);
+  c.tuned = std::move(tuned);
   c.baseline = std::move(baseline);
   c.tuned_check = check_requirements(limits, c.tuned);
   c.baseline_check = check_requirements(limits, c.baseline);
   return c;
+}
+
+SetComparison compare_on(const std::shared_ptr<const Evaluator>& evaluator, std::string role, const ControllerSpec& tuned,
+                         Evaluation baseline, const std::vector<ResolvedLimit>& limits, LawKind law) {
+  return compared(evaluator, std::move(role), evaluator->evaluate(tuned, law), std::move(baseline), limits);
 }
 
 }  // namespace
@@ -157,22 +163,17 @@ TuneStudyResult tune_study(const TuneProblem& problem, const TuneStudyOptions& o
   r.tuning = compare_on(problem.tuning, "tuning", r.tuned, std::move(baseline_tuning), tuning_limits, law);
   if (problem.heldout)
     r.heldout = compare_on(problem.heldout, "heldout", r.tuned, std::move(*baseline_heldout), heldout_limits, law);
-  const auto moved = changed_velocity_estimator_keys(baseline.velocity, r.tuned.velocity);
+  const auto moved = changed_velocity_estimator_keys(baseline, r.tuned);
   if (problem.heldout && !moved.empty()) {
     // The velocity estimator is software, tuned with the gains: the same held-out set and
     // rig with the baseline gains behind the tuned estimator separates the two, its
-    // requirement limits resolved on that baseline.
+    // requirement limits resolved on that baseline (the tuned side: the held-out one's).
     ControllerSpec same_estimator = baseline;
     same_estimator.velocity = r.tuned.velocity;
-    SetComparison c;
-    c.evaluator = problem.heldout;
-    c.role = "heldout_same_estimator";
-    c.tuned = r.heldout->tuned;
-    c.baseline = problem.heldout->evaluate(same_estimator, law);
-    const std::vector<ResolvedLimit> limits = resolve_requirements(problem.requirements, &c.baseline);
-    c.tuned_check = check_requirements(limits, c.tuned);
-    c.baseline_check = check_requirements(limits, c.baseline);
-    r.heldout_same_estimator = std::move(c);
+    Evaluation behind_tuned = problem.heldout->evaluate(same_estimator, law);
+    const std::vector<ResolvedLimit> limits = resolve_requirements(problem.requirements, &behind_tuned);
+    r.heldout_same_estimator =
+        compared(problem.heldout, "heldout_same_estimator", r.heldout->tuned, std::move(behind_tuned), limits);
     r.same_estimator_baseline = same_estimator;
     r.moved_estimator_keys.assign(moved.begin(), moved.end());
   }

@@ -100,7 +100,7 @@ struct TuneStudyResult {
                                                 // estimator; only when the search changed a setting the
                                                 // estimator reads: what the gains add to the estimator
   std::optional<ControllerSpec> same_estimator_baseline;  // that comparison's baseline controller
-  std::vector<std::string> moved_estimator_keys;  // the settings it changed (velocity_estimator_keys.hpp)
+  std::vector<std::string> moved_estimator_keys;  // the settings it changed (changed_velocity_estimator_keys)
   std::optional<RobustnessCurves> robustness;   // on a rig: tuned and baseline against encoder, noise, delay
   std::optional<ReachTimeCheck> reach_time;           // tuned gains
   std::optional<ReachTimeCheck> baseline_reach_time;  // baseline gains

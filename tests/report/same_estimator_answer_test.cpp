@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/short_tune_pendulum_study.hpp"
 #include "support/study_text.hpp"
 
 using namespace smctune;
@@ -19,13 +20,8 @@ using Catch::Matchers::Contains;
 
 TEST_CASE("the report's answer compares with the baseline behind the tuned estimator", "[cli][report][estimator]") {
   const std::string dir = test::temporary_directory("same-estimator-answer");
-  test::write_text(dir + "/s.toml",
-                   "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) +
-                       "/studies/tune-pendulum.toml\"\nname = \"answer\"\n[simulation]\nhorizon = 1.0\n"
-                       "[tune]\nscenario_set = \"tiny\"\nheldout_set = \"other\"\n"
-                       "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
-                       "[[scenarios.sets.other]]\nx1_deg = [20.0, -35.0]\ndisturbance = [\"sine\", \"none\"]\n"
-                       "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 12\n");
+  test::write_text(dir + "/s.toml", test::two_set_tune_pendulum_study(
+                                        "answer", "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 12\n"));
   const auto run = test::run_cli("tune '" + dir + "/s.toml' --quiet --out '" + dir + "/run'");
   INFO(run.err);
   REQUIRE((run.exit_code == 0 || run.exit_code == 3));

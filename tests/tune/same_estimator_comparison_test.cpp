@@ -19,6 +19,7 @@
 #include "study/study.hpp"
 #include "study/study_problems.hpp"
 #include "support/cli_runner.hpp"
+#include "support/short_tune_pendulum_study.hpp"
 #include "tune/tune_comparison.hpp"
 #include "tune/tune_study.hpp"
 
@@ -34,16 +35,11 @@ std::string exact_text(double v) {
   return buf;
 }
 
-// tune-pendulum on a 1 s horizon: tuning set "tiny", held-out set "other"; `stage` the
-// search, `extra` more TOML.
+// tests/support/short_tune_pendulum_study.hpp's two-set study, written to dir/name.toml.
 std::string short_study(const std::string& dir, const std::string& name, const std::string& stage,
                         const std::string& extra = "") {
   const std::string path = dir + "/" + name + ".toml";
-  test::write_text(path, "[study]\nextends = \"" + std::string(SMCTUNE_SOURCE_DIR) + "/studies/tune-pendulum.toml\"\nname = \"" +
-                             name + "\"\n[simulation]\nhorizon = 1.0\n[tune]\nscenario_set = \"tiny\"\nheldout_set = \"other\"\n"
-                             "[[scenarios.sets.tiny]]\nx1_deg = [-45.0, 30.0]\ndisturbance = [\"none\", \"sine\"]\n"
-                             "[[scenarios.sets.other]]\nx1_deg = [20.0, -35.0]\ndisturbance = [\"sine\", \"none\"]\n" +
-                             stage + extra);
+  test::write_text(path, test::two_set_tune_pendulum_study(name, stage, extra));
   return path;
 }
 
