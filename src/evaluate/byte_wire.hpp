@@ -54,6 +54,8 @@ class ByteReader {
     if (!values.empty()) std::memcpy(values.data(), take(values.size() * sizeof(T)), values.size() * sizeof(T));
     return values;
   }
+  /// True when every byte was read.
+  bool at_end() const { return position_ == bytes_.size(); }
   /// Throws unless every byte was read.
   void finish() const {
     if (position_ != bytes_.size())

@@ -23,41 +23,12 @@ namespace smctune {
 namespace {
 
 // Requests of the rank protocol (evaluate/rank_distribution.hpp).
-constexpr char kSetUpRequest = 'S';    // {id, nominal, per-scenario options, per-scenario plant, x0, terms}
-constexpr char kEvaluateRequest = 'E';  // {id, controller, law} -> the rank's block of outcome slots
+constexpr char kSetUpRequest = 'S';    // {id, nominal, backend, per-scenario options, plant, x0, terms}
 constexpr char kReleaseRequest = 'R';   // {id}
-constexpr char kEvaluateManyRequest = 'M';  // {id, law, split, controllers} -> the rank's share of outcome slots
-
-// How evaluate_many spreads m candidates x n scenarios over R ranks: by scenario block
-// (every rank its block_of(n, r, R) of every candidate) when n >= 8 R, where the blocks
-// balance as one evaluation's do, or when m < R (whole candidates would leave ranks
-// idle); else by candidate (rank r runs candidates block_of(m, r, R) over all n
-// scenarios): a set of few scenarios has too little to split.
-enum class ManySplit : std::uint8_t { by_scenario, by_candidate };
-
-// One piece of a rank's share: candidate j over the scenarios of `block`.
-struct SharePiece {
-  std::size_t candidate = 0;
-  ScenarioBlock block;
-};
-
-std::vector<SharePiece> share_of(ManySplit split, std::size_t m, std::size_t n, int rank, int ranks) {
-  std::vector<SharePiece> pieces;
-  if (split == ManySplit::by_scenario) {
-    for (std::size_t j = 0; j < m; ++j) pieces.push_back({j, block_of(n, rank, ranks)});
-  } else {
-    const ScenarioBlock mine = block_of(m, rank, ranks);
-    for (std::size_t j = mine.begin; j < mine.end; ++j) pieces.push_back({j, {0, n}});
-  }
-  return pieces;
-}
-
-// The outcome slots a share fills: the sum of its pieces' blocks.
-std::size_t slots_of(const std::vector<SharePiece>& pieces) {
-  std::size_t size = 0;
-  for (const SharePiece& piece : pieces) size += piece.block.size();
-  return size;
-}
+// {id, law, controllers}; units: (candidate j, unit k) as j * units per candidate + k, each
+// claimed by one rank; the reply: per claimed unit its index, then its scenarios' outcome
+// slots in the unit's order.
+constexpr char kEvaluateManyRequest = 'M';
 
 static_assert(std::is_trivially_copyable_v<ScenarioOutcome>);
 static_assert(std::is_trivially_copyable_v<ControllerSpec>);
@@ -83,42 +54,22 @@ struct Evaluator::Impl {
   std::map<LawKind, std::vector<double>> baseline_aggregates;  // A_j of the study's gains, per law
   std::map<LawKind, Evaluation> baseline_evaluations;          // computed for the scales, kept
   std::uint64_t rank_id = 0;  // rank 0 of several: this evaluator's copy on the workers (0: none)
-  BackendOptions requested_backend;  // as asked for (what the workers are told)
   bool ideal_loop = false;           // EvaluationInputs::ideal_loop
 
-  // Batch backend (docs/batch-backend.md): a block of scenarios grouped once into
-  // batches of `width` lanes that share Ts and the plant type; scenarios whose
-  // disturbance does not fit a lane run on the scalar path (scalar_only). `own`: this
-  // process's block (every scenario in one process, block_of(n, rank, ranks) with
-  // several ranks); `whole`: every scenario, also built with several ranks, for the
-  // candidates a rank runs whole in evaluate_many.
-  struct BatchLayout {
-    ScenarioBlock block{0, 0};
-    std::vector<ScenarioBatch> batches;
-    std::vector<std::vector<std::size_t>> members;  // scenario ids of batch b's lanes
-    std::vector<std::size_t> scalar_only;
-  };
+  // The work units of one controller over the set, built once: a unit is one batch of
+  // the batch backend (docs/batch-backend.md: scenarios that share Ts, the plant type and
+  // the rig, `width` lanes at a time), one scenario whose disturbance does not fit a lane,
+  // or, with the scalar backend, one scenario. unit_scenarios[k]: the scenario ids of unit
+  // k, in lane order; every scenario is in exactly one unit. Every rank builds the same
+  // units (same scenarios, same width), so a unit's index names the same work anywhere.
   int width = 0;  // 0: scalar backend
-  BatchLayout own, whole;
+  std::vector<ScenarioBatch> batches;                   // units 0 .. batches.size() - 1
+  std::vector<std::vector<std::size_t>> unit_scenarios;  // every unit
 
   Impl() = default;
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
   ~Impl() { release_on_ranks(); }
-
-  // Runs the scenarios of `block` with the controller `c` (its law set); slots[i -
-  // block.begin] receives scenario i. The plant type is fixed by the study; its
-  // parameters vary.
-  void run_all(const ControllerSpec& c, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
-    // One scenario per task (each is ~1-3 ms of work): the finest load balance, since
-    // scenarios differ in cost (noise terms, early failures).
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(block.begin, block.end, 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i) run_one(c, i, slots[i - block.begin]);
-        },
-        tbb::simple_partitioner());
-  }
 
   // The scenario perturbs the true plant; the controller keeps the nominal model, so the
   // mismatch is part of the lumped disturbance the observer must estimate. The plant
@@ -141,73 +92,64 @@ struct Evaluator::Impl {
     slot.values = objective_values(m);
   }
 
-  // One batch of `layout`: its lanes' slots (slots[i - layout.block.begin] for scenario i).
-  // c: the controller with its law set (run_block).
-  void run_batch(const ControllerSpec& c, const BatchLayout& layout, std::size_t b, std::span<ScenarioOutcome> slots) const {
-    const std::vector<std::size_t>& members = layout.members[b];
+  // Unit k with the controller `c` (its law set): out[l] receives unit_scenarios[k][l].
+  void run_unit(const ControllerSpec& c, std::size_t k, std::span<ScenarioOutcome> out) const {
+    const std::vector<std::size_t>& members = unit_scenarios[k];
+    if (k >= batches.size()) {
+      run_one(c, members.front(), out[0]);
+      return;
+    }
     std::array<SimulationResult, 8> results;  // widest batch; no allocation (no trajectory)
     const SimulationOptions& o = options[members.front()];  // shared by the batch (same Ts)
-    simulate_batch(layout.batches[b], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
-    for (std::size_t lane = 0; lane < members.size(); ++lane)
-      finish_slot(results[lane], o, slots[members[lane] - layout.block.begin]);
+    simulate_batch(batches[k], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
+    for (std::size_t lane = 0; lane < members.size(); ++lane) finish_slot(results[lane], o, out[lane]);
   }
 
-  // The batch backend over `block` (own's or whole's): one task per batch plus one per
-  // scalar_only scenario, the finest load balance (runs differ in cost: noise terms,
-  // early failures).
-  void run_batches(const ControllerSpec& c, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
-    const auto is = [&](const BatchLayout& l) { return l.block.begin == block.begin && l.block.end == block.end; };
-    if (!is(own) && !is(whole)) throw std::logic_error("evaluator: batches were built for another block of scenarios");
-    const BatchLayout& layout = is(own) ? own : whole;
-    const std::size_t tasks = layout.batches.size() + layout.scalar_only.size();
+  // Unit k into the slots of the whole set (slots[i]: scenario i).
+  void run_unit_into_set(const ControllerSpec& c, std::size_t k, std::span<ScenarioOutcome> slots) const {
+    std::array<ScenarioOutcome, 8> out;
+    const std::vector<std::size_t>& members = unit_scenarios[k];
+    run_unit(c, k, std::span(out.data(), members.size()));
+    for (std::size_t l = 0; l < members.size(); ++l) slots[members[l]] = out[l];
+  }
+
+  // Every unit of the set in this process, one TBB task each (the finest load balance:
+  // runs differ in cost, noise terms, early failures); slots[i] receives scenario i.
+  void run_set(const ControllerSpec& given, LawKind law, std::span<ScenarioOutcome> slots) const {
+    const ControllerSpec c = with_law(given, law);
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, tasks, 1),
+        tbb::blocked_range<std::size_t>(0, unit_scenarios.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t k = range.begin(); k != range.end(); ++k) {
-            if (k < layout.batches.size()) {
-              run_batch(c, layout, k, slots);
-              continue;
-            }
-            const std::size_t i = layout.scalar_only[k - layout.batches.size()];
-            run_one(c, i, slots[i - block.begin]);
-          }
+          for (std::size_t k = range.begin(); k != range.end(); ++k) run_unit_into_set(c, k, slots);
         },
         tbb::simple_partitioner());
   }
 
-  // The slots of the scenarios in `block` (slots[i - block.begin]: scenario i).
-  void run_block(const ControllerSpec& c, LawKind law, ScenarioBlock block, std::span<ScenarioOutcome> slots) const {
+  static ControllerSpec with_law(const ControllerSpec& c, LawKind law) {
     ControllerSpec spec = c;  // once per evaluation: the backends read the law from it
     spec.law = law;
-    if (width > 0) run_batches(spec, block, slots);
-    else run_all(spec, block, slots);
+    return spec;
   }
 
   // Chooses the width (`requested`: 0 = the widest this CPU runs; none available: the
-  // scalar path) and groups the scenarios of `block` into batches: by (Ts, plant type, rig)
-  // in order of first appearance; inside a group by the disturbance's term counts
-  // (stable: ties keep id order), so a batch's lanes pay for about the same number of
-  // sines; then `width` at a time. A lane's result does not depend on its batch, so
-  // this order is only for speed.
-  void build_batches(const BackendOptions& requested, ScenarioBlock block) {
-    if (requested.backend != EvaluatorBackend::batch) return;
-    const int w = resolved_batch_width(requested.batch_width);
-    if (w <= 0) return;
-    width = w;
-    own = layout_of(block);
-    if (rank_count() > 1) whole = layout_of({0, set.scenarios.size()});
-  }
-
-  BatchLayout layout_of(ScenarioBlock block) const {
-    BatchLayout layout;
-    layout.block = block;
-    const int w = width;
-    std::vector<std::size_t> order;
+  // scalar path) and groups the scenarios into units: by (Ts, plant type, rig) in order of
+  // first appearance; inside a group by the disturbance's term counts (stable: ties keep
+  // id order), so a batch's lanes pay for about the same number of sines; then `width` at
+  // a time; the scenarios no lane holds after them, one unit each. A lane's result does
+  // not depend on its batch, so this order is only for speed.
+  void build_units(const BackendOptions& requested) {
+    width = requested.backend == EvaluatorBackend::batch ? resolved_batch_width(requested.batch_width) : 0;
+    if (width <= 0) {
+      width = 0;
+      for (std::size_t i = 0; i < set.scenarios.size(); ++i) unit_scenarios.push_back({i});
+      return;
+    }
+    std::vector<std::size_t> order, scalar_only;
     std::vector<std::size_t> group_of(set.scenarios.size());
     std::vector<std::tuple<double, std::uint32_t, RigSettings>> groups;
-    for (std::size_t i = block.begin; i < block.end; ++i) {
+    for (std::size_t i = 0; i < set.scenarios.size(); ++i) {
       if (!fits_batch_lane(disturbances[i])) {
-        layout.scalar_only.push_back(i);
+        scalar_only.push_back(i);
         continue;
       }
       const std::tuple<double, std::uint32_t, RigSettings> key{set.scenarios[i].Ts, set.scenarios[i].plant.type, options[i].rig};
@@ -225,7 +167,7 @@ struct Evaluator::Impl {
     std::vector<BatchLane> lanes;
     for (std::size_t start = 0; start < order.size();) {
       std::size_t end = start;
-      while (end < order.size() && end - start < static_cast<std::size_t>(w) &&
+      while (end < order.size() && end - start < static_cast<std::size_t>(width) &&
              group_of[order[end]] == group_of[order[start]])
         ++end;
       lanes.clear();
@@ -233,17 +175,13 @@ struct Evaluator::Impl {
                                        order.begin() + static_cast<std::ptrdiff_t>(end));
       for (std::size_t i : members)
         lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i], options[i].measurement_stream});
-      layout.batches.emplace_back(w, lanes);
-      layout.members.push_back(std::move(members));
+      batches.emplace_back(width, lanes);
+      unit_scenarios.push_back(std::move(members));
       start = end;
     }
-    return layout;
+    for (std::size_t i : scalar_only) unit_scenarios.push_back({i});
   }
 
-  // Every scenario's slot, in scenario order. With several ranks each computes its
-  // contiguous block (block_of) and rank 0 places the replies by block: slot i is
-  // scenario i's outcome whichever rank ran it, so every reduction after this sees the
-  // same values in the same order as one process.
   // The controller as the set runs it: the ideal loop measures x exactly.
   ControllerSpec as_run(const ControllerSpec& given) const {
     ControllerSpec c = given;
@@ -251,103 +189,84 @@ struct Evaluator::Impl {
     return c;
   }
 
+  // Every scenario's slot, in scenario order: in one process one TBB task per unit; with
+  // several ranks as a generation of one (run_many).
   std::vector<ScenarioOutcome> run(const ControllerSpec& given, LawKind law) const {
-    const ControllerSpec c = as_run(given);
-    const std::size_t n = set.scenarios.size();
-    std::vector<ScenarioOutcome> slots(n);
-    if (rank_id == 0) {
-      run_block(c, law, {0, n}, slots);
-      return slots;
-    }
-    ByteWriter request;
-    request.put(rank_id);
-    request.put(c);
-    request.put(law);
-    const int ranks = rank_count();
-    const std::vector<std::string> replies = exchange_with_ranks(kEvaluateRequest, request.take(), [&] {
-      const ScenarioBlock mine = block_of(n, 0, ranks);
-      run_block(c, law, mine, std::span(slots).subspan(mine.begin, mine.size()));
-      return std::string();
-    });
-    for (int r = 1; r < ranks; ++r) {
-      const ScenarioBlock block = block_of(n, r, ranks);
-      ByteReader reply(replies[static_cast<std::size_t>(r)]);
-      const auto outcomes = reply.get_vector<ScenarioOutcome>();
-      reply.finish();
-      if (outcomes.size() != block.size())
-        throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
-                        " outcomes for a block of " + std::to_string(block.size()));
-      std::copy(outcomes.begin(), outcomes.end(), slots.begin() + static_cast<std::ptrdiff_t>(block.begin));
-    }
+    if (rank_id != 0) return std::move(run_many({given}, law).front());
+    std::vector<ScenarioOutcome> slots(set.scenarios.size());
+    run_set(as_run(given), law, slots);
     return slots;
   }
 
-  // The pieces of a share (share_of), all in one pool of TBB tasks; piece p's outcomes go
-  // to out[offset_p ...], offset_p the sizes of the pieces before it.
-  void run_share(const std::vector<ControllerSpec>& cs, LawKind law, const std::vector<SharePiece>& pieces,
-                 std::span<ScenarioOutcome> out) const {
-    std::vector<std::size_t> offset(pieces.size() + 1, 0);
-    for (std::size_t p = 0; p < pieces.size(); ++p) offset[p + 1] = offset[p] + pieces[p].block.size();
-    if (out.size() != offset.back()) throw std::logic_error("evaluator: share and its slots differ in size");
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pieces.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t p = r.begin(); p != r.end(); ++p)
-        run_block(cs[pieces[p].candidate], law, pieces[p].block, out.subspan(offset[p], pieces[p].block.size()));
-    });
+  // The units this rank claims, until none is left, for controllers cs (law set): one
+  // claiming loop per thread, so a thread that finishes its chunk claims the next while
+  // the others compute. The reply: per unit its index, then its outcome slots.
+  std::string run_claimed(const std::vector<ControllerSpec>& cs, UnitClaims& claims) const {
+    const std::size_t per_candidate = unit_scenarios.size();
+    const std::size_t loops = thread_limit();
+    std::vector<ByteWriter> parts(loops);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, loops, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t p = range.begin(); p != range.end(); ++p)
+            for (UnitRange claimed = claims.claim(); !claimed.empty(); claimed = claims.claim())
+              for (std::size_t u = claimed.begin; u != claimed.end; ++u) {
+                if (u >= cs.size() * per_candidate) throw std::runtime_error("rank message: unit outside the request");
+                const std::size_t k = u % per_candidate;
+                std::array<ScenarioOutcome, 8> out;
+                const std::span<ScenarioOutcome> slots(out.data(), unit_scenarios[k].size());
+                run_unit(cs[u / per_candidate], k, slots);
+                parts[p].put<std::uint64_t>(u);
+                for (const ScenarioOutcome& o : slots) parts[p].put(o);
+                claims.between_units();
+              }
+        },
+        tbb::simple_partitioner());
+    std::string reply;
+    for (ByteWriter& part : parts) reply += part.take();
+    return reply;
   }
 
   // Every candidate's slots, in scenario order (evaluate_many): in one process the
-  // candidates are tasks whose scenarios are tasks (one pool); with several ranks one
-  // exchange, each rank its share (ManySplit), placed by rank 0 piece by piece. Slot i of
-  // candidate j is the same bits as run(cs[j], law)'s slot i.
+  // candidates are tasks whose units are tasks (one pool); with several ranks one
+  // exchange whose m x (units per candidate) units every rank claims while it runs
+  // (evaluate/rank_distribution.hpp), placed by rank 0 by unit index. Slot i of
+  // candidate j is the same bits as run(cs[j], law)'s slot i, whichever rank ran it.
   std::vector<std::vector<ScenarioOutcome>> run_many(const std::vector<ControllerSpec>& given, LawKind law) const {
     std::vector<ControllerSpec> cs;
-    for (const ControllerSpec& c : given) cs.push_back(as_run(c));
-    const std::size_t n = set.scenarios.size(), m = cs.size();
+    for (const ControllerSpec& c : given) cs.push_back(with_law(as_run(c), law));
+    const std::size_t n = set.scenarios.size(), m = cs.size(), per_candidate = unit_scenarios.size();
     std::vector<std::vector<ScenarioOutcome>> slots(m, std::vector<ScenarioOutcome>(n));
-    const int ranks = rank_count();
     if (rank_id == 0) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = r.begin(); j != r.end(); ++j) run_block(cs[j], law, {0, n}, slots[j]);
+        for (std::size_t j = r.begin(); j != r.end(); ++j) run_set(cs[j], law, slots[j]);
       });
       return slots;
     }
-    const auto R = static_cast<std::size_t>(ranks);
-    const ManySplit split = n >= 8 * R || m < R ? ManySplit::by_scenario : ManySplit::by_candidate;
     ByteWriter request;
     request.put(rank_id);
-    request.put(law);
-    request.put(split);
     request.put_vector(cs);
-    const auto place = [&](int r, const std::vector<ScenarioOutcome>& outcomes) {
-      const std::vector<SharePiece> pieces = share_of(split, m, n, r, ranks);
-      const std::size_t expected = slots_of(pieces);
-      if (outcomes.size() != expected)
-        throw RankError("rank " + std::to_string(r) + " returned " + std::to_string(outcomes.size()) +
-                        " outcomes for a share of " + std::to_string(expected));
-      std::size_t k = 0;
-      for (const SharePiece& piece : pieces) {
-        std::copy_n(outcomes.begin() + static_cast<std::ptrdiff_t>(k), piece.block.size(),
-                    slots[piece.candidate].begin() + static_cast<std::ptrdiff_t>(piece.block.begin));
-        k += piece.block.size();
+    const std::vector<std::string> replies = exchange_with_claims(
+        kEvaluateManyRequest, request.take(), m * per_candidate, [&](UnitClaims& claims) { return run_claimed(cs, claims); });
+    std::vector<bool> placed(m * per_candidate, false);
+    for (std::size_t r = 0; r < replies.size(); ++r) {
+      const auto refuse = [&](const std::string& what) {
+        throw RankError("rank " + std::to_string(r) + " of " + std::to_string(replies.size()) + ": " + what);
+      };
+      ByteReader reply(replies[r]);
+      while (!reply.at_end()) {
+        const auto u = reply.get<std::uint64_t>();
+        if (u >= placed.size() || placed[u]) refuse("unit " + std::to_string(u) + " unknown or returned twice");
+        placed[u] = true;
+        for (std::size_t i : unit_scenarios[u % per_candidate]) slots[u / per_candidate][i] = reply.get<ScenarioOutcome>();
       }
-    };
-    const std::vector<std::string> replies = exchange_with_ranks(kEvaluateManyRequest, request.take(), [&] {
-      const std::vector<SharePiece> pieces = share_of(split, m, n, 0, ranks);
-      std::vector<ScenarioOutcome> mine(slots_of(pieces));
-      run_share(cs, law, pieces, mine);
-      place(0, mine);
-      return std::string();
-    });
-    for (int r = 1; r < ranks; ++r) {
-      ByteReader reply(replies[static_cast<std::size_t>(r)]);
-      const auto outcomes = reply.get_vector<ScenarioOutcome>();
-      reply.finish();
-      place(r, outcomes);
     }
+    if (std::find(placed.begin(), placed.end(), false) != placed.end())
+      throw RankError("evaluator: a unit of the generation came back from no rank");
     return slots;
   }
 
-  // Rank 0 of several: gives every worker a copy of what run_block needs (the resolved
+  // Rank 0 of several: gives every worker a copy of what run_unit needs (the resolved
   // scenarios, their options and disturbances, the nominal model), before any run.
   void share_with_ranks() {
     if (rank_count() == 1 || this_rank() != 0) return;
@@ -355,7 +274,9 @@ struct Evaluator::Impl {
     const std::uint64_t id = g_next_rank_id++;
     w.put(id);
     w.put(nominal);
-    w.put(requested_backend);
+    // The width rank 0 resolved, not the one asked for (0: "the widest"): every rank must
+    // build the same units. A worker whose CPU cannot run it refuses the set up.
+    w.put(BackendOptions{width > 0 ? EvaluatorBackend::batch : EvaluatorBackend::scalar, width});
     w.put_vector(options);
     w.put<std::uint64_t>(set.scenarios.size());
     for (const Scenario& s : set.scenarios) {
@@ -379,12 +300,12 @@ struct Evaluator::Impl {
     }
   }
 
-  // A worker's copy, from share_with_ranks()'s message: only what run_block reads.
+  // A worker's copy, from share_with_ranks()'s message: only what run_unit reads.
   static std::unique_ptr<Impl> from_setup(ByteReader& r, std::uint64_t& id) {
     auto m = std::make_unique<Impl>();
     id = r.get<std::uint64_t>();
     m->nominal = r.get<PlantParams>();
-    m->requested_backend = r.get<BackendOptions>();
+    const auto backend = r.get<BackendOptions>();
     m->options = r.get_vector<SimulationOptions>();
     const auto n = r.get<std::uint64_t>();
     if (n != m->options.size()) throw std::runtime_error("rank message: scenario and option counts differ");
@@ -400,7 +321,11 @@ struct Evaluator::Impl {
       m->disturbances.emplace_back(s.disturbance);
     }
     r.finish();
-    m->build_batches(m->requested_backend, block_of(m->set.scenarios.size(), this_rank(), rank_count()));
+    if (backend.backend == EvaluatorBackend::batch && !batch_width_available(backend.batch_width))
+      throw std::runtime_error("batch width " + std::to_string(backend.batch_width) +
+                               " (rank 0's) is not available on this rank's CPU; give every rank a width all of "
+                               "them run (--batch-width 4: AVX2, 2: SSE2) or --backend scalar");
+    m->build_units(backend);
     return m;
   }
 
@@ -513,10 +438,8 @@ Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Im
                        ", got " + broken->got + " in scenario " + std::to_string(s.id));
     m.options.push_back(o);
   }
-  m.requested_backend = inputs.backend;
+  m.build_units(inputs.backend);
   m.share_with_ranks();  // before the baseline runs below, which are distributed too
-  const std::size_t n = m.set.scenarios.size();
-  m.build_batches(inputs.backend, m.rank_id == 0 ? ScenarioBlock{0, n} : block_of(n, 0, rank_count()));
   if (m.needs_baseline()) {
     std::vector<LawKind> laws = inputs.laws;
     if (m.objective.baseline_law) laws.insert(laws.begin(), *m.objective.baseline_law);
@@ -552,7 +475,7 @@ Evaluation Evaluator::evaluate_baseline(LawKind law) const {
 
 int Evaluator::serve_ranks(RankSession& session) {
   std::map<std::uint64_t, std::unique_ptr<Impl>> copies;  // by rank 0's id
-  return session.serve([&copies](char kind, std::string_view payload) -> std::string {
+  return session.serve([&copies](char kind, std::string_view payload, UnitClaims& claims) -> std::string {
     ByteReader r(payload);
     const auto copy_of = [&copies](std::uint64_t id) -> const Impl& {
       const auto it = copies.find(id);
@@ -566,32 +489,11 @@ int Evaluator::serve_ranks(RankSession& session) {
         copies[id] = std::move(copy);
         return {};
       }
-      case kEvaluateRequest: {
-        const Impl& m = copy_of(r.get<std::uint64_t>());
-        const auto c = r.get<ControllerSpec>();
-        const auto law = r.get<LawKind>();
-        r.finish();
-        const ScenarioBlock block = block_of(m.set.scenarios.size(), this_rank(), rank_count());
-        std::vector<ScenarioOutcome> slots(block.size());
-        m.run_block(c, law, block, slots);
-        ByteWriter w;
-        w.put_vector(slots);
-        return w.take();
-      }
       case kEvaluateManyRequest: {
         const Impl& m = copy_of(r.get<std::uint64_t>());
-        const auto law = r.get<LawKind>();
-        const auto split = r.get<ManySplit>();
         const auto cs = r.get_vector<ControllerSpec>();
         r.finish();
-        if (split != ManySplit::by_scenario && split != ManySplit::by_candidate)
-          throw std::runtime_error("rank message: unknown split of evaluate_many");
-        const std::vector<SharePiece> pieces = share_of(split, cs.size(), m.set.scenarios.size(), this_rank(), rank_count());
-        std::vector<ScenarioOutcome> slots(slots_of(pieces));
-        m.run_share(cs, law, pieces, slots);
-        ByteWriter w;
-        w.put_vector(slots);
-        return w.take();
+        return m.run_claimed(cs, claims);
       }
       case kReleaseRequest: {
         copies.erase(r.get<std::uint64_t>());

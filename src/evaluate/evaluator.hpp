@@ -5,8 +5,10 @@
 // baseline scales computed); evaluate() can then be called many times, from
 // any thread, for any gains (it is const and keeps no state between calls).
 //
-// Parallel by slots: tbb::parallel_for over scenarios writes result i into
-// slot i; aggregates and the cost are reduced afterwards in index order. Random streams
+// Parallel by slots: tbb::parallel_for over the set's units (a batch of the batch
+// backend, or one scenario) writes scenario i's result into slot i; with several MPI
+// ranks the ranks claim the units as they go and rank 0 places each in its slots;
+// aggregates and the cost are reduced afterwards in index order. Random streams
 // come from (seed, scenario id), fixed at construction, never from the thread. Same
 // inputs => byte-identical Evaluation at any thread count (tbb::global_control or the
 // calling task_arena decides the count). Per scenario: no allocation, no I/O.
@@ -79,10 +81,10 @@ class Evaluator {
   Evaluation evaluate(const ControllerSpec& controller, LawKind law) const;
 
   /// evaluate(controllers[j], law) for every j, the same bits, as one pool of work: in
-  /// one process the candidates are TBB tasks whose scenarios are tasks too; with several
-  /// MPI ranks one exchange for all of them, each rank a share (its scenario block of every
-  /// candidate when there are at least 8 scenarios per rank or fewer candidates than
-  /// ranks, else whole candidates, block_of(m, r, ranks)). Thread-safe; throws what
+  /// one process the candidates are TBB tasks whose units (batches, or scenarios) are
+  /// tasks too; with several MPI ranks one exchange for all of them, whose m x units
+  /// (candidate, unit) pairs every thread of every rank claims as it goes
+  /// (evaluate/rank_distribution.hpp: dynamic, guided chunks). Thread-safe; throws what
   /// evaluate() throws.
   std::vector<Evaluation> evaluate_many(const std::vector<ControllerSpec>& controllers, LawKind law) const;
 
@@ -99,10 +101,12 @@ class Evaluator {
   int batch_width() const;
 
   /// Several MPI ranks (evaluate/rank_distribution.hpp): an Evaluator built on rank 0
-  /// gives each worker a copy of its scenarios, and every evaluation (the baseline runs
-  /// at construction included) then runs block_of(n, r, ranks) on rank r, the replies
-  /// placed in scenario order before any reduction, so the Evaluation is the same bits
-  /// as one process's. A worker rank calls serve_ranks() instead of running the program:
+  /// gives each worker a copy of its scenarios and its batch width (rank 0's resolved
+  /// width: a worker whose CPU cannot run it fails the set-up with a message naming
+  /// --batch-width), and every evaluation (the baseline runs at construction included) is
+  /// a generation of one: its units claimed by the ranks while it runs, the replies
+  /// placed in scenario order before any reduction, so the Evaluation is the same bits as
+  /// one process's. A worker rank calls serve_ranks() instead of running the program:
   /// it serves rank 0's evaluators until rank 0 stops it, and returns 0.
   static int serve_ranks(RankSession& session);
 

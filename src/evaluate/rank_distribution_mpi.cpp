@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <cstdint>
@@ -30,13 +31,28 @@ std::mutex g_exchange;  // one exchange at a time (MPI_THREAD_SERIALIZED)
 
 constexpr char kStopRequest = '\0';
 
-// Fixed-size header of a request: kind, rank 0's thread limit (0: each rank's default)
-// and the payload size in bytes.
+// Fixed-size header of a request: kind, rank 0's thread limit (0: each rank's default),
+// the payload size in bytes, the request's work units (0: none to claim) and the threads
+// every rank's first chunks are for (UnitLedger::first_chunks: rank 0's thread count).
 struct RequestHeader {
   std::int64_t kind = 0;
   std::int64_t threads = 0;
   std::int64_t size = 0;
+  std::int64_t units = 0;
+  std::int64_t first_threads = 0;
 };
+constexpr int kHeaderCount = 5;  // int64 fields of RequestHeader
+
+// Point-to-point messages of a request with units (protocol step 2), on MPI_COMM_WORLD,
+// whose collectives never match them.
+constexpr int kClaimTag = 1;  // worker -> 0: {kind (below), the worker's threads}
+constexpr int kGrantTag = 2;  // 0 -> worker: {begin, end} of the units granted, or below
+constexpr std::int64_t kIdleClaim = 1;   // the worker has nothing to do: its home, else another's end
+constexpr std::int64_t kDoneMessage = 2;  // the worker claims no more (its handler ended early)
+constexpr std::int64_t kAheadClaim = 3;  // the worker still computes: its home block only
+// Grants: a non-empty range; {0, 0}: nothing is left anywhere (the worker is counted
+// out); {-1, -1} (an ahead claim only): its home block is empty, claim again when idle.
+constexpr std::int64_t kRetryWhenIdle = -1;
 
 bool launched_by_mpi_launcher() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
@@ -65,13 +81,16 @@ int count_of(std::size_t bytes) {
 // sleeping ranks: one such delay per level). Measured on a one-scenario tune over 2
 // ranks: the idle rank's core at a few per cent instead of 100 %, the tune's wall time
 // within the machine's noise.
-void wait_without_spinning(MPI_Request& request, const char* call) {
+// `spins` lowers the number of tests before the first sleep (rank 0 answering claims
+// after its own work is done: each test takes a core a worker may need).
+void wait_without_spinning(MPI_Request& request, const char* call, MPI_Status* status = MPI_STATUS_IGNORE,
+                           int spins = 256) {
   int done = 0;
   std::chrono::microseconds pause{20};
   for (int tests = 0;; ++tests) {
-    demand_mpi(MPI_Test(&request, &done, MPI_STATUS_IGNORE), call);
+    demand_mpi(MPI_Test(&request, &done, status), call);
     if (done) return;
-    if (tests < 256) continue;
+    if (tests < spins) continue;
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds{250});
   }
@@ -81,7 +100,7 @@ void wait_without_spinning(MPI_Request& request, const char* call) {
 // of a collective's participants; the waiting ranks wait without spinning).
 void broadcast_header(RequestHeader& header) {
   MPI_Request request = MPI_REQUEST_NULL;
-  demand_mpi(MPI_Ibcast(&header, 3, MPI_INT64_T, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast(request header)");
+  demand_mpi(MPI_Ibcast(&header, kHeaderCount, MPI_INT64_T, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast(request header)");
   if (g_rank == 0) demand_mpi(MPI_Wait(&request, MPI_STATUS_IGNORE), "MPI_Wait(request header)");
   else wait_without_spinning(request, "MPI_Test(request header)");
 }
@@ -92,8 +111,9 @@ std::int64_t current_thread_limit() {
   return active == static_cast<std::size_t>(tbb::info::default_concurrency()) ? 0 : static_cast<std::int64_t>(active);
 }
 
-void broadcast_request(char kind, std::string_view payload) {
-  RequestHeader header{kind, current_thread_limit(), static_cast<std::int64_t>(payload.size())};
+void broadcast_request(char kind, std::string_view payload, std::size_t units = 0, std::size_t first_threads = 0) {
+  RequestHeader header{kind, current_thread_limit(), static_cast<std::int64_t>(payload.size()),
+                       static_cast<std::int64_t>(units), static_cast<std::int64_t>(first_threads)};
   broadcast_header(header);
   if (!payload.empty())
     demand_mpi(MPI_Bcast(const_cast<char*>(payload.data()), count_of(payload.size()), MPI_CHAR, 0, MPI_COMM_WORLD),
@@ -137,6 +157,229 @@ std::vector<Reply> gather_replies(const Reply& mine) {
                                                         static_cast<std::size_t>(counts[r]))});
   return replies;
 }
+
+// Rank 0's own part of an exchange: its reply, or the error reply with `failure` set.
+// Isolated: a task of this thread's parallel loops never starts another exchange.
+Reply run_own_part(const std::function<std::string()>& local, std::exception_ptr& failure) {
+  try {
+    detail::throw_if_debug_failure(0);
+    return {true, tbb::this_task_arena::isolate(local)};
+  } catch (const std::exception& e) {
+    failure = std::current_exception();
+    return {false, e.what()};
+  } catch (...) {
+    failure = std::current_exception();
+    return {false, "unknown exception"};
+  }
+}
+
+// Rank 0: every rank's payload in rank order, or rank 0's own failure rethrown, or
+// RankError naming the lowest rank that failed.
+std::vector<std::string> payloads_of(std::vector<Reply> replies, const std::exception_ptr& own_failure) {
+  if (own_failure) std::rethrow_exception(own_failure);
+  std::vector<std::string> out;
+  for (int r = 0; r < g_size; ++r) {
+    if (!replies[r].ok)
+      throw RankError("rank " + std::to_string(r) + " of " + std::to_string(g_size) + ": " + replies[r].bytes);
+    out.push_back(std::move(replies[r].bytes));
+  }
+  return out;
+}
+
+// A worker's claims (protocol step 2), one chunk ahead: a claim message to rank 0 and
+// its grant, and as soon as a grant is taken the claim of the next chunk is sent, so
+// its answer arrives while this rank computes (the rank's threads share the one claim in
+// flight; MPI_THREAD_SERIALIZED: they take turns through the mutex). A claim in flight
+// holds its units for this rank only; with guided chunks the last ones are single
+// units, so a rank finishes at most one unit after it could have. Once a grant is empty
+// nothing more is asked; finish() completes a claim still in flight and tells rank 0
+// the worker is done when it stopped before an empty grant (its handler failed).
+class WorkerClaims : public UnitClaims {
+ public:
+  /// A request without units: every claim is empty and nothing is ever sent.
+  WorkerClaims() = default;
+  /// A request with units: `first` are this rank's first chunks, granted by the ledger's
+  /// construction on rank 0 (UnitLedger::first_chunks), run without a message.
+  WorkerClaims(std::vector<UnitRange> first, std::int64_t threads)
+      : ended_(false), first_(std::move(first)), threads_(threads) {}
+  ~WorkerClaims() override {
+    try {
+      finish();
+    } catch (...) {
+      // MPI failed: the job ends through MPI's error handler.
+    }
+  }
+  WorkerClaims(const WorkerClaims&) = delete;
+  WorkerClaims& operator=(const WorkerClaims&) = delete;
+
+  UnitRange claim() override {
+    std::lock_guard lock(mutex_);
+    if (ended_) return {};
+    if (next_first_ < first_.size()) {
+      if (!in_flight_) send_claim(kAheadClaim);  // what follows, answered while the first chunks run
+      return first_[next_first_++];
+    }
+    if (!in_flight_) send_claim(kIdleClaim);
+    std::optional<UnitRange> range;
+    while (!(range = receive_grant())) send_claim(kIdleClaim);  // home empty: now idle, ask again
+    ended_ = range->empty();
+    if (!ended_) send_claim(kAheadClaim);  // the next chunk's claim, answered while this one runs
+    return *range;
+  }
+
+  void finish() {
+    std::lock_guard lock(mutex_);
+    if (ended_) return;
+    ended_ = true;
+    if (in_flight_) {
+      const std::optional<UnitRange> range = receive_grant();
+      if (range && range->empty()) return;  // rank 0 counted this rank out
+    }
+    const std::int64_t message[2] = {kDoneMessage, 0};
+    demand_mpi(MPI_Send(message, 2, MPI_INT64_T, 0, kClaimTag, MPI_COMM_WORLD), "MPI_Send(done)");
+  }
+
+ private:
+  void send_claim(std::int64_t kind) {
+    message_[0] = kind;
+    message_[1] = threads_;
+    demand_mpi(MPI_Send(message_, 2, MPI_INT64_T, 0, kClaimTag, MPI_COMM_WORLD), "MPI_Send(claim)");
+    demand_mpi(MPI_Irecv(grant_, 2, MPI_INT64_T, 0, kGrantTag, MPI_COMM_WORLD, &request_), "MPI_Irecv(grant)");
+    in_flight_ = true;
+  }
+  // The answer to the claim in flight: a range (empty: none left), or nothing for "claim
+  // again when idle".
+  std::optional<UnitRange> receive_grant() {
+    wait_without_spinning(request_, "MPI_Test(grant)");
+    in_flight_ = false;
+    if (grant_[0] == kRetryWhenIdle && grant_[1] == kRetryWhenIdle) return std::nullopt;
+    if (grant_[0] < 0 || grant_[1] < grant_[0]) throw std::runtime_error("rank message: malformed grant of units");
+    return UnitRange{static_cast<std::size_t>(grant_[0]), static_cast<std::size_t>(grant_[1])};
+  }
+
+  std::mutex mutex_;
+  bool ended_ = true;
+  bool in_flight_ = false;
+  std::vector<UnitRange> first_;
+  std::size_t next_first_ = 0;
+  std::int64_t threads_ = 1;
+  std::int64_t message_[2] = {0, 0};
+  std::int64_t grant_[2] = {0, 0};
+  MPI_Request request_ = MPI_REQUEST_NULL;
+};
+
+// Rank 0's claims: its own threads take from the ledger directly. The workers' claims
+// are answered by whichever thread of rank 0 gets to them first: an answering thread of
+// its own while rank 0 computes (answer_while_computing: tests, sleeping 20 us doubling
+// to 1 ms between tests while none arrives), rank 0's computing threads between two of
+// their units and at each claim, and, once rank 0's part is done, the calling thread
+// (serve_rest, until every worker has had an empty range or said it is done; hand_over
+// wakes the answering thread so that it ends at once rather than at its next test).
+// The computing threads cover a machine whose cores all compute, where the answering
+// thread, once asleep, waits for a time slice (on 2 busy cores: milliseconds); the
+// answering thread covers a rank 0 whose units are long while a worker's are short (the
+// worker would otherwise hear from rank 0 once per unit). Measured on 2 cores (docs/
+// cluster.md): without the answering thread a worker with short units got one chunk per
+// unit of rank 0; with its sleep capped at 250 us instead of 1 ms, and without the hand
+// over (the join waited for its sleep), a balanced tune was 5-14 % slower than blocks.
+// Whoever holds the mutex answers (MPI_THREAD_SERIALIZED); the others go on.
+class RankZeroClaims : public UnitClaims {
+ public:
+  // A request without units: the workers never claim, so no worker is open.
+  RankZeroClaims(UnitLedger& ledger, std::size_t threads)
+      : ledger_(ledger), threads_(threads), open_(ledger.total() > 0 ? g_size - 1 : 0) {
+    if (open_ > 0) post_receive();
+  }
+  RankZeroClaims(const RankZeroClaims&) = delete;
+  RankZeroClaims& operator=(const RankZeroClaims&) = delete;
+
+  UnitRange claim() override {
+    answer_arrived();
+    return ledger_.take(0, threads_);
+  }
+  void between_units() override { answer_arrived(); }
+
+  /// The answering thread's loop: answers claims, sleeping 20 us doubling to 1 ms between
+  /// tests while none arrives, until every worker is done or hand_over() is called.
+  void answer_while_computing() {
+    std::unique_lock lock(mutex_);
+    std::chrono::microseconds pause{20};
+    while (open_ > 0 && !handed_over_) {
+      if (answer_arrived_locked()) pause = std::chrono::microseconds{20};
+      if (open_ == 0) break;
+      woken_.wait_for(lock, pause, [this] { return handed_over_; });
+      pause = std::min(pause * 2, std::chrono::microseconds{1000});
+    }
+  }
+  /// Rank 0's own part is over: wakes the answering thread, which returns at once.
+  void hand_over() {
+    {
+      std::lock_guard lock(mutex_);
+      handed_over_ = true;
+    }
+    woken_.notify_all();
+  }
+  /// The calling thread answers every claim still to come (after hand_over and the join).
+  void serve_rest() {
+    std::lock_guard lock(mutex_);
+    while (open_ > 0) {
+      wait_without_spinning(request_, "MPI_Test(claim)", &status_, 16);
+      answer();
+    }
+  }
+
+ private:
+  void post_receive() {
+    demand_mpi(MPI_Irecv(message_, 2, MPI_INT64_T, MPI_ANY_SOURCE, kClaimTag, MPI_COMM_WORLD, &request_),
+               "MPI_Irecv(claim)");
+  }
+  void answer_arrived() {
+    std::unique_lock lock(mutex_, std::try_to_lock);
+    if (lock.owns_lock()) answer_arrived_locked();  // else another thread is answering
+  }
+  // Answers every claim that has arrived; true when there was one.
+  bool answer_arrived_locked() {
+    bool any = false;
+    int arrived = 0;
+    while (open_ > 0) {
+      demand_mpi(MPI_Test(&request_, &arrived, &status_), "MPI_Test(claim)");
+      if (!arrived) break;
+      answer();
+      any = true;
+    }
+    return any;
+  }
+  // The claim in message_ (from status_.MPI_SOURCE) has arrived: grant it, or count the
+  // worker out; then wait for the next one while a worker is still open.
+  void answer() {
+    if (message_[0] == kDoneMessage) {
+      --open_;
+    } else {
+      const std::size_t threads = message_[1] > 0 ? static_cast<std::size_t>(message_[1]) : 1;
+      const bool ahead = message_[0] == kAheadClaim;
+      const UnitRange range = ahead ? ledger_.take_home(status_.MPI_SOURCE, threads) : ledger_.take(status_.MPI_SOURCE, threads);
+      std::int64_t grant[2] = {static_cast<std::int64_t>(range.begin), static_cast<std::int64_t>(range.end)};
+      if (range.empty() && ahead && !ledger_.exhausted()) {
+        grant[0] = grant[1] = kRetryWhenIdle;
+      } else if (range.empty()) {
+        --open_;
+        grant[0] = grant[1] = 0;
+      }
+      demand_mpi(MPI_Send(grant, 2, MPI_INT64_T, status_.MPI_SOURCE, kGrantTag, MPI_COMM_WORLD), "MPI_Send(grant)");
+    }
+    if (open_ > 0) post_receive();
+  }
+
+  UnitLedger& ledger_;
+  std::size_t threads_;
+  std::mutex mutex_;
+  std::condition_variable woken_;
+  bool handed_over_ = false;
+  int open_;  // workers that may still claim
+  std::int64_t message_[2] = {0, 0};
+  MPI_Request request_ = MPI_REQUEST_NULL;
+  MPI_Status status_{};
+};
 
 }  // namespace
 
@@ -188,16 +431,27 @@ int RankSession::serve(const RequestHandler& handler) {
     if (!payload.empty())
       demand_mpi(MPI_Bcast(payload.data(), count_of(payload.size()), MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast(request)");
     Reply reply;
+    std::optional<WorkerClaims> claims;
     try {
-      detail::throw_if_debug_failure(g_rank);
       std::optional<tbb::global_control> threads;
       if (header.threads > 0)
         threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(header.threads));
-      reply.bytes = handler(static_cast<char>(header.kind), payload);
+      if (header.units > 0)
+        claims.emplace(UnitLedger::first_chunks(static_cast<std::size_t>(header.units), g_rank, g_size,
+                                                static_cast<std::size_t>(std::max<std::int64_t>(header.first_threads, 1))),
+                       static_cast<std::int64_t>(thread_limit()));
+      else
+        claims.emplace();
+      detail::throw_if_debug_failure(g_rank);
+      reply.bytes = handler(static_cast<char>(header.kind), payload, *claims);
     } catch (const std::exception& e) {
       reply = {false, e.what()};
     } catch (...) {
       reply = {false, "unknown exception"};
+    }
+    if (header.units > 0) {  // rank 0 must hear from this rank before the gather
+      if (!claims) claims.emplace(std::vector<UnitRange>{}, 1);
+      claims->finish();
     }
     gather_replies(reply);
   }
@@ -212,28 +466,44 @@ std::vector<std::string> exchange_with_ranks(char kind, std::string_view payload
   if (kind == kStopRequest) throw std::invalid_argument("exchange_with_ranks: kind 0 is the stop request");
   std::lock_guard lock(g_exchange);
   broadcast_request(kind, payload);
-  Reply mine;
   std::exception_ptr own_failure;
-  try {
+  const Reply mine = run_own_part(local, own_failure);
+  return payloads_of(gather_replies(mine), own_failure);  // rank 0 always takes part in the gather
+}
+
+std::vector<std::string> exchange_with_claims(char kind, std::string_view payload, std::size_t units,
+                                              const std::function<std::string(UnitClaims&)>& local) {
+  const std::size_t threads = thread_limit();
+  UnitLedger ledger(units, g_size, threads);
+  if (g_size == 1) {
     detail::throw_if_debug_failure(0);
-    // Isolated: a task of this thread's parallel_for never starts another exchange.
-    mine.bytes = tbb::this_task_arena::isolate(local);
-  } catch (const std::exception& e) {
-    own_failure = std::current_exception();
-    mine = {false, e.what()};
-  } catch (...) {
-    own_failure = std::current_exception();
-    mine = {false, "unknown exception"};
+    LedgerClaims claims(ledger, 0, threads);
+    return {local(claims)};
   }
-  std::vector<Reply> replies = gather_replies(mine);  // rank 0 always takes part
-  if (own_failure) std::rethrow_exception(own_failure);
-  std::vector<std::string> out;
-  for (int r = 0; r < g_size; ++r) {
-    if (!replies[r].ok)
-      throw RankError("rank " + std::to_string(r) + " of " + std::to_string(g_size) + ": " + replies[r].bytes);
-    out.push_back(std::move(replies[r].bytes));
-  }
-  return out;
+  if (kind == kStopRequest) throw std::invalid_argument("exchange_with_claims: kind 0 is the stop request");
+  std::lock_guard lock(g_exchange);
+  broadcast_request(kind, payload, units, threads);  // the workers' first chunks are for `threads`
+  // Rank 0's threads and its answering thread take turns at MPI through the claims' mutex
+  // (the exchange's lock keeps every other exchange out). No units: the workers claim
+  // nothing and send nothing, and no answering thread is needed.
+  std::exception_ptr own_failure, answer_failure;
+  RankZeroClaims claims(ledger, threads);
+  std::thread answering;
+  if (units > 0)
+    answering = std::thread([&] {
+      try {
+        claims.answer_while_computing();
+      } catch (...) {
+        answer_failure = std::current_exception();
+      }
+    });
+  const Reply mine = run_own_part([&] { return local(claims); }, own_failure);
+  if (own_failure) ledger.close();  // the workers' further claims get nothing to do
+  claims.hand_over();
+  if (answering.joinable()) answering.join();
+  if (!answer_failure) claims.serve_rest();  // until every worker has had its empty range or said it is done
+  if (answer_failure) std::rethrow_exception(answer_failure);  // MPI failed: no gather possible
+  return payloads_of(gather_replies(mine), own_failure);
 }
 
 }  // namespace smctune

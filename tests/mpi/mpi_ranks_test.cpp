@@ -228,6 +228,48 @@ TEST_CASE("mpirun evaluate: 2 and 3 ranks give one process's bytes", "[mpi][eval
   fs::remove_all(dir);
 }
 
+// Units of unequal cost in index order (the claims balance them; docs/cluster.md): 40
+// scenarios, the first 20 kicked off balance at once (they fall within about half a
+// second), the last 20 over the whole horizon; with the scalar backend 40 units, with
+// the batch backend 5 or 10.
+const std::string kKick = "kick = [{ type = \"step\", value = 1000.0, t_step = 0.1 }]\n";
+const std::string kUnequalSet = R"([[scenarios.sets.unequal]]
+disturbance = ["kick", "none"]
+[[scenarios.sets.unequal]]
+x1_deg = { from = -38.0, to = 38.0, step = 4.0 }
+)";
+
+TEST_CASE("mpirun evaluate: units of unequal cost over 2 and 3 ranks, both backends, give one process's bytes",
+          "[mpi][evaluate][balance]") {
+  const std::string dir = test::temporary_directory("mpi-unequal");
+  std::string study = kStudy;
+  study.insert(study.find("[[scenarios.sets.four]]"), kUnequalSet);
+  study.insert(study.find("none = []"), kKick);
+  test::write_text(dir + "/s.toml", study + kStages);
+  for (const std::string backend : {"batch", "scalar"}) {
+    INFO("backend " << backend);
+    const std::string args =
+        "evaluate '" + dir + "/s.toml' --scenarios unequal --backend " + backend + " --no-report --json --out '" + dir;
+    const auto one = test::run_cli(args + "/one-" + backend + "' --threads 1");
+    INFO(one.err);
+    REQUIRE(one.exit_code == 0);
+    for (const auto& evaluation : nlohmann::json::parse(one.out)["evaluations"]) {
+      CHECK(evaluation["scenarios"].get<int>() == 40);
+      CHECK(evaluation["failures"].get<int>() == 20);  // the kicked half falls, the other runs to the end
+    }
+    for (const auto& [ranks, threads] : {std::pair{2, 1}, std::pair{3, 2}}) {
+      INFO(ranks << " ranks x " << threads << " threads");
+      const std::string out = "/ranks" + std::to_string(ranks) + "-" + backend;
+      const auto many = run_ranks(ranks, args + out + "' --threads " + std::to_string(threads));
+      INFO(many.err);
+      REQUIRE(many.exit_code == 0);
+      CHECK(json_without_provenance(many.out) == json_without_provenance(one.out));
+      CHECK(expect_same_tree(dir + "/one-" + backend, dir + out) == 3);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("mpirun tune: 2 ranks give one process's bytes", "[mpi][tune]") {
   const std::string dir = test::temporary_directory("mpi-tune");
   test::write_text(dir + "/s.toml", kStudy + kStages);
