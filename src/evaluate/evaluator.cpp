@@ -11,6 +11,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
+#include <tbb/task_group.h>
 
 #include "evaluate/byte_wire.hpp"
 #include "evaluate/rank_distribution.hpp"
@@ -25,6 +26,7 @@ namespace {
 // Requests of the rank protocol (evaluate/rank_distribution.hpp).
 constexpr char kSetUpRequest = 'S';    // {id, nominal, backend, per-scenario options, plant, x0, terms}
 constexpr char kReleaseRequest = 'R';   // {id}
+constexpr char kWidthsRequest = 'W';    // {} -> the batch widths this rank's CPU runs
 // {id, law, controllers}; units: (candidate j, unit k) as j * units per candidate + k, each
 // claimed by one rank; the reply: per claimed unit its index, then its scenarios' outcome
 // slots in the unit's order.
@@ -36,6 +38,31 @@ static_assert(std::is_trivially_copyable_v<SimulationOptions>);
 static_assert(std::is_trivially_copyable_v<BackendOptions>);
 
 std::uint64_t g_next_rank_id = 1;  // rank 0 only; used under the exchange's serialisation
+
+std::string widths_reply() {
+  ByteWriter w;
+  w.put_vector(available_batch_widths());
+  return w.take();
+}
+
+// Several ranks, the batch width left to the machines (0): the widest width every rank
+// runs, asked of the ranks once per run (0 when they share none: the scalar path). Every
+// rank must build the same units; widths 8 and 4 give the same bits
+// (docs/batch-backend.md), so a cluster of AVX-512 and AVX2 nodes runs at 4 with the
+// bits of 8.
+int common_batch_width() {
+  static const int width = [] {
+    std::vector<int> common = available_batch_widths();  // widest first
+    for (const std::string& reply : exchange_with_ranks(kWidthsRequest, {}, widths_reply)) {
+      ByteReader r(reply);
+      const auto theirs = r.get_vector<int>();
+      r.finish();
+      std::erase_if(common, [&](int w) { return std::find(theirs.begin(), theirs.end(), w) == theirs.end(); });
+    }
+    return common.empty() ? 0 : common.front();
+  }();
+  return width;
+}
 
 }  // namespace
 
@@ -208,8 +235,11 @@ struct Evaluator::Impl {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, loops, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
+          // A thread stops claiming once another has failed (its exception cancels the
+          // loop): the rank's reply is then the error, and its last claims were in vain.
           for (std::size_t p = range.begin(); p != range.end(); ++p)
-            for (UnitRange claimed = claims.claim(); !claimed.empty(); claimed = claims.claim())
+            for (UnitRange claimed = claims.claim(); !claimed.empty() && !tbb::is_current_task_group_canceling();
+                 claimed = claims.claim())
               for (std::size_t u = claimed.begin; u != claimed.end; ++u) {
                 if (u >= cs.size() * per_candidate) throw std::runtime_error("rank message: unit outside the request");
                 const std::size_t k = u % per_candidate;
@@ -274,8 +304,9 @@ struct Evaluator::Impl {
     const std::uint64_t id = g_next_rank_id++;
     w.put(id);
     w.put(nominal);
-    // The width rank 0 resolved, not the one asked for (0: "the widest"): every rank must
-    // build the same units. A worker whose CPU cannot run it refuses the set up.
+    // The width rank 0 resolved (0 asked: the widest every rank runs, common_batch_width),
+    // not the one asked for: every rank must build the same units. A worker whose CPU
+    // cannot run an explicit --batch-width refuses the set up.
     w.put(BackendOptions{width > 0 ? EvaluatorBackend::batch : EvaluatorBackend::scalar, width});
     w.put_vector(options);
     w.put<std::uint64_t>(set.scenarios.size());
@@ -438,7 +469,12 @@ Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Im
                        ", got " + broken->got + " in scenario " + std::to_string(s.id));
     m.options.push_back(o);
   }
-  m.build_units(inputs.backend);
+  BackendOptions backend = inputs.backend;
+  if (rank_count() > 1 && backend.backend == EvaluatorBackend::batch && backend.batch_width == 0) {
+    const int common = common_batch_width();
+    backend = common > 0 ? BackendOptions{EvaluatorBackend::batch, common} : BackendOptions{EvaluatorBackend::scalar, 0};
+  }
+  m.build_units(backend);
   m.share_with_ranks();  // before the baseline runs below, which are distributed too
   if (m.needs_baseline()) {
     std::vector<LawKind> laws = inputs.laws;
@@ -494,6 +530,10 @@ int Evaluator::serve_ranks(RankSession& session) {
         const auto cs = r.get_vector<ControllerSpec>();
         r.finish();
         return m.run_claimed(cs, claims);
+      }
+      case kWidthsRequest: {
+        r.finish();
+        return widths_reply();
       }
       case kReleaseRequest: {
         copies.erase(r.get<std::uint64_t>());

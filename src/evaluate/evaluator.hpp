@@ -101,9 +101,9 @@ class Evaluator {
   int batch_width() const;
 
   /// Several MPI ranks (evaluate/rank_distribution.hpp): an Evaluator built on rank 0
-  /// gives each worker a copy of its scenarios and its batch width (rank 0's resolved
-  /// width: a worker whose CPU cannot run it fails the set-up with a message naming
-  /// --batch-width), and every evaluation (the baseline runs at construction included) is
+  /// gives each worker a copy of its scenarios and its batch width (width 0 asked: the
+  /// widest every rank runs; an explicit width a worker's CPU cannot run fails the set-up
+  /// with a message naming --batch-width), and every evaluation (the baseline runs at construction included) is
   /// a generation of one: its units claimed by the ranks while it runs, the replies
   /// placed in scenario order before any reduction, so the Evaluation is the same bits as
   /// one process's. A worker rank calls serve_ranks() instead of running the program:

@@ -98,26 +98,44 @@ std::size_t thread_limit() {
   return std::max<std::size_t>(1, std::min(arena, allowed));
 }
 
+namespace {
+constexpr const char* kDebugFailureVariables[] = {"SMCTUNE_DEBUG_FAIL_RANK", "SMCTUNE_DEBUG_FAIL_CLAIM"};
+
+// True when the debug variable `name` is set to exactly `rank`.
+bool debug_variable_names(const char* name, int rank) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return false;
+  char* end = nullptr;
+  const long failing = std::strtol(value, &end, 10);
+  return *end == '\0' && failing == rank;
+}
+}  // namespace
+
 void check_debug_failure_option() {
-  const char* value = std::getenv("SMCTUNE_DEBUG_FAIL_RANK");
-  if (value == nullptr || *value == '\0') return;
-  const char* end = value + std::strlen(value);
-  long rank = -1;
-  const auto [stop, error] = std::from_chars(value, end, rank);
-  if (error != std::errc() || stop != end || rank < 0 || rank >= rank_count())
-    throw StudyError(std::string("SMCTUNE_DEBUG_FAIL_RANK=") + value + ": rule an integer rank 0 <= R < N (N = " +
-                     std::to_string(rank_count()) + ", the ranks of this run), got '" + value + "'");
+  for (const char* name : kDebugFailureVariables) {
+    const char* value = std::getenv(name);
+    if (value == nullptr || *value == '\0') continue;
+    const char* end = value + std::strlen(value);
+    long rank = -1;
+    const auto [stop, error] = std::from_chars(value, end, rank);
+    if (error != std::errc() || stop != end || rank < 0 || rank >= rank_count())
+      throw StudyError(std::string(name) + "=" + value + ": rule an integer rank 0 <= R < N (N = " +
+                       std::to_string(rank_count()) + ", the ranks of this run), got '" + value + "'");
+  }
 }
 
 namespace detail {
 
 void throw_if_debug_failure(int rank) {
-  const char* value = std::getenv("SMCTUNE_DEBUG_FAIL_RANK");
-  if (value == nullptr || *value == '\0') return;
-  char* end = nullptr;
-  const long failing = std::strtol(value, &end, 10);
-  if (*end == '\0' && failing == rank)
-    throw std::runtime_error("injected failure on rank " + std::to_string(rank) + " (SMCTUNE_DEBUG_FAIL_RANK=" + value + ")");
+  if (debug_variable_names("SMCTUNE_DEBUG_FAIL_RANK", rank))
+    throw std::runtime_error("injected failure on rank " + std::to_string(rank) + " (SMCTUNE_DEBUG_FAIL_RANK=" +
+                             std::getenv("SMCTUNE_DEBUG_FAIL_RANK") + ")");
+}
+
+void throw_if_debug_claim_failure(int rank, std::size_t claims_so_far) {
+  if (claims_so_far == 1 && debug_variable_names("SMCTUNE_DEBUG_FAIL_CLAIM", rank))
+    throw std::runtime_error("injected failure in a claim on rank " + std::to_string(rank) +
+                             " (SMCTUNE_DEBUG_FAIL_CLAIM=" + std::getenv("SMCTUNE_DEBUG_FAIL_CLAIM") + ")");
 }
 
 }  // namespace detail

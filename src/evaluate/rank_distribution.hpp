@@ -17,8 +17,10 @@
 //      block first, then the back of the fullest block). Rank 0's threads take from it
 //      directly. A worker starts on its first chunks, which the header lets it compute
 //      (UnitLedger::first_chunks; the ledger counts them as granted), and claims more by
-//      a point-to-point message to rank 0 (tag 1: {claim or done, threads}; rank 0
-//      answers on tag 2 with the range, empty once every unit is out), one chunk ahead:
+//      a point-to-point message to rank 0 (tag 1: {kind, threads}, the kind an idle
+//      claim, a claim ahead of need or "done"; rank 0 answers on tag 2 with the range,
+//      with "claim again when idle" for a claim ahead that its home block cannot serve,
+//      or empty: nothing this rank may take is left), one chunk ahead:
 //      the next claim goes out as soon as a chunk is taken, so its answer arrives while
 //      the worker computes. On rank 0 an answering thread (sleeping between tests like a
 //      waiting worker) and its computing threads between two units answer the claims,
@@ -30,7 +32,9 @@
 //      error message).
 // Ranks of equal speed run their home blocks, as a static split would; a slower rank (a
 // busier node, scenarios that run the whole horizon while others fell early) is relieved
-// of the end of its block by the ranks that finished, so the ranks finish together.
+// of what it has not yet claimed of its block by the ranks that finished. What a rank
+// has claimed stays its own: its current chunk and the one claimed ahead, each about a
+// quarter of what was left of its block when claimed (docs/cluster.md gives the bound).
 // Which rank ran a unit never changes its outcome: the evaluator places every unit's
 // slots by the unit's index.
 // Rank 0 then rethrows the first failure (lowest rank) as RankError; the workers stay
@@ -48,10 +52,12 @@
 // PMIX_RANK, PMI_RANK or PMI_SIZE in the environment), there is one rank and
 // exchange_with_ranks() is a call of `local`.
 //
-// Debug option (documented in docs/cluster.md): the environment variable
-// SMCTUNE_DEBUG_FAIL_RANK=r makes rank r throw instead of handling any request, to test
-// that a failing rank ends the run with its message; a value that is not a rank of the
-// run (not an integer, negative, >= the number of ranks) is refused at the start
+// Debug options (documented in docs/cluster.md): the environment variable
+// SMCTUNE_DEBUG_FAIL_RANK=r makes rank r throw instead of handling any request, and
+// SMCTUNE_DEBUG_FAIL_CLAIM=r makes rank r throw at its second claim of a request with
+// units (its first chunk run, a worker's next claim in flight), to test that a failing
+// rank ends the run with its message; a value that is not a rank of the run (not an
+// integer, negative, >= the number of ranks) is refused at the start
 // (check_debug_failure_option, exit code 2), never ignored.
 #include <cstddef>
 #include <functional>
@@ -83,8 +89,10 @@ std::size_t guided_chunk(std::size_t remaining, std::size_t claimants);
 class UnitClaims {
  public:
   virtual ~UnitClaims() = default;
-  /// The next unclaimed units for the calling thread; empty once every unit is claimed
-  /// (and at every later call). Throws (a worker: MPI failure) without losing units.
+  /// The next units for the calling thread; empty once nothing this rank may take is left
+  /// (and at every later call). Throws on an MPI failure (and for the debug option
+  /// SMCTUNE_DEBUG_FAIL_CLAIM); the units a failing rank held are then lost, and its
+  /// error reply ends the request.
   virtual UnitRange claim() = 0;
   /// Called by a claiming thread after each unit it ran: a chance to answer other ranks'
   /// claims (rank 0). Default: nothing.
@@ -101,13 +109,14 @@ class UnitClaims {
 /// rank 0 in the instant after its broadcast, when a worker with nothing of its own would
 /// take rank 0's one unit and run it later than rank 0 would), and where
 /// every rank runs at the same speed each runs its own block and nothing moves (what a
-/// static split would do, without its wait for the slowest). Empty once every block is.
-/// close() hands out nothing more (rank 0 failed: the rest would be wasted).
+/// static split would do, without its wait for the slowest). Empty once nothing the rank
+/// may take is left (every block empty, or only a block not yet begun, whose rank is about
+/// to start on it). close() hands out nothing more (rank 0 failed: the rest would be wasted).
 ///
 /// Every rank r > 0 starts with its first chunks already granted: first_chunks(total, r,
 /// ranks, first_threads), the chunks its `first_threads` threads would claim first, which
-/// the rank computes itself from the request header, so it starts without waiting for an
-/// answer (rank 0 answers claims only between its own units).
+/// the rank computes itself from the request header, so it starts without waiting for
+/// the answer to a claim.
 class UnitLedger {
  public:
   UnitLedger(std::size_t total, int ranks, std::size_t first_threads = 0);
@@ -194,10 +203,10 @@ class RankSession {
 std::vector<std::string> exchange_with_ranks(char kind, std::string_view payload,
                                              const std::function<std::string()>& local);
 
-/// Refuses, with StudyError "SMCTUNE_DEBUG_FAIL_RANK=<v>: rule an integer rank
-/// 0 <= R < N (N = <ranks>, the ranks of this run), got '<v>'", a debug value that names
-/// no rank of this run; nothing when it is unset or empty. main calls it on rank 0 before
-/// the verb runs.
+/// Refuses, with StudyError "<VARIABLE>=<v>: rule an integer rank 0 <= R < N (N =
+/// <ranks>, the ranks of this run), got '<v>'", a value of SMCTUNE_DEBUG_FAIL_RANK or
+/// SMCTUNE_DEBUG_FAIL_CLAIM that names no rank of this run; nothing when unset or empty.
+/// main calls it on rank 0 before the verb runs.
 void check_debug_failure_option();
 
 /// Rank 0: as exchange_with_ranks, for a request of `units` work units shared out at run
@@ -214,6 +223,10 @@ std::size_t thread_limit();
 namespace detail {
 /// Throws std::runtime_error when SMCTUNE_DEBUG_FAIL_RANK names `rank` (debug option).
 void throw_if_debug_failure(int rank);
+/// Throws std::runtime_error at the second claim of a request (claims_so_far == 1: its
+/// first chunk run, a worker's next claim in flight) when SMCTUNE_DEBUG_FAIL_CLAIM names
+/// `rank` (debug option: a failure in the middle of the claims).
+void throw_if_debug_claim_failure(int rank, std::size_t claims_so_far);
 }  // namespace detail
 
 }  // namespace smctune

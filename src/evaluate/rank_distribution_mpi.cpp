@@ -4,6 +4,7 @@
 #include "evaluate/rank_distribution.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <climits>
 #include <condition_variable>
@@ -189,9 +190,10 @@ std::vector<std::string> payloads_of(std::vector<Reply> replies, const std::exce
 // A worker's claims (protocol step 2), one chunk ahead: a claim message to rank 0 and
 // its grant, and as soon as a grant is taken the claim of the next chunk is sent, so
 // its answer arrives while this rank computes (the rank's threads share the one claim in
-// flight; MPI_THREAD_SERIALIZED: they take turns through the mutex). A claim in flight
-// holds its units for this rank only; with guided chunks the last ones are single
-// units, so a rank finishes at most one unit after it could have. Once a grant is empty
+// flight; MPI_THREAD_SERIALIZED: they take turns through the mutex). A claim ahead of
+// need takes only this rank's own home block (rank 0 answers "claim again when idle"
+// once it is empty), so no unit of a busy rank moves to one that is still busy; a
+// worker with nothing to run claims as idle and may take another's. Once a grant is empty
 // nothing more is asked; finish() completes a claim still in flight and tells rank 0
 // the worker is done when it stopped before an empty grant (its handler failed).
 class WorkerClaims : public UnitClaims {
@@ -215,6 +217,7 @@ class WorkerClaims : public UnitClaims {
   UnitRange claim() override {
     std::lock_guard lock(mutex_);
     if (ended_) return {};
+    detail::throw_if_debug_claim_failure(g_rank, claims_++);
     if (next_first_ < first_.size()) {
       if (!in_flight_) send_claim(kAheadClaim);  // what follows, answered while the first chunks run
       return first_[next_first_++];
@@ -262,6 +265,7 @@ class WorkerClaims : public UnitClaims {
   bool in_flight_ = false;
   std::vector<UnitRange> first_;
   std::size_t next_first_ = 0;
+  std::size_t claims_ = 0;  // calls of claim(), for the debug option
   std::int64_t threads_ = 1;
   std::int64_t message_[2] = {0, 0};
   std::int64_t grant_[2] = {0, 0};
@@ -295,6 +299,7 @@ class RankZeroClaims : public UnitClaims {
 
   UnitRange claim() override {
     answer_arrived();
+    detail::throw_if_debug_claim_failure(0, claims_++);
     return ledger_.take(0, threads_);
   }
   void between_units() override { answer_arrived(); }
@@ -375,6 +380,7 @@ class RankZeroClaims : public UnitClaims {
   std::mutex mutex_;
   std::condition_variable woken_;
   bool handed_over_ = false;
+  std::atomic<std::size_t> claims_{0};  // calls of claim(), for the debug option
   int open_;  // workers that may still claim
   std::int64_t message_[2] = {0, 0};
   MPI_Request request_ = MPI_REQUEST_NULL;
@@ -486,23 +492,38 @@ std::vector<std::string> exchange_with_claims(char kind, std::string_view payloa
   // Rank 0's threads and its answering thread take turns at MPI through the claims' mutex
   // (the exchange's lock keeps every other exchange out). No units: the workers claim
   // nothing and send nothing, and no answering thread is needed.
-  std::exception_ptr own_failure, answer_failure;
+  std::exception_ptr own_failure;
   RankZeroClaims claims(ledger, threads);
   std::thread answering;
-  if (units > 0)
-    answering = std::thread([&] {
-      try {
-        claims.answer_while_computing();
-      } catch (...) {
-        answer_failure = std::current_exception();
-      }
-    });
+  // After the broadcast the workers wait for grants and for the gather: a failure of the
+  // protocol itself (an MPI error, no thread to be had) cannot be handed back to the
+  // optimiser without leaving them out of step, so it ends the job (MPI_Abort, the
+  // message on stderr) rather than hang it. A failure of rank 0's own part is a reply.
+  const auto abort_job = [](const char* what) {
+    std::fprintf(stderr, "smctune: error: rank 0: %s; ending every rank\n", what);
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  };
+  try {
+    if (units > 0)
+      answering = std::thread([&] {
+        try {
+          claims.answer_while_computing();
+        } catch (const std::exception& e) {
+          abort_job(e.what());
+        }
+      });
+  } catch (const std::exception& e) {
+    abort_job(e.what());
+  }
   const Reply mine = run_own_part([&] { return local(claims); }, own_failure);
   if (own_failure) ledger.close();  // the workers' further claims get nothing to do
   claims.hand_over();
   if (answering.joinable()) answering.join();
-  if (!answer_failure) claims.serve_rest();  // until every worker has had its empty range or said it is done
-  if (answer_failure) std::rethrow_exception(answer_failure);  // MPI failed: no gather possible
+  try {
+    claims.serve_rest();  // until every worker has had its empty range or said it is done
+  } catch (const std::exception& e) {
+    abort_job(e.what());
+  }
   return payloads_of(gather_replies(mine), own_failure);
 }
 

@@ -253,4 +253,15 @@ TEST_CASE("without mpirun: one rank, an exchange is a call of local", "[ranks]")
   CHECK_NOTHROW(check_debug_failure_option());
   ::unsetenv("SMCTUNE_DEBUG_FAIL_RANK");
   CHECK_NOTHROW(check_debug_failure_option());
+  // The claim failure: refused the same way; with 0, thrown at the second claim only.
+  ::setenv("SMCTUNE_DEBUG_FAIL_CLAIM", "1", 1);
+  CHECK_THROWS_WITH(check_debug_failure_option(), Catch::Contains("SMCTUNE_DEBUG_FAIL_CLAIM=1: rule an integer rank"));
+  ::setenv("SMCTUNE_DEBUG_FAIL_CLAIM", "0", 1);
+  CHECK_NOTHROW(check_debug_failure_option());
+  CHECK_NOTHROW(detail::throw_if_debug_claim_failure(0, 0));
+  CHECK_THROWS_WITH(detail::throw_if_debug_claim_failure(0, 1), Catch::Contains("injected failure in a claim on rank 0"));
+  CHECK_NOTHROW(detail::throw_if_debug_claim_failure(0, 2));
+  CHECK_NOTHROW(detail::throw_if_debug_claim_failure(1, 1));
+  ::unsetenv("SMCTUNE_DEBUG_FAIL_CLAIM");
+  CHECK_NOTHROW(detail::throw_if_debug_claim_failure(0, 1));
 }

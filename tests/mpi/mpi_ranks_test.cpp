@@ -337,18 +337,46 @@ TEST_CASE("mpirun: a rank that throws ends the run with exit 1 and its message",
   fs::remove_all(dir);
 }
 
+TEST_CASE("mpirun: a rank that throws in the middle of its claims ends the run with exit 1, promptly", "[mpi][failure]") {
+  // The tuning set "unequal" has units to claim (40 scenarios: 5 batches at 8 lanes, 10 at
+  // 4, 40 with the scalar backend), so the failing rank holds units and, a worker, has a
+  // claim in flight when it throws; the others go on claiming until rank 0 hears of it.
+  const std::string dir = test::temporary_directory("mpi-claim-failure");
+  std::string study = kStudy;
+  study.insert(study.find("[[scenarios.sets.four]]"), kUnequalSet);
+  study.insert(study.find("none = []"), kKick);
+  study.replace(study.find("scenario_set = \"four\""), std::string("scenario_set = \"four\"").size(),
+                "scenario_set = \"unequal\"");
+  test::write_text(dir + "/s.toml", study + kStages);
+  for (const std::string backend : {"batch", "scalar"})
+    for (int failing : {1, 2, 0}) {
+      INFO("failing rank " << failing << ", backend " << backend);
+      const auto start = std::chrono::steady_clock::now();
+      const auto run = run_ranks(3, "tune '" + dir + "/s.toml' --quiet --threads 2 --backend " + backend + " --out '" + dir + "/out'",
+                                 "SMCTUNE_DEBUG_FAIL_CLAIM=" + std::to_string(failing));
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      INFO(run.err);
+      CHECK(run.exit_code == 1);  // not timeout's 124: no rank waits for a claim or a grant
+      CHECK(seconds < 60.0);
+      CHECK_THAT(run.err, Contains("injected failure in a claim on rank " + std::to_string(failing)));
+      if (failing != 0) CHECK_THAT(run.err, Contains("rank " + std::to_string(failing) + " of 3: "));
+      CHECK_FALSE(fs::exists(dir + "/out/tuned.json"));
+    }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("mpirun: a failing-rank debug value that names no rank of the run is refused with exit 2", "[mpi][failure]") {
   const std::string dir = test::temporary_directory("mpi-failure-range");
   test::write_text(dir + "/s.toml", kStudy + kStages);
-  for (const char* value : {"3", "-1", "one"}) {
-    INFO("SMCTUNE_DEBUG_FAIL_RANK=" << value);
-    const auto run = run_ranks(3, "tune '" + dir + "/s.toml' --quiet --out '" + dir + "/out'",
-                               std::string("SMCTUNE_DEBUG_FAIL_RANK=") + value);
-    INFO(run.err);
-    CHECK(run.exit_code == 2);
-    CHECK_THAT(run.err, Contains("rule an integer rank 0 <= R < N (N = 3, the ranks of this run)"));
-    CHECK_FALSE(fs::exists(dir + "/out"));
-  }
+  for (const std::string variable : {"SMCTUNE_DEBUG_FAIL_RANK", "SMCTUNE_DEBUG_FAIL_CLAIM"})
+    for (const char* value : {"3", "-1", "one"}) {
+      INFO(variable << "=" << value);
+      const auto run = run_ranks(3, "tune '" + dir + "/s.toml' --quiet --out '" + dir + "/out'", variable + "=" + value);
+      INFO(run.err);
+      CHECK(run.exit_code == 2);
+      CHECK_THAT(run.err, Contains(variable + "=" + value + ": rule an integer rank 0 <= R < N (N = 3, the ranks of this run)"));
+      CHECK_FALSE(fs::exists(dir + "/out"));
+    }
   fs::remove_all(dir);
 }
 
