@@ -27,7 +27,7 @@ namespace {
 constexpr char kSetUpRequest = 'S';    // {id, nominal, backend, per-scenario options, plant, x0, terms}
 constexpr char kReleaseRequest = 'R';   // {id}
 constexpr char kWidthsRequest = 'W';    // {} -> the batch widths this rank's CPU runs
-// {id, law, controllers}; units: (candidate j, unit k) as j * units per candidate + k, each
+// {id, controllers (their law set)}; units: (candidate j, unit k) as j * units per candidate + k, each
 // claimed by one rank; the reply: per claimed unit its index, then its scenarios' outcome
 // slots in the unit's order.
 constexpr char kEvaluateManyRequest = 'M';
@@ -140,10 +140,10 @@ struct Evaluator::Impl {
     for (std::size_t l = 0; l < members.size(); ++l) slots[members[l]] = out[l];
   }
 
-  // Every unit of the set in this process, one TBB task each (the finest load balance:
-  // runs differ in cost, noise terms, early failures); slots[i] receives scenario i.
-  void run_set(const ControllerSpec& given, LawKind law, std::span<ScenarioOutcome> slots) const {
-    const ControllerSpec c = with_law(given, law);
+  // Every unit of the set in this process with `c` (its law set, with_law), one TBB task
+  // each (the finest load balance: runs differ in cost, noise terms, early failures);
+  // slots[i] receives scenario i.
+  void run_set(const ControllerSpec& c, std::span<ScenarioOutcome> slots) const {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, unit_scenarios.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
@@ -221,7 +221,7 @@ struct Evaluator::Impl {
   std::vector<ScenarioOutcome> run(const ControllerSpec& given, LawKind law) const {
     if (rank_id != 0) return std::move(run_many({given}, law).front());
     std::vector<ScenarioOutcome> slots(set.scenarios.size());
-    run_set(as_run(given), law, slots);
+    run_set(with_law(as_run(given), law), slots);
     return slots;
   }
 
@@ -269,7 +269,7 @@ struct Evaluator::Impl {
     std::vector<std::vector<ScenarioOutcome>> slots(m, std::vector<ScenarioOutcome>(n));
     if (rank_id == 0) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = r.begin(); j != r.end(); ++j) run_set(cs[j], law, slots[j]);
+        for (std::size_t j = r.begin(); j != r.end(); ++j) run_set(cs[j], slots[j]);
       });
       return slots;
     }

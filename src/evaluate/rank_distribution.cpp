@@ -31,13 +31,10 @@ UnitRange block_of(std::size_t n, int rank, int ranks) {
 }
 
 std::vector<UnitRange> UnitLedger::first_chunks(std::size_t total, int rank, int ranks, std::size_t threads) {
-  UnitRange home = block_of(total, rank, ranks);
+  UnitLedger fresh(total, ranks);  // the same takes the constructor makes for rank r
   std::vector<UnitRange> chunks;
-  for (std::size_t t = 0; t < threads && !home.empty(); ++t) {
-    const UnitRange chunk{home.begin, home.begin + guided_chunk(home.size(), threads)};
-    home.begin = chunk.end;
-    chunks.push_back(chunk);
-  }
+  for (std::size_t t = 0; t < threads; ++t)
+    if (const UnitRange chunk = fresh.take_home(rank, threads); !chunk.empty()) chunks.push_back(chunk);
   return chunks;
 }
 
@@ -45,13 +42,9 @@ UnitLedger::UnitLedger(std::size_t total, int ranks, std::size_t first_threads) 
   for (int r = 0; r < ranks; ++r) {
     unclaimed_.push_back(block_of(total, r, ranks));
     started_.push_back(false);
-    if (r == 0) continue;
-    const std::vector<UnitRange> first = first_chunks(total, r, ranks, first_threads);
-    if (!first.empty()) {
-      unclaimed_.back().begin = first.back().end;
-      started_.back() = true;
-    }
   }
+  for (int r = 1; r < ranks; ++r)  // the workers' first chunks (first_chunks), granted
+    for (std::size_t t = 0; t < first_threads; ++t) take_home_locked(r, first_threads);
 }
 
 UnitRange UnitLedger::take_home_locked(int rank, std::size_t threads) {

@@ -204,13 +204,6 @@ class WorkerClaims : public UnitClaims {
   /// construction on rank 0 (UnitLedger::first_chunks), run without a message.
   WorkerClaims(std::vector<UnitRange> first, std::int64_t threads)
       : ended_(false), first_(std::move(first)), threads_(threads) {}
-  ~WorkerClaims() override {
-    try {
-      finish();
-    } catch (...) {
-      // MPI failed: the job ends through MPI's error handler.
-    }
-  }
   WorkerClaims(const WorkerClaims&) = delete;
   WorkerClaims& operator=(const WorkerClaims&) = delete;
 
