@@ -215,7 +215,10 @@ nlohmann::json bench_two_ranks_in_child(const BenchOptions& o) {
 
 // The cost of the reference rig (docs/model.md §8: 4096-count encoder, 0.05 mm cart,
 // filtered difference with tau = 5 ms) on the paper scenario at Ts = 1 ms: simulations per
-// second without and with it, scalar and batch, interleaved in rounds, best of each.
+// second without and with it, scalar and batch, interleaved in rounds, best of each. The
+// batch twice: the same controller on every lane, and a controller per lane (a
+// generation's candidates side by side, docs/batch-backend.md "Lanes across candidates":
+// the paper's k2, lambda1, obs_a and tau scaled by 0.8 ... 1.2 across the lanes).
 nlohmann::json rig_cost(const BenchOptions& o) {
   volatile double sink = 0.0;
   ClosedLoopSpec ideal = paper_disturbed_scenario(1e-3);
@@ -227,9 +230,15 @@ nlohmann::json rig_cost(const BenchOptions& o) {
   nlohmann::json out = {{"scenario", "paper: pdprl + standard observer, d = 0.2 sin t, 10 s, Ts = 1e-3"},
                         {"batch_width", width}};
   for (const auto& [name, spec] : {std::pair<const char*, const ClosedLoopSpec*>{"ideal", &ideal}, {"rig", &rig}}) {
-    double scalar = 1e300, batched = 1e300;
+    double scalar = 1e300, batched = 1e300, candidates = 1e300;
     std::optional<ScenarioBatch> batch;
     std::vector<SimulationResult> batch_out(static_cast<std::size_t>(std::max(width, 1)));
+    std::vector<ControllerSpec> lane_controllers(static_cast<std::size_t>(std::max(width, 1)), spec->controller);
+    for (std::size_t l = 0; l < lane_controllers.size(); ++l) {
+      const double f = 0.8 + 0.4 * static_cast<double>(l) / static_cast<double>(std::max<std::size_t>(lane_controllers.size() - 1, 1));
+      ControllerSpec& c = lane_controllers[l];
+      c.gains.k2 *= f, c.surfaces.lambda1 *= f, c.observer_gains.obs_a *= f, c.velocity.tau *= f;
+    }
     if (width > 0)
       batch.emplace(width, std::vector<BatchLane>(static_cast<std::size_t>(width),
                                                   BatchLane{spec->plant, spec->x0, &spec->disturbance}));
@@ -240,9 +249,15 @@ nlohmann::json rig_cost(const BenchOptions& o) {
                              simulate_batch(*batch, spec->controller, spec->plant, spec->options, batch_out);
                              sink = sink + batch_out[0].final_state[0];
                            }, o.min_time / 6));
+      if (batch)
+        candidates = std::min(candidates, best_seconds([&] {
+                                simulate_batch(*batch, lane_controllers, spec->plant, spec->options, batch_out);
+                                sink = sink + batch_out[0].final_state[0];
+                              }, o.min_time / 6));
     }
     out[name] = {{"scalar_simulations_per_second", 1.0 / scalar},
-                 {"batch_simulations_per_second", width > 0 ? width / batched : 0.0}};
+                 {"batch_simulations_per_second", width > 0 ? width / batched : 0.0},
+                 {"batch_lane_controllers_simulations_per_second", width > 0 ? width / candidates : 0.0}};
   }
   return out;
 }
@@ -323,15 +338,18 @@ void print_simulation(const nlohmann::json& rows) {
 void print_rig(const nlohmann::json& rig) {
   std::printf("\nreference rig in the loop (4096-count encoder, 0.05 mm cart, filtered difference; Ts = 1e-3), "
               "simulations/s on one core:\n");
-  std::printf("  %-6s %12s %12s\n", "loop", "scalar", "batch");
+  std::printf("  %-6s %12s %12s %16s\n", "loop", "scalar", "batch", "batch, per lane");
   for (const char* name : {"ideal", "rig"})
-    std::printf("  %-6s %12.1f %12.1f\n", name, rig[name]["scalar_simulations_per_second"].get<double>(),
-                rig[name]["batch_simulations_per_second"].get<double>());
+    std::printf("  %-6s %12.1f %12.1f %16.1f\n", name, rig[name]["scalar_simulations_per_second"].get<double>(),
+                rig[name]["batch_simulations_per_second"].get<double>(),
+                rig[name]["batch_lane_controllers_simulations_per_second"].get<double>());
   std::printf("  rig / ideal: scalar %.2f, batch %.2f\n",
               rig["rig"]["scalar_simulations_per_second"].get<double>() / rig["ideal"]["scalar_simulations_per_second"].get<double>(),
               rig["batch_width"].get<int>() > 0 ? rig["rig"]["batch_simulations_per_second"].get<double>() /
                                                       rig["ideal"]["batch_simulations_per_second"].get<double>()
                                                 : 0.0);
+  std::printf("  batch, per lane: a controller per lane (a generation's candidates side by side, the paper's\n"
+              "  k2, lambda1, obs_a, tau scaled by 0.8 ... 1.2 across the lanes), the same scenario\n");
 }
 
 // The evaluator's figures (bench_evaluator): threads, ranks, simulate(), the batch backend.

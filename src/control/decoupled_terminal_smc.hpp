@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "control/controller_implementation.hpp"
 #include "control/reaching_law.hpp"
@@ -33,17 +34,23 @@ struct BasicControlOutput {
 };
 using ControlOutput = BasicControlOutput<double>;
 
-template <ReachingLaw Law, ZdotMode Mode>
+/// G: the gains' type. double: Law is a ReachingLaw, its gains and the surfaces shared by
+/// every lane. A batch: the per-lane form (Law = Basic...Law<G>, one candidate's gains and
+/// surfaces per lane; sim/controller_dispatch.hpp with_lane_controller); T is then G. A
+/// lane's bits are the same either way (the velocity estimator's values too). u_max, the
+/// estimator's kind and the implementation are shared by every lane in both.
+template <class Law, ZdotMode Mode, class G = double>
+  requires(!std::is_same_v<G, double> || ReachingLaw<Law>)
 struct DecoupledTerminalSmc {
   static constexpr double singular_tolerance = 1e-6;
 
-  SurfaceParams surfaces;
+  BasicSurfaceParams<G> surfaces;
   Law law;
   double u_max = std::numeric_limits<double>::infinity();
-  VelocityEstimatorSettings velocity;  // how x2, x4 are estimated from measured positions on a rig
+  BasicVelocityEstimatorSettings<G> velocity;  // how x2, x4 are estimated from measured positions on a rig
   ControllerImplementation implementation = ControllerImplementation::continuous;  // the observer's update
 
-  /// One copy for double and batches: gains are shared, states and plant terms per lane.
+  /// One copy for double and batches: states and plant terms per lane, gains shared or per lane (G).
   template <class T>
   BasicControlOutput<T> compute(const PlantState<T>& x, const AffineTerms<T>& terms, const T& d_hat) const {
     constexpr bool exact = Mode == ZdotMode::exact;

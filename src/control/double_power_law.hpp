@@ -8,12 +8,15 @@
 
 namespace smctune {
 
-struct DoublePowerLaw {
+/// G: the gains' type, double (shared by every lane), or a batch (one candidate's gains
+/// per lane, sim/controller_dispatch.hpp with_lane_controller; T is then that batch).
+template <class G = double>
+struct BasicDoublePowerLaw {
   static constexpr LawKind kind = LawKind::dprl;
-  double k1 = 2.0;  // gain of the far-field power
-  double k2 = 6.0;  // gain of the near-field power
-  double r = 2.0;   // far-field power, r > 1
-  double r1 = 0.4;  // near-field power, 0 < r1 < 1
+  G k1 = 2.0;  // gain of the far-field power
+  G k2 = 6.0;  // gain of the near-field power
+  G r = 2.0;   // far-field power, r > 1
+  G r1 = 0.4;  // near-field power, 0 < r1 < 1
 
   // k1 |s|^r sgn s + k2 |s|^r1 sgn s: the sign applied once to the sum (the same bits;
   // a batch computes log |s| once for both powers).
@@ -23,9 +26,10 @@ struct DoublePowerLaw {
     const PowersOf<T> pow(abs(s));
     return with_sign_of(s, T(k1 * pow(r) + k2 * pow(r1)));
   }
-  double small_s_exponent() const { return r1; }
-  double large_s_exponent() const { return r; }
+  G small_s_exponent() const { return r1; }
+  G large_s_exponent() const { return r; }
   std::span<const double> breakpoints() const { return {}; }
 };
+using DoublePowerLaw = BasicDoublePowerLaw<double>;
 
 }  // namespace smctune

@@ -34,16 +34,21 @@ enum class ObserverKind { none, standard, printed };
 
 std::string_view to_string(ObserverKind kind);
 
-struct ObserverGains {
-  double obs_a = 0.6;  // a: gain of the square-root term (sqrt(rad/s)/s)
-  double obs_b = 1.0;  // b: gain of the integral (sign) term (rad/s^3)
+/// G: the gains' type, double (shared by every lane), or a batch (one candidate's gains
+/// per lane, sim/controller_dispatch.hpp with_lane_controller).
+template <class G = double>
+struct BasicObserverGains {
+  G obs_a = 0.6;  // a: gain of the square-root term (sqrt(rad/s)/s)
+  G obs_b = 1.0;  // b: gain of the integral (sign) term (rad/s^3)
 
-  /// The first broken rule: obs_a, obs_b > 0.
+  /// The first broken rule: obs_a, obs_b > 0 (G = double).
   Validation Validate() const { return first_violation(rule_positive("obs_a", obs_a), rule_positive("obs_b", obs_b)); }
 };
+using ObserverGains = BasicObserverGains<double>;
 
 // The estimate and derivative are templates over the lane type T (double, or a batch
-// with one scenario per lane; util/lane_math.hpp); the gains are shared by every lane.
+// with one scenario per lane; util/lane_math.hpp); the gains are shared by every lane
+// (G = double) or per lane (G = T), the same bits per lane either way.
 
 struct NoObserver {
   static constexpr std::size_t dim = 0;
@@ -56,10 +61,11 @@ struct NoObserver {
   std::array<T, 0> derivative(const std::array<T, 0>&, const T&, const T&) const { return {}; }
 };
 
-struct SuperTwistingObserver {
+template <class G = double>
+struct BasicSuperTwistingObserver {
   static constexpr std::size_t dim = 2;
   static constexpr ObserverKind kind = ObserverKind::standard;
-  ObserverGains gains;
+  BasicObserverGains<G> gains;
 
   template <class T>
   std::array<T, 2> initial_state(const T& x2_0) const { return {x2_0, T(0.0)}; }
@@ -82,10 +88,11 @@ struct SuperTwistingObserver {
   }
 };
 
-struct PrintedSuperTwistingObserver {
+template <class G = double>
+struct BasicPrintedSuperTwistingObserver {
   static constexpr std::size_t dim = 3;
   static constexpr ObserverKind kind = ObserverKind::printed;
-  ObserverGains gains;
+  BasicObserverGains<G> gains;
 
   template <class T>
   std::array<T, 3> initial_state(const T& x2_0) const { return {x2_0, T(0.0), T(0.0)}; }
@@ -100,6 +107,9 @@ struct PrintedSuperTwistingObserver {
     return {known + y[1], gains.obs_a * copysign(sqrt(abs(e)), e) - y[2], -gains.obs_b * sign_of(e)};
   }
 };
+
+using SuperTwistingObserver = BasicSuperTwistingObserver<double>;
+using PrintedSuperTwistingObserver = BasicPrintedSuperTwistingObserver<double>;
 
 /// y_k+1 = y_k + Ts y'(y_k, m_k, dx_k): the observer of the discrete controller over one
 /// sample period Ts (s), component by component in that order of operations (the exported

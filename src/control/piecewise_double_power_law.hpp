@@ -19,20 +19,23 @@
 
 namespace smctune {
 
-struct PiecewiseDoublePowerLaw {
+/// G: the gains' type, double (shared by every lane), or a batch (one candidate's gains
+/// per lane, sim/controller_dispatch.hpp with_lane_controller; T is then that batch).
+template <class G = double>
+struct BasicPiecewiseDoublePowerLaw {
   static constexpr LawKind kind = LawKind::pdprl;
   static constexpr double inv_e = 1.0 / std::numbers::e;
   static constexpr std::array<double, 2> switch_points = {inv_e, 1.0};
 
-  double k = 2.0;        // linear gain, |s| >= 1
-  double k1 = 2.0;       // gain of |s|^alpha1, |s| >= 1
-  double k2 = 6.0;       // gain of |s|^alpha2, |s| >= 1
-  double eps1 = 5.0;     // k3 on 1/e <= |s| < 1
-  double eps2 = 5.0;     // k4 on 1/e <= |s| < 1
-  double alpha1 = 0.3;   // 0 < alpha1 < 1
-  double alpha2 = 1.7;   // alpha2 > 1
-  double beta1 = 1.6;    // beta1 > 1
-  double beta2 = 0.4;    // 0 < beta2 < 1
+  G k = 2.0;        // linear gain, |s| >= 1
+  G k1 = 2.0;       // gain of |s|^alpha1, |s| >= 1
+  G k2 = 6.0;       // gain of |s|^alpha2, |s| >= 1
+  G eps1 = 5.0;     // k3 on 1/e <= |s| < 1
+  G eps2 = 5.0;     // k4 on 1/e <= |s| < 1
+  G alpha1 = 0.3;   // 0 < alpha1 < 1
+  G alpha2 = 1.7;   // alpha2 > 1
+  G beta1 = 1.6;    // beta1 > 1
+  G beta2 = 0.4;    // 0 < beta2 < 1
 
   // One copy for double and batches: a piece is computed only when some lane lies in
   // it (for a double, exactly the scalar branch), and selected lane by lane.
@@ -50,16 +53,17 @@ struct PiecewiseDoublePowerLaw {
     if (any(inner)) magnitude = select(inner, T((eps1 + eps2) * pow(beta2)), magnitude);
     return select(s > T(0.0), magnitude, select(s < T(0.0), T(-magnitude), T(0.0)));
   }
-  double small_s_exponent() const { return beta2; }
-  double large_s_exponent() const { return alpha2; }
+  G small_s_exponent() const { return beta2; }
+  G large_s_exponent() const { return alpha2; }
   std::span<const double> breakpoints() const { return switch_points; }
 
   /// k + k1 + k2 - (eps1 + eps2): zero iff R is continuous at |s| = 1.
-  double continuity_residual() const { return k + k1 + k2 - (eps1 + eps2); }
-  /// R(1/e+) - R(1/e-), the jump where k3, k4 switch.
+  G continuity_residual() const { return k + k1 + k2 - (eps1 + eps2); }
+  /// R(1/e+) - R(1/e-), the jump where k3, k4 switch (G = double).
   double jump_at_inv_e() const {
     return eps1 * std::exp(-beta1) + eps2 * std::exp(-beta2) - (eps1 + eps2) * std::exp(-beta2);
   }
 };
+using PiecewiseDoublePowerLaw = BasicPiecewiseDoublePowerLaw<double>;
 
 }  // namespace smctune

@@ -2,6 +2,7 @@
 
 namespace smctune {
 
+template <>
 Validation ReachingGains::Validate() const {
   return first_violation(rule_positive("k", k), rule_positive("k1", k1), rule_positive("k2", k2),
                          rule_positive("eps1", eps1), rule_positive("eps2", eps2), rule_between("alpha1", alpha1, 0.0, 1.0),

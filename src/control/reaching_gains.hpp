@@ -13,34 +13,48 @@
 
 namespace smctune {
 
-struct ReachingGains {
-  double k = 2.0;       // FPRL, PDPRL linear gain
-  double k1 = 2.0;      // DPRL |s|^r gain; PDPRL |s|^alpha1 gain
-  double k2 = 6.0;      // FPRL/DPRL |s|^r1 gain; PDPRL |s|^alpha2 gain
-  double eps1 = 5.0;    // PDPRL k3 on 1/e <= |s| < 1
-  double eps2 = 5.0;    // PDPRL k4 on 1/e <= |s| < 1
-  double alpha1 = 0.3;  // PDPRL, (0, 1)
-  double alpha2 = 1.7;  // PDPRL, > 1
-  double beta1 = 1.6;   // PDPRL, > 1
-  double beta2 = 0.4;   // PDPRL, (0, 1)
-  double r = 2.0;       // DPRL far-field power, > 1
-  double r1 = 0.4;      // FPRL/DPRL near-field power, (0, 1)
+/// G: the gains' type, double, or a batch (one candidate's gains per lane,
+/// sim/controller_dispatch.hpp with_lane_controller).
+template <class G = double>
+struct BasicReachingGains {
+  G k = 2.0;       // FPRL, PDPRL linear gain
+  G k1 = 2.0;      // DPRL |s|^r gain; PDPRL |s|^alpha1 gain
+  G k2 = 6.0;      // FPRL/DPRL |s|^r1 gain; PDPRL |s|^alpha2 gain
+  G eps1 = 5.0;    // PDPRL k3 on 1/e <= |s| < 1
+  G eps2 = 5.0;    // PDPRL k4 on 1/e <= |s| < 1
+  G alpha1 = 0.3;  // PDPRL, (0, 1)
+  G alpha2 = 1.7;  // PDPRL, > 1
+  G beta1 = 1.6;   // PDPRL, > 1
+  G beta2 = 0.4;   // PDPRL, (0, 1)
+  G r = 2.0;       // DPRL far-field power, > 1
+  G r1 = 0.4;      // FPRL/DPRL near-field power, (0, 1)
 
   /// The first broken rule of docs/parameters.md: k, k1, k2, eps1, eps2 > 0;
   /// 0 < alpha1 < 1 < alpha2; beta1 > 1; 0 < beta2 < 1; r > 1; 0 < r1 < 1. Continuity
-  /// (k + k1 + k2 = eps1 + eps2, the PDPRL's) is the study's rule: it depends on the laws run.
+  /// (k + k1 + k2 = eps1 + eps2, the PDPRL's) is the study's rule: it depends on the laws
+  /// run. G = double (reaching_gains.cpp).
   Validation Validate() const;
 };
+using ReachingGains = BasicReachingGains<double>;
+template <>
+Validation ReachingGains::Validate() const;
 
-inline FastPowerLaw make_fast_power_law(const ReachingGains& g) { return {g.k, g.k2, g.r1}; }
-inline DoublePowerLaw make_double_power_law(const ReachingGains& g) { return {g.k1, g.k2, g.r, g.r1}; }
-inline PiecewiseDoublePowerLaw make_piecewise_double_power_law(const ReachingGains& g) {
+template <class G>
+BasicFastPowerLaw<G> make_fast_power_law(const BasicReachingGains<G>& g) {
+  return {g.k, g.k2, g.r1};
+}
+template <class G>
+BasicDoublePowerLaw<G> make_double_power_law(const BasicReachingGains<G>& g) {
+  return {g.k1, g.k2, g.r, g.r1};
+}
+template <class G>
+BasicPiecewiseDoublePowerLaw<G> make_piecewise_double_power_law(const BasicReachingGains<G>& g) {
   return {g.k, g.k1, g.k2, g.eps1, g.eps2, g.alpha1, g.alpha2, g.beta1, g.beta2};
 }
 
-/// Calls f(law) with the static law type selected by `kind`; returns f's result.
-template <class F>
-decltype(auto) with_reaching_law(LawKind kind, const ReachingGains& gains, F&& f) {
+/// Calls f(law) with the static law type selected by `kind` (gains of type G); returns f's result.
+template <class G, class F>
+decltype(auto) with_reaching_law(LawKind kind, const BasicReachingGains<G>& gains, F&& f) {
   switch (kind) {
     case LawKind::fprl: return std::forward<F>(f)(make_fast_power_law(gains));
     case LawKind::dprl: return std::forward<F>(f)(make_double_power_law(gains));

@@ -42,9 +42,9 @@ T with_sign_of(const T& s, const T& magnitude) {
 }
 
 /// |s|^a sign(s), the building block of every power reaching law; 0 at s = 0 (and for
-/// a NaN s).
-template <class T>
-T signed_power(const T& s, double a) {
+/// a NaN s). The power a is a double, or for a batch per lane (a T).
+template <class T, class E>
+T signed_power(const T& s, const E& a) {
   using std::abs;
   return with_sign_of(s, PowersOf<T>(abs(s))(a));
 }

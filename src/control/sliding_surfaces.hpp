@@ -22,17 +22,24 @@
 
 namespace smctune {
 
-struct SurfaceParams {
-  double lambda1 = 5.0;  // s1 slope (units of x2 per |x1|^gamma1)
-  double lambda2 = 0.8;  // s2 slope
-  double gamma1 = 1.05;  // terminal power of s1, (1, 2); not in the paper (studies/paper-pendulum.toml)
-  double gamma2 = 1.05;  // terminal power of s2, (1, 2); not in the paper
-  double p = 0.6;        // amplitude of z (rad), (0, 1); not in the paper
-  double phi_s = 3.0;    // boundary layer of s2 (units of x4), > 0; not in the paper
+/// G: the parameters' type, double (shared by every lane), or a batch (one candidate's
+/// surfaces per lane, sim/controller_dispatch.hpp with_lane_controller).
+template <class G = double>
+struct BasicSurfaceParams {
+  G lambda1 = 5.0;  // s1 slope (units of x2 per |x1|^gamma1)
+  G lambda2 = 0.8;  // s2 slope
+  G gamma1 = 1.05;  // terminal power of s1, (1, 2); not in the paper (studies/paper-pendulum.toml)
+  G gamma2 = 1.05;  // terminal power of s2, (1, 2); not in the paper
+  G p = 0.6;        // amplitude of z (rad), (0, 1); not in the paper
+  G phi_s = 3.0;    // boundary layer of s2 (units of x4), > 0; not in the paper
 
-  /// The first broken rule: lambda1, lambda2 > 0; 1 < gamma1, gamma2 < 2; 0 < p < 1; phi_s > 0.
+  /// The first broken rule: lambda1, lambda2 > 0; 1 < gamma1, gamma2 < 2; 0 < p < 1;
+  /// phi_s > 0 (G = double; sliding_surfaces.cpp).
   Validation Validate() const;
 };
+using SurfaceParams = BasicSurfaceParams<double>;
+template <>
+Validation SurfaceParams::Validate() const;
 
 /// The surfaces and factors at one state; T = double, or a batch (one state per lane).
 template <class T>
@@ -46,9 +53,10 @@ using SurfaceValues = BasicSurfaceValues<double>;
 
 /// Evaluates (5)-(8) and the derivative factors at state x. f2 is the plant's drift of
 /// x4' (used only for g2). Value branches are selects (util/lane_math.hpp), so a batch
-/// evaluates W states with the same lines.
-template <bool with_s2_drift, class T>
-inline BasicSurfaceValues<T> evaluate_surfaces(const SurfaceParams& sp, const PlantState<T>& x, const T& f2) {
+/// evaluates W states with the same lines, with shared (G = double) or per-lane (G = T)
+/// parameters: a lane's bits are the same either way.
+template <bool with_s2_drift, class T, class G>
+inline BasicSurfaceValues<T> evaluate_surfaces(const BasicSurfaceParams<G>& sp, const PlantState<T>& x, const T& f2) {
   using std::abs;
   using std::copysign;
   BasicSurfaceValues<T> v{};

@@ -14,6 +14,7 @@ std::string_view to_string(VelocityEstimate v) {
   return "?";
 }
 
+template <>
 Validation VelocityEstimatorSettings::Validate() const {
   return first_violation(rule_finite_positive("velocity_tau", tau), rule_finite_positive("levant_lambda0", levant_lambda0),
                          rule_finite_positive("levant_lambda1", levant_lambda1),

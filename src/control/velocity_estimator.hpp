@@ -18,7 +18,9 @@
 //                        (Levant 1998, 2003; lambda0 = 1.5, lambda1 = 1.1 the usual gains).
 //
 // Start (reset with y_0): y_-1 = y_0, v_-1 = 0, z0 = y_0, z1 = 0 (the rig assumed at
-// rest). T = double or a batch (one scenario per lane); settings are shared by the lanes.
+// rest). T = double or a batch (one scenario per lane); settings are shared by the lanes
+// (G = double) or per lane (G = T: one candidate's per lane, sim/controller_dispatch.hpp),
+// the same bits per lane either way.
 // No failure modes beyond the inputs': NaN in gives NaN out.
 #include <cmath>
 #include <string_view>
@@ -32,29 +34,31 @@ enum class VelocityEstimate { exact, difference, filtered_difference, levant };
 
 std::string_view to_string(VelocityEstimate v);
 
-struct VelocityEstimatorSettings {
+/// G: the values' type, double, or a batch (one candidate's per lane; the kind is shared).
+template <class G = double>
+struct BasicVelocityEstimatorSettings {
   VelocityEstimate kind = VelocityEstimate::exact;
-  double tau = 5e-3;            // filtered_difference: low-pass time constant (s)
-  double levant_lambda0 = 1.5;  // levant: gain of the square-root term (1)
-  double levant_lambda1 = 1.1;  // levant: gain of the sign term (1)
-  double levant_L1 = 50.0;      // levant: bound on |x1''| (rad/s^2)
-  double levant_L3 = 20.0;      // levant: bound on |x3''| (m/s^2 or rad/s^2)
-  bool operator==(const VelocityEstimatorSettings&) const = default;
-  /// Keys: velocity_tau, levant_lambda0, levant_lambda1, levant_L1, levant_L3 (each > 0).
+  G tau = 5e-3;            // filtered_difference: low-pass time constant (s)
+  G levant_lambda0 = 1.5;  // levant: gain of the square-root term (1)
+  G levant_lambda1 = 1.1;  // levant: gain of the sign term (1)
+  G levant_L1 = 50.0;      // levant: bound on |x1''| (rad/s^2)
+  G levant_L3 = 20.0;      // levant: bound on |x3''| (m/s^2 or rad/s^2)
+  bool operator==(const BasicVelocityEstimatorSettings&) const = default;  // G = double
+  /// Keys: velocity_tau, levant_lambda0, levant_lambda1, levant_L1, levant_L3 (each > 0);
+  /// G = double (velocity_estimator.cpp).
   Validation Validate() const;
 };
+using VelocityEstimatorSettings = BasicVelocityEstimatorSettings<double>;
+template <>
+Validation VelocityEstimatorSettings::Validate() const;
 
 template <class T>
 class BasicVelocityEstimator {
  public:
-  /// L: the channel's bound on |y''| (levant only).
-  BasicVelocityEstimator(VelocityEstimate kind, double Ts, double tau, double lambda0, double lambda1, double L)
-      : kind_(kind),
-        Ts_(Ts),
-        inv_Ts_(1.0 / Ts),
-        a_(Ts / (tau + Ts)),
-        k0_(lambda0 * std::sqrt(L)),
-        k1_(lambda1 * L) {}
+  /// L: the channel's bound on |y''| (levant only). G: double, or T (per-lane values).
+  template <class G>
+  BasicVelocityEstimator(VelocityEstimate kind, double Ts, const G& tau, const G& lambda0, const G& lambda1, const G& L)
+      : kind_(kind), Ts_(Ts), inv_Ts_(1.0 / Ts), a_(T(Ts / (tau + Ts))), k0_(T(lambda0 * sqrt_of(L))), k1_(T(lambda1 * L)) {}
 
   void reset(const T& y0) {
     y_prev_ = y0;
@@ -85,8 +89,15 @@ class BasicVelocityEstimator {
   }
 
  private:
+  template <class G>
+  static G sqrt_of(const G& v) {
+    using std::sqrt;  // correctly rounded for a double and a batch alike
+    return sqrt(v);
+  }
+
   VelocityEstimate kind_;
-  double Ts_, inv_Ts_, a_, k0_, k1_;
+  double Ts_, inv_Ts_;
+  T a_, k0_, k1_;
   T y_prev_{}, v_{}, z0_{}, z1_{};
 };
 

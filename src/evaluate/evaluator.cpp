@@ -27,9 +27,9 @@ namespace {
 constexpr char kSetUpRequest = 'S';    // {id, nominal, backend, per-scenario options, plant, x0, terms}
 constexpr char kReleaseRequest = 'R';   // {id}
 constexpr char kWidthsRequest = 'W';    // {} -> the batch widths this rank's CPU runs
-// {id, controllers (their law set)}; units: (candidate j, unit k) as j * units per candidate + k, each
-// claimed by one rank; the reply: per claimed unit its index, then its scenarios' outcome
-// slots in the unit's order.
+// {id, cores, controllers (their law set)}; units: the generation's (Impl::generation_units, the
+// same list on every rank), each claimed by one rank; the reply: per claimed unit its
+// index, then its outcome slots in the unit's order.
 constexpr char kEvaluateManyRequest = 'M';
 
 static_assert(std::is_trivially_copyable_v<ScenarioOutcome>);
@@ -93,6 +93,31 @@ struct Evaluator::Impl {
   std::vector<ScenarioBatch> batches;                   // units 0 .. batches.size() - 1
   std::vector<std::vector<std::size_t>> unit_scenarios;  // every unit
 
+  // Lanes across candidates (a generation, run_many). A batch unit of r < width scenarios
+  // leaves width - r lanes idle in each of the m candidates' runs of it (a one-scenario
+  // study: 7 of 8). When the m candidates share what a batch shares (lanes_can_share_batch:
+  // they differ in tunable parameters only) each of its scenarios runs instead
+  // `width` candidates at a time, on a batch whose every lane is that scenario
+  // (replicas[p], scenario replica_scenario[p]): the m candidates cut into c balanced
+  // chunks, c = max(ceil(m / width), min(m, P)) for P cores (threads times ranks), so
+  // that no core that had a unit before is left without one; r c batches instead of m,
+  // done where that is fewer. A lane's result depends only on its own scenario and
+  // controller (sim/batch_simulation.hpp), so every slot is the bits of the candidate's
+  // own run whatever the chunks (P only changes the speed).
+  static constexpr std::size_t no_replica = static_cast<std::size_t>(-1);
+  std::vector<ScenarioBatch> replicas;
+  std::vector<std::size_t> replica_scenario;
+  std::vector<std::size_t> first_replica;  // per batch unit: its first scenario's replica (no_replica: full unit)
+
+  // One unit of a generation: a candidate's unit, or one replica with up to `width`
+  // consecutive candidates (packed).
+  struct GenerationUnit {
+    std::size_t index = 0;       // not packed: the unit k; packed: the replica p
+    std::size_t candidate = 0;   // the first candidate
+    std::size_t candidates = 1;  // how many (1 unless packed)
+    bool packed = false;
+  };
+
   Impl() = default;
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
@@ -130,6 +155,68 @@ struct Evaluator::Impl {
     const SimulationOptions& o = options[members.front()];  // shared by the batch (same Ts)
     simulate_batch(batches[k], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
     for (std::size_t lane = 0; lane < members.size(); ++lane) finish_slot(results[lane], o, out[lane]);
+  }
+
+  // The units of a generation of controllers cs (law set) for `cores` cores, the same list
+  // on every rank (rank 0 sends its `cores`): the candidates' own units in (candidate,
+  // unit) order, j * units + k as before, but for the batch units whose scenarios run
+  // packed; then the packed ones, scenario by scenario, chunk by chunk.
+  std::vector<GenerationUnit> generation_units(const std::vector<ControllerSpec>& cs, std::size_t cores) const {
+    const std::size_t m = cs.size(), W = static_cast<std::size_t>(width);
+    std::vector<bool> packed(unit_scenarios.size(), false);
+    const bool shareable = std::all_of(cs.begin(), cs.end(), [&](const ControllerSpec& c) {
+      return lanes_can_share_batch(cs.front(), c);
+    });
+    const std::size_t chunks = W == 0 ? m : std::max((m + W - 1) / W, std::min(m, std::max<std::size_t>(cores, 1)));
+    if (W > 0 && shareable)
+      for (std::size_t k = 0; k < batches.size(); ++k)
+        packed[k] = first_replica[k] != no_replica && unit_scenarios[k].size() * chunks < m;
+    std::vector<GenerationUnit> units;
+    for (std::size_t j = 0; j < m; ++j)
+      for (std::size_t k = 0; k < unit_scenarios.size(); ++k)
+        if (!packed[k]) units.push_back({k, j, 1, false});
+    for (std::size_t k = 0; k < batches.size(); ++k)
+      if (packed[k])
+        for (std::size_t l = 0; l < unit_scenarios[k].size(); ++l)
+          for (std::size_t c = 0; c < chunks; ++c) {  // balanced: chunk sizes differ by at most 1, each <= W
+            const std::size_t begin = c * m / chunks, end = (c + 1) * m / chunks;
+            units.push_back({first_replica[k] + l, begin, end - begin, true});
+          }
+    return units;
+  }
+
+  // The cores a generation is spread over: this process's threads, times the ranks.
+  std::size_t generation_cores() const { return (rank_id == 0 ? 1 : static_cast<std::size_t>(rank_count())) * thread_limit(); }
+
+  // Generation unit g with controllers cs: out[0 .. slot_count(g)) receives its outcomes
+  // (not packed: the unit's scenarios in lane order; packed: its candidates in order).
+  std::size_t slot_count(const GenerationUnit& g) const {
+    return g.packed ? g.candidates : unit_scenarios[g.index].size();
+  }
+  void run_generation_unit(const std::vector<ControllerSpec>& cs, const GenerationUnit& g,
+                           std::span<ScenarioOutcome> out) const {
+    if (!g.packed) {
+      run_unit(cs[g.candidate], g.index, out);
+      return;
+    }
+    std::array<ControllerSpec, 8> lanes;  // padding lanes repeat the first candidate
+    for (std::size_t l = 0; l < static_cast<std::size_t>(width); ++l) lanes[l] = cs[g.candidate + std::min(l, g.candidates - 1)];
+    std::array<SimulationResult, 8> results;
+    const SimulationOptions& o = options[replica_scenario[g.index]];
+    const std::size_t W = static_cast<std::size_t>(width);
+    simulate_batch(replicas[g.index], std::span<const ControllerSpec>(lanes.data(), W), nominal, o,
+                   std::span<SimulationResult>(results.data(), W));
+    for (std::size_t j = 0; j < g.candidates; ++j) finish_slot(results[j], o, out[j]);
+  }
+  // Outcomes of generation unit g into every candidate's slots (slots[j][i]: candidate j, scenario i).
+  void place(const GenerationUnit& g, std::span<const ScenarioOutcome> out,
+             std::vector<std::vector<ScenarioOutcome>>& slots) const {
+    if (g.packed) {
+      for (std::size_t j = 0; j < g.candidates; ++j) slots[g.candidate + j][replica_scenario[g.index]] = out[j];
+      return;
+    }
+    const std::vector<std::size_t>& members = unit_scenarios[g.index];
+    for (std::size_t l = 0; l < members.size(); ++l) slots[g.candidate][members[l]] = out[l];
   }
 
   // Unit k into the slots of the whole set (slots[i]: scenario i).
@@ -203,6 +290,14 @@ struct Evaluator::Impl {
       for (std::size_t i : members)
         lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i], options[i].measurement_stream});
       batches.emplace_back(width, lanes);
+      first_replica.push_back(no_replica);
+      if (members.size() < static_cast<std::size_t>(width)) {  // a partial batch: its scenarios' replicas
+        first_replica.back() = replicas.size();
+        for (std::size_t l = 0; l < members.size(); ++l) {
+          replicas.emplace_back(width, std::vector<BatchLane>(static_cast<std::size_t>(width), lanes[l]));
+          replica_scenario.push_back(members[l]);
+        }
+      }
       unit_scenarios.push_back(std::move(members));
       start = end;
     }
@@ -228,8 +323,8 @@ struct Evaluator::Impl {
   // The units this rank claims, until none is left, for controllers cs (law set): one
   // claiming loop per thread, so a thread that finishes its chunk claims the next while
   // the others compute. The reply: per unit its index, then its outcome slots.
-  std::string run_claimed(const std::vector<ControllerSpec>& cs, UnitClaims& claims) const {
-    const std::size_t per_candidate = unit_scenarios.size();
+  std::string run_claimed(const std::vector<ControllerSpec>& cs, std::size_t cores, UnitClaims& claims) const {
+    const std::vector<GenerationUnit> units = generation_units(cs, cores);
     const std::size_t loops = thread_limit();
     std::vector<ByteWriter> parts(loops);
     tbb::parallel_for(
@@ -241,11 +336,10 @@ struct Evaluator::Impl {
             for (UnitRange claimed = claims.claim(); !claimed.empty() && !tbb::is_current_task_group_canceling();
                  claimed = claims.claim())
               for (std::size_t u = claimed.begin; u != claimed.end; ++u) {
-                if (u >= cs.size() * per_candidate) throw std::runtime_error("rank message: unit outside the request");
-                const std::size_t k = u % per_candidate;
+                if (u >= units.size()) throw std::runtime_error("rank message: unit outside the request");
                 std::array<ScenarioOutcome, 8> out;
-                const std::span<ScenarioOutcome> slots(out.data(), unit_scenarios[k].size());
-                run_unit(cs[u / per_candidate], k, slots);
+                const std::span<ScenarioOutcome> slots(out.data(), slot_count(units[u]));
+                run_generation_unit(cs, units[u], slots);
                 parts[p].put<std::uint64_t>(u);
                 for (const ScenarioOutcome& o : slots) parts[p].put(o);
                 claims.between_units();
@@ -257,28 +351,41 @@ struct Evaluator::Impl {
     return reply;
   }
 
-  // Every candidate's slots, in scenario order (evaluate_many): in one process the
-  // candidates are tasks whose units are tasks (one pool); with several ranks one
-  // exchange whose m x (units per candidate) units every rank claims while it runs
-  // (evaluate/rank_distribution.hpp), placed by rank 0 by unit index. Slot i of
-  // candidate j is the same bits as run(cs[j], law)'s slot i, whichever rank ran it.
+  // Every candidate's slots, in scenario order (evaluate_many): the generation's units
+  // (generation_units: the candidates' units, lanes across candidates where that runs
+  // fewer batches) as one pool, in one process one TBB task each; with several ranks one
+  // exchange whose units every rank claims while it runs (evaluate/rank_distribution.hpp),
+  // placed by rank 0 by unit index. Slot i of candidate j is the same bits as
+  // run(cs[j], law)'s slot i, whichever rank, thread or lane ran it.
   std::vector<std::vector<ScenarioOutcome>> run_many(const std::vector<ControllerSpec>& given, LawKind law) const {
     std::vector<ControllerSpec> cs;
     for (const ControllerSpec& c : given) cs.push_back(with_law(as_run(c), law));
-    const std::size_t n = set.scenarios.size(), m = cs.size(), per_candidate = unit_scenarios.size();
+    const std::size_t n = set.scenarios.size(), m = cs.size();
+    const std::size_t cores = generation_cores();
+    const std::vector<GenerationUnit> units = generation_units(cs, cores);
     std::vector<std::vector<ScenarioOutcome>> slots(m, std::vector<ScenarioOutcome>(n));
     if (rank_id == 0) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = r.begin(); j != r.end(); ++j) run_set(cs[j], slots[j]);
-      });
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, units.size(), 1),
+          [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t u = r.begin(); u != r.end(); ++u) {
+              std::array<ScenarioOutcome, 8> out;
+              const std::span<ScenarioOutcome> unit_slots(out.data(), slot_count(units[u]));
+              run_generation_unit(cs, units[u], unit_slots);
+              place(units[u], unit_slots, slots);
+            }
+          },
+          tbb::simple_partitioner());
       return slots;
     }
     ByteWriter request;
     request.put(rank_id);
+    request.put<std::uint64_t>(cores);
     request.put_vector(cs);
     const std::vector<std::string> replies = exchange_with_claims(
-        kEvaluateManyRequest, request.take(), m * per_candidate, [&](UnitClaims& claims) { return run_claimed(cs, claims); });
-    std::vector<bool> placed(m * per_candidate, false);
+        kEvaluateManyRequest, request.take(), units.size(),
+        [&](UnitClaims& claims) { return run_claimed(cs, cores, claims); });
+    std::vector<bool> placed(units.size(), false);
     for (std::size_t r = 0; r < replies.size(); ++r) {
       const auto refuse = [&](const std::string& what) {
         throw RankError("rank " + std::to_string(r) + " of " + std::to_string(replies.size()) + ": " + what);
@@ -288,7 +395,10 @@ struct Evaluator::Impl {
         const auto u = reply.get<std::uint64_t>();
         if (u >= placed.size() || placed[u]) refuse("unit " + std::to_string(u) + " unknown or returned twice");
         placed[u] = true;
-        for (std::size_t i : unit_scenarios[u % per_candidate]) slots[u / per_candidate][i] = reply.get<ScenarioOutcome>();
+        std::array<ScenarioOutcome, 8> out;
+        const std::span<ScenarioOutcome> unit_slots(out.data(), slot_count(units[u]));
+        for (ScenarioOutcome& o : unit_slots) o = reply.get<ScenarioOutcome>();
+        place(units[u], unit_slots, slots);
       }
     }
     if (std::find(placed.begin(), placed.end(), false) != placed.end())
@@ -504,6 +614,12 @@ std::vector<Evaluation> Evaluator::evaluate_many(const std::vector<ControllerSpe
   return impl_->evaluate_many(controllers, law);
 }
 
+std::size_t Evaluator::generation_run_count(const std::vector<ControllerSpec>& controllers, LawKind law) const {
+  std::vector<ControllerSpec> cs;
+  for (const ControllerSpec& c : controllers) cs.push_back(Impl::with_law(impl_->as_run(c), law));
+  return impl_->generation_units(cs, impl_->generation_cores()).size();
+}
+
 Evaluation Evaluator::evaluate_baseline(LawKind law) const {
   if (auto it = impl_->baseline_evaluations.find(law); it != impl_->baseline_evaluations.end()) return it->second;
   return impl_->evaluate(impl_->baseline, law);
@@ -527,9 +643,10 @@ int Evaluator::serve_ranks(RankSession& session) {
       }
       case kEvaluateManyRequest: {
         const Impl& m = copy_of(r.get<std::uint64_t>());
+        const auto cores = r.get<std::uint64_t>();
         const auto cs = r.get_vector<ControllerSpec>();
         r.finish();
-        return m.run_claimed(cs, claims);
+        return m.run_claimed(cs, static_cast<std::size_t>(cores), claims);
       }
       case kWidthsRequest: {
         r.finish();

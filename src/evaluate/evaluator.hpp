@@ -80,13 +80,22 @@ class Evaluator {
   /// horizon, substeps, fall limit and metric settings from the study. Thread-safe.
   Evaluation evaluate(const ControllerSpec& controller, LawKind law) const;
 
-  /// evaluate(controllers[j], law) for every j, the same bits, as one pool of work: in
-  /// one process the candidates are TBB tasks whose units (batches, or scenarios) are
-  /// tasks too; with several MPI ranks one exchange for all of them, whose m x units
-  /// (candidate, unit) pairs every thread of every rank claims as it goes
+  /// evaluate(controllers[j], law) for every j, the same bits, as one pool of work: the
+  /// candidates' units (batches, or scenarios), where a batch would leave lanes free
+  /// several candidates side by side in one batch's lanes (generation_run_count); in one
+  /// process one TBB task per unit, with several MPI ranks one exchange for all of them,
+  /// whose units every thread of every rank claims as it goes
   /// (evaluate/rank_distribution.hpp: dynamic, guided chunks). Thread-safe; throws what
   /// evaluate() throws.
   std::vector<Evaluation> evaluate_many(const std::vector<ControllerSpec>& controllers, LawKind law) const;
+
+  /// How many runs (batches of the batch backend, or single scenarios) evaluate_many of
+  /// these controllers takes on the cores it has now (threads, times the ranks): the
+  /// candidates' units, fewer where a generation runs its candidates side by side in the
+  /// lanes of a batch whose scenarios leave lanes free, in at least as many runs as cores
+  /// where it has that many candidates (docs/batch-backend.md "Lanes across candidates").
+  /// Simulates nothing.
+  std::size_t generation_run_count(const std::vector<ControllerSpec>& controllers, LawKind law) const;
 
   /// evaluate(study's controller, law): the baseline (the paper's gains).
   Evaluation evaluate_baseline(LawKind law) const;

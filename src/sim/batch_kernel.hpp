@@ -6,7 +6,8 @@
 // linker for, the code every x86-64 runs (checked with nm, docs/batch-backend.md).
 //
 // It loads a ScenarioBatch into xsimd batches (per-lane plant parameters, x0, disturbance terms),
-// dispatches the runtime controller choices to the static types, runs the one loop of
+// dispatches the runtime controller choices to the static types (the gains as lanes: one
+// controller for every lane, or one per lane, sim/controller_dispatch.hpp), runs the one loop of
 // sim/closed_loop.hpp with T = xsimd::batch<double, A>, and stores lane i's outcome.
 #include <xsimd/xsimd.hpp>
 
@@ -85,7 +86,7 @@ template <class A, class Plant, class Model, class Controller, class Observer>
 
 /// simulate_batch for plant type P and instruction set A (b.width == the batch size of A).
 template <class A, template <class> class P>
-void simulate_batch_kernel(const ScenarioBatch& b, const ControllerSpec& c, const PlantParams& m,
+void simulate_batch_kernel(const ScenarioBatch& b, std::span<const ControllerSpec> c, const PlantParams& m,
                            const SimulationOptions& options, std::span<SimulationResult> out) {
   using T = Lanes<A>;
   constexpr std::size_t W = T::size;
@@ -115,7 +116,8 @@ void simulate_batch_kernel(const ScenarioBatch& b, const ControllerSpec& c, cons
   for (std::size_t k = 0; k < N; ++k) model_values[k] = m.values[k];
   const P<T> plant(lane_values);
   const P<double> model(model_values);
-  with_static_controller(c, [&](const auto& controller, const auto& observer) {
+  // One controller per lane (or one for all): the gains as lanes, the choices shared.
+  with_lane_controller<T>(c, [&](const auto& controller, const auto& observer) {
     run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
   });
 }
@@ -143,10 +145,10 @@ namespace smctune {
 // The definition of register_plant.hpp's declaration, instantiated by each generated
 // per-width translation unit (cmake/plant_batch_kernel.cpp.in) for its plant and width.
 template <template <class> class P, int W>
-void plant_batch_kernel(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
-                        const SimulationOptions& options, std::span<SimulationResult> out) {
-  batch_detail::simulate_batch_kernel<typename batch_detail::ArchOfWidth<W>::type, P>(batch, controller, model, options,
-                                                                                    out);
+void plant_batch_kernel(const ScenarioBatch& batch, std::span<const ControllerSpec> controllers,
+                        const PlantParams& model, const SimulationOptions& options, std::span<SimulationResult> out) {
+  batch_detail::simulate_batch_kernel<typename batch_detail::ArchOfWidth<W>::type, P>(batch, controllers, model,
+                                                                                    options, out);
 }
 
 }  // namespace smctune

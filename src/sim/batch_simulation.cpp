@@ -113,17 +113,33 @@ ScenarioBatch::ScenarioBatch(int w, std::span<const BatchLane> lane_specs) : wid
   }
 }
 
+bool lanes_can_share_batch(const ControllerSpec& a, const ControllerSpec& b) {
+  return a.law == b.law && a.zdot == b.zdot && a.observer == b.observer && a.u_max == b.u_max &&
+         a.velocity.kind == b.velocity.kind && a.implementation == b.implementation;
+}
+
 void simulate_batch(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
+                    const SimulationOptions& options, std::span<SimulationResult> out) {
+  simulate_batch(batch, std::span<const ControllerSpec>(&controller, 1), model, options, out);
+}
+
+void simulate_batch(const ScenarioBatch& batch, std::span<const ControllerSpec> controllers, const PlantParams& model,
                     const SimulationOptions& options, std::span<SimulationResult> out) {
   if (out.size() != static_cast<std::size_t>(batch.lanes))
     throw std::invalid_argument("simulate_batch: expected one result slot per lane");
+  if (controllers.size() != 1 && controllers.size() != out.size())
+    throw std::invalid_argument("simulate_batch: expected one controller, or one per lane");
+  for (const ControllerSpec& c : controllers)
+    if (!lanes_can_share_batch(controllers.front(), c))
+      throw std::invalid_argument(
+          "simulate_batch: the lanes' controllers differ in more than their tunable parameters (law, z' mode, observer, u_max, velocity estimator or implementation)");
   if (options.record_every != 0) throw std::invalid_argument("simulate_batch: trajectories are not recorded in a batch");
   if (model.type != batch.type) throw std::invalid_argument("model: expected the plant's type, got another plant type");
   const RegisteredPlant& plant = registered_plant(batch.type);
   switch (batch.width) {
-    case 8: plant.batch[0](batch, controller, model, options, out); return;
-    case 4: plant.batch[1](batch, controller, model, options, out); return;
-    case 2: plant.batch[2](batch, controller, model, options, out); return;
+    case 8: plant.batch[0](batch, controllers, model, options, out); return;
+    case 4: plant.batch[1](batch, controllers, model, options, out); return;
+    case 2: plant.batch[2](batch, controllers, model, options, out); return;
     default: throw std::invalid_argument("simulate_batch: unsupported width " + std::to_string(batch.width));
   }
 }

@@ -92,4 +92,18 @@ bool fits_batch_lane(const Disturbance& disturbance);
 void simulate_batch(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
                     const SimulationOptions& options, std::span<SimulationResult> out);
 
+/// True when a and b may run as two lanes of one batch: the same law, z' mode, observer
+/// kind, u_max, velocity estimator kind and implementation (what a batch shares); their
+/// gains, surfaces, observer gains and velocity estimator values may differ (every
+/// tunable parameter; sim/controller_dispatch.hpp with_lane_controller).
+bool lanes_can_share_batch(const ControllerSpec& a, const ControllerSpec& b);
+
+/// The same with one controller per lane: lane i runs controllers[i] (controllers.size()
+/// == batch.lanes, or 1: every lane the same). The lanes' controllers may differ in their
+/// tunable parameters only (lanes_can_share_batch);
+/// lane i's result is the same bits as a batch that runs
+/// controllers[i] on every lane. Throws std::invalid_argument otherwise.
+void simulate_batch(const ScenarioBatch& batch, std::span<const ControllerSpec> controllers, const PlantParams& model,
+                    const SimulationOptions& options, std::span<SimulationResult> out);
+
 }  // namespace smctune

@@ -180,8 +180,10 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
   };
 
   // The rig's loop: sensor and actuator state, the observer's inputs held over a period.
-  VelocityEstimatorSettings velocity;
-  if constexpr (requires { controller.velocity; }) velocity = controller.velocity;
+  const auto velocity = [&] {  // shared by the lanes, or per lane (the controller's type)
+    if constexpr (requires { controller.velocity; }) return controller.velocity;
+    else return VelocityEstimatorSettings{};
+  }();
   const bool rig = !options.rig.ideal() || velocity.kind != VelocityEstimate::exact;
   BasicSensor<T> sensor(options.rig.measurement, velocity, Ts, streams);
   BasicActuator<T> actuator(options.rig.actuation, options.rig.breakaway_force(), Ts, options.substeps);

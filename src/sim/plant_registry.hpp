@@ -33,8 +33,9 @@ using ScalarPlantKernel = SimulationResult (*)(const PlantParams& plant, const P
                                                const ControllerSpec& controller, const Disturbance& disturbance,
                                                const PlantState<double>& x0, const SimulationOptions& options,
                                                ExternalController* external);
-/// The batch backend at one width (sim/batch_simulation.hpp simulate_batch).
-using BatchPlantKernel = void (*)(const ScenarioBatch& batch, const ControllerSpec& controller,
+/// The batch backend at one width (sim/batch_simulation.hpp simulate_batch): one
+/// controller for every lane, or one per lane.
+using BatchPlantKernel = void (*)(const ScenarioBatch& batch, std::span<const ControllerSpec> controllers,
                                   const PlantParams& model, const SimulationOptions& options,
                                   std::span<SimulationResult> out);
 

@@ -32,8 +32,8 @@ namespace smctune {
 /// The batch backend of plant type P at width W (8, 4 or 2), defined by the generated
 /// per-width translation units (header comment).
 template <template <class> class P, int W>
-void plant_batch_kernel(const ScenarioBatch& batch, const ControllerSpec& controller, const PlantParams& model,
-                        const SimulationOptions& options, std::span<SimulationResult> out);
+void plant_batch_kernel(const ScenarioBatch& batch, std::span<const ControllerSpec> controllers,
+                        const PlantParams& model, const SimulationOptions& options, std::span<SimulationResult> out);
 
 /// P<S> built from the first N values of a PlantParams (N = P's parameter count).
 template <template <class> class P, class S = double>

@@ -31,8 +31,9 @@ using LaneStreams = std::array<std::uint64_t, lane_count<T>()>;
 template <class T>
 class BasicSensor {
  public:
-  /// v: the controller's velocity estimator (ControllerSpec::velocity).
-  BasicSensor(const MeasurementSettings& m, const VelocityEstimatorSettings& v, double Ts,
+  /// v: the controller's velocity estimator (ControllerSpec::velocity; G = T: per lane).
+  template <class G>
+  BasicSensor(const MeasurementSettings& m, const BasicVelocityEstimatorSettings<G>& v, double Ts,
               const LaneStreams<T>& streams)
       : m_(m),
         streams_(streams),

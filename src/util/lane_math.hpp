@@ -98,7 +98,11 @@ class PowersOf {
   explicit PowersOf(const T& a) : a_(a) {
     if constexpr (!is_scalar_lane<T>) log_a_ = VectorMath<T>::log(a);
   }
-  T operator()(double e) const {
+  /// a^e for an exponent shared by every lane (a double) or, for a batch, one exponent
+  /// per lane (a T: the per-lane gains of sim/controller_dispatch.hpp); a lane's bits do
+  /// not depend on which: exp(e_lane log a_lane) either way.
+  template <class E>
+  T operator()(const E& e) const {
     if constexpr (is_scalar_lane<T>) {
       using std::pow;  // double, or an automatic-differentiation scalar (ceres::pow by lookup)
       return pow(a_, T(e));

@@ -1,15 +1,22 @@
 // Evaluator::evaluate_many against evaluate(): several controllers at once, over both
 // backends and 1, 2 and 3 threads, give each controller's own Evaluation bit for bit
-// (cost, every aggregate, every scenario's status and objectives).
+// (cost, every aggregate, every scenario's status and objectives), also where a
+// generation runs its candidates side by side in the lanes of a batch (lanes across
+// candidates), at every batch width, with the count of runs that takes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <string>
 
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "evaluate/evaluator.hpp"
+#include "sim/batch_simulation.hpp"
 #include "study/study.hpp"
+#include "support/controller_variants.hpp"
+#include "support/paper_controller_section.hpp"
 
 using namespace smctune;
 
@@ -68,6 +75,97 @@ TEST_CASE("evaluate_many gives each controller's evaluate() bits at any thread c
         }
       }
       CHECK(evaluator.evaluate_many({}, LawKind::pdprl).empty());
+    }
+  }
+}
+
+namespace {
+
+// A rig study of 1 and 11 scenarios (no full batch of 8, one of 8 and a partial one of 3).
+Study lanes_study() {
+  return parse_study(R"([study]
+name = "lanes"
+seed = 3
+[plant]
+type = "cart_pendulum"
+[initial]
+x1_deg = -30.0
+[simulation]
+Ts = 1e-3
+horizon = 1.0
+)" + test::paper_controller_section() + R"([rig]
+x1_counts_per_rev = 4096
+x3_resolution = 5e-5
+velocity = "filtered_difference"
+velocity_tau = 5e-3
+[scenarios]
+default = "eleven"
+[scenarios.disturbances]
+sine = [{ type = "sine", amplitude = 0.2, omega = 1.0 }]
+[[scenarios.sets.eleven]]
+x1_deg = [-30.0, -24.0, -18.0, -12.0, -6.0, 3.0, 9.0, 15.0, 21.0, 27.0, 33.0]
+[[scenarios.sets.eleven]]
+disturbance = ["sine"]
+[[scenarios.sets.one]]
+x1_deg = [20.0]
+[[scenarios.sets.one]]
+disturbance = ["sine"]
+[objective.terms]
+settling_time_x1 = { weight = 1.0, aggregate = "mean", scale = "baseline" }
+chattering_tv = { weight = 0.5, aggregate = "mean", scale = "baseline" }
+)",
+                     "lanes.toml");
+}
+
+std::size_t ceil_div(std::size_t a, std::size_t b) { return (a + b - 1) / b; }
+
+}  // namespace
+
+TEST_CASE("lanes across candidates: a generation fills a partial batch's free lanes with other candidates, same bits",
+          "[evaluator][many][lanes]") {
+  const Study study = lanes_study();
+  for (int width : available_batch_widths()) {
+    for (const std::string set : {"one", "eleven"}) {
+      EvaluationInputs inputs = evaluation_inputs(study);
+      inputs.scenario_set = set;
+      inputs.backend = {EvaluatorBackend::batch, width};
+      const Evaluator evaluator(inputs);
+      const std::size_t n = evaluator.scenario_set().scenarios.size(), W = static_cast<std::size_t>(width);
+      REQUIRE(n == (set == "one" ? 1u : 11u));
+      const std::size_t full = n / W, partial = n % W;  // batches per candidate; the partial one's scenarios
+      for (std::size_t m : {1u, 2u, 3u, 9u, 12u}) {
+        std::vector<ControllerSpec> cs;
+        for (std::size_t j = 0; j < m; ++j) cs.push_back(test::controller_variant(evaluator.baseline_controller(), j));
+        std::vector<Evaluation> one;
+        for (const ControllerSpec& c : cs) one.push_back(evaluator.evaluate(c, LawKind::pdprl));
+        for (std::size_t threads : {1u, 2u}) {
+          tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+          // The runs: each candidate's full batches, and the partial batch's scenarios
+          // once per chunk of candidates (at least ceil(m / W) chunks, at least one per
+          // thread while there are candidates) where that takes fewer runs than one per candidate.
+          const std::size_t cores = std::min<std::size_t>(threads, static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+          const std::size_t chunks = std::max(ceil_div(m, W), std::min(m, cores));
+          const bool packs = partial > 0 && partial * chunks < m;
+          const std::size_t expected = m * full + (partial == 0 ? 0 : packs ? partial * chunks : m);
+          INFO("width " << width << ", set " << set << ", " << m << " candidates, " << threads << " threads");
+          CHECK(evaluator.generation_run_count(cs, LawKind::pdprl) == expected);
+          const std::vector<Evaluation> many = evaluator.evaluate_many(cs, LawKind::pdprl);
+          REQUIRE(many.size() == m);
+          for (std::size_t j = 0; j < m; ++j) {
+            INFO(threads << " threads, candidate " << j);
+            check_same(one[j], many[j]);
+          }
+        }
+        // Candidates that a batch cannot hold side by side (another u_max): one run per unit.
+        if (m >= 2) {
+          std::vector<ControllerSpec> apart = cs;
+          apart.back().u_max = 40.0;
+          CHECK(evaluator.generation_run_count(apart, LawKind::pdprl) == m * (full + (partial > 0 ? 1 : 0)));
+          const std::vector<Evaluation> many = evaluator.evaluate_many(apart, LawKind::pdprl);
+          check_same(one.front(), many.front());
+          check_same(evaluator.evaluate(apart.back(), LawKind::pdprl), many.back());
+        }
+      }
     }
   }
 }

@@ -26,6 +26,7 @@
 #include "sim/paper_scenario.hpp"
 #include "study/study.hpp"
 #include "sim/plant_registry.hpp"
+#include "support/controller_variants.hpp"
 
 using namespace smctune;
 
@@ -393,5 +394,94 @@ TEST_CASE("widths 8 and 4 give bit-identical evaluations", "[batch][width]") {
       prints.push_back(fingerprint(evaluator, e));
     }
     CHECK(prints[0] == prints[1]);
+  }
+}
+
+namespace {
+
+// Lanes with one controller each against each controller on every lane: lane l of the
+// first is lane l of the second, bit for bit (distinct scenarios, then one scenario on
+// every lane: the evaluator's lanes across candidates).
+void check_lane_controllers(int width, const std::vector<LaneCase>& cases, const ControllerSpec& base,
+                            const PlantParams& model, const SimulationOptions& options) {
+  const std::size_t W = static_cast<std::size_t>(width);
+  std::vector<ControllerSpec> controllers;
+  for (std::size_t l = 0; l < W; ++l) controllers.push_back(test::controller_variant(base, l));
+  for (bool one_scenario : {false, true}) {
+    std::vector<BatchLane> specs;
+    for (std::size_t l = 0; l < W; ++l) {
+      const LaneCase& c = cases[one_scenario ? 0 : l % cases.size()];
+      specs.push_back({c.plant, c.x0, &c.disturbance, 11 + (one_scenario ? 0 : l)});
+    }
+    const ScenarioBatch batch(width, specs);
+    std::vector<SimulationResult> per_lane(W);
+    simulate_batch(batch, controllers, model, options, per_lane);
+    for (std::size_t l = 0; l < W; ++l) {
+      std::vector<SimulationResult> shared(W);
+      simulate_batch(batch, controllers[l], model, options, shared);
+      INFO("width " << width << (one_scenario ? ", one scenario" : ", distinct scenarios") << ", lane " << l << ": "
+                    << to_string(shared[l].status));
+      CHECK(same_bits(per_lane[l], shared[l]));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("lanes with a controller each: lane l is the bits of its controller on every lane", "[batch][lanes]") {
+  const Study study = robust_study(0.5);
+  const ScenarioSet set = resolve_scenario_set(study);
+  const std::vector<LaneCase> cases = mixed_cases(set);
+  SimulationOptions options = study.simulation;
+  options.horizon = 0.5;
+  // Ideal loop: every law, z' mode and observer.
+  for (LawKind law : {LawKind::fprl, LawKind::dprl, LawKind::pdprl})
+    for (ZdotMode zdot : {ZdotMode::neglect, ZdotMode::exact})
+      for (ObserverKind observer : {ObserverKind::standard, ObserverKind::printed, ObserverKind::none}) {
+        ControllerSpec base = study.controller;
+        base.law = law, base.zdot = zdot, base.observer = observer;
+        INFO(to_string(law) << ", " << (zdot == ZdotMode::exact ? "exact" : "neglect") << ", " << to_string(observer));
+        for (int width : available_batch_widths()) check_lane_controllers(width, cases, base, study.plant, options);
+      }
+  // On a rig (encoder steps, noise, a delay): every velocity estimator, both implementations.
+  options.rig.measurement.x1.resolution = 2.0 * 3.141592653589793 / 4096.0;
+  options.rig.measurement.x1.noise_std = 1e-3;
+  options.rig.measurement.delay_samples = 1;
+  for (VelocityEstimate v : {VelocityEstimate::difference, VelocityEstimate::filtered_difference, VelocityEstimate::levant})
+    for (ControllerImplementation implementation : {ControllerImplementation::continuous, ControllerImplementation::discrete}) {
+      ControllerSpec base = study.controller;
+      base.velocity.kind = v, base.implementation = implementation;
+      INFO("rig, " << to_string(v) << (implementation == ControllerImplementation::discrete ? ", discrete" : ""));
+      for (int width : available_batch_widths()) check_lane_controllers(width, cases, base, study.plant, options);
+    }
+}
+
+TEST_CASE("lanes whose controllers differ in more than their tunable parameters are refused", "[batch][lanes]") {
+  const ClosedLoopSpec paper = paper_disturbed_scenario(1e-3);
+  SimulationOptions options = paper.options;
+  options.horizon = 0.1;
+  const LaneCase c{paper.plant, paper.x0, paper.disturbance};
+  for (int width : available_batch_widths()) {
+    const std::vector<BatchLane> specs(static_cast<std::size_t>(width), BatchLane{c.plant, c.x0, &c.disturbance});
+    const ScenarioBatch batch(width, specs);
+    std::vector<SimulationResult> out(static_cast<std::size_t>(width));
+    std::vector<ControllerSpec> controllers(static_cast<std::size_t>(width), paper.controller);
+    simulate_batch(batch, controllers, paper.plant, options, out);  // alike: accepted
+    for (int change = 0; change < 6; ++change) {
+      std::vector<ControllerSpec> differing = controllers;
+      ControllerSpec& last = differing.back();
+      if (change == 0) last.law = LawKind::fprl;
+      if (change == 1) last.zdot = ZdotMode::exact;
+      if (change == 2) last.observer = ObserverKind::printed;
+      if (change == 3) last.u_max = 50.0;
+      if (change == 4) last.velocity.kind = VelocityEstimate::difference;
+      if (change == 5) last.implementation = ControllerImplementation::discrete;
+      INFO("width " << width << ", change " << change);
+      CHECK_THROWS_AS(simulate_batch(batch, differing, paper.plant, options, out), std::invalid_argument);
+    }
+    for (std::size_t count : {0, width + 1, width > 2 ? width - 1 : 0}) {  // neither one nor one per lane
+      controllers.resize(static_cast<std::size_t>(count), paper.controller);
+      CHECK_THROWS_AS(simulate_batch(batch, controllers, paper.plant, options, out), std::invalid_argument);
+    }
   }
 }
