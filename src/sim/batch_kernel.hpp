@@ -6,8 +6,8 @@
 // linker for, the code every x86-64 runs (checked with nm, docs/batch-backend.md).
 //
 // It loads a ScenarioBatch into xsimd batches (per-lane plant parameters, x0, disturbance terms),
-// dispatches the runtime controller choices to the static types (the gains as lanes: one
-// controller for every lane, or one per lane, sim/controller_dispatch.hpp), runs the one loop of
+// dispatches the runtime controller choices to the static types (one controller for every
+// lane, or one per lane with the gains as lanes, sim/controller_dispatch.hpp), runs the one loop of
 // sim/closed_loop.hpp with T = xsimd::batch<double, A>, and stores lane i's outcome.
 #include <xsimd/xsimd.hpp>
 
@@ -116,10 +116,15 @@ void simulate_batch_kernel(const ScenarioBatch& b, std::span<const ControllerSpe
   for (std::size_t k = 0; k < N; ++k) model_values[k] = m.values[k];
   const P<T> plant(lane_values);
   const P<double> model(model_values);
-  // One controller per lane (or one for all): the gains as lanes, the choices shared.
-  with_lane_controller<T>(c, [&](const auto& controller, const auto& observer) {
+  // One controller for every lane: its gains as doubles (the common case: every full batch
+  // of an evaluation). One per lane: the gains as lanes, the choices shared (a generation's
+  // candidates side by side), the same bits per lane; its own instantiation, since gains
+  // held as lanes cost about 3.5 % of the rig loop's speed (smctune bench, measured).
+  const auto run = [&](const auto& controller, const auto& observer) {
     run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
-  });
+  };
+  if (c.size() == 1) with_static_controller(c.front(), run);
+  else with_lane_controller<T>(c, run);
 }
 
 /// The instruction set of each width (the widths of sim/batch_simulation.hpp).
