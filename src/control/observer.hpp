@@ -104,7 +104,7 @@ struct BasicPrintedSuperTwistingObserver {
     using std::copysign;
     using std::sqrt;
     const T e = x2 - y[0];
-    return {known + y[1], gains.obs_a * copysign(sqrt(abs(e)), e) - y[2], -gains.obs_b * sign_of(e)};
+    return {known + y[1], gains.obs_a * copysign(sqrt(abs(e)), e) - y[2], negated(gains.obs_b) * sign_of(e)};
   }
 };
 

@@ -78,7 +78,7 @@ class BasicVelocityEstimator {
       case VelocityEstimate::filtered_difference: v_ = v_ + a_ * ((y - y_prev_) * inv_Ts_ - v_); break;
       case VelocityEstimate::levant: {
         const T e = z0_ - y;
-        z0_ = z0_ + Ts_ * (T(-k0_) * copysign(sqrt(abs(e)), e) + z1_);
+        z0_ = z0_ + Ts_ * (negated(k0_) * copysign(sqrt(abs(e)), e) + z1_);
         z1_ = z1_ - Ts_ * k1_ * sign_of(e);
         v_ = z1_;
         break;

@@ -199,8 +199,8 @@ struct Evaluator::Impl {
       run_unit(cs[g.candidate], g.index, out);
       return;
     }
-    std::array<ControllerSpec, 8> lanes;  // padding lanes repeat the first candidate
-    for (std::size_t l = 0; l < static_cast<std::size_t>(width); ++l) lanes[l] = cs[g.candidate + std::min(l, g.candidates - 1)];
+    std::array<ControllerSpec, 8> lanes;  // padding lanes repeat the chunk's first candidate
+    for (std::size_t l = 0; l < static_cast<std::size_t>(width); ++l) lanes[l] = cs[g.candidate + (l < g.candidates ? l : 0)];
     std::array<SimulationResult, 8> results;
     const SimulationOptions& o = options[replica_scenario[g.index]];
     const std::size_t W = static_cast<std::size_t>(width);
@@ -258,6 +258,7 @@ struct Evaluator::Impl {
       for (std::size_t i = 0; i < set.scenarios.size(); ++i) unit_scenarios.push_back({i});
       return;
     }
+    if (width > 8) throw std::logic_error("evaluator: batch widths above 8 lanes are not supported");  // slot arrays of 8
     std::vector<std::size_t> order, scalar_only;
     std::vector<std::size_t> group_of(set.scenarios.size());
     std::vector<std::tuple<double, std::uint32_t, RigSettings>> groups;

@@ -55,6 +55,15 @@ inline T clamp_like_std(const T& v, double lo, double hi) {
   return select(v < T(lo), T(lo), select(T(hi) < v, T(hi), v));
 }
 
+/// -v with the sign bit flipped, as the scalar unary minus does, for a batch too (xsimd
+/// 8.1's AVX-512 unary minus is 0 - v, which differs at v = +-0 and for NaN): a gain
+/// negated as a lane gives the bits of the double negated at every width.
+template <class T>
+inline T negated(const T& v) {
+  if constexpr (is_scalar_lane<T>) return -v;
+  else return v ^ T(-0.0);
+}
+
 /// sign(v) in {-1, 0, 1}; 0 for v = 0 and for NaN.
 template <class T>
 inline T sign_of(const T& v) {

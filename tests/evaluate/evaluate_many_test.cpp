@@ -81,7 +81,9 @@ TEST_CASE("evaluate_many gives each controller's evaluate() bits at any thread c
 
 namespace {
 
-// A rig study of 1 and 11 scenarios (no full batch of 8, one of 8 and a partial one of 3).
+// A rig study (encoder steps and measurement noise) of 1 scenario and of 18 (3 angles x
+// no, sine and noise disturbance x m1 -20 % and +20 %: at 8 lanes two full batches and a
+// partial one of 2, the noise scenarios of a perturbed plant; at 4, four and 2; at 2, full).
 Study lanes_study() {
   return parse_study(R"([study]
 name = "lanes"
@@ -95,17 +97,22 @@ Ts = 1e-3
 horizon = 1.0
 )" + test::paper_controller_section() + R"([rig]
 x1_counts_per_rev = 4096
+x1_noise_std = 1e-3
 x3_resolution = 5e-5
 velocity = "filtered_difference"
 velocity_tau = 5e-3
 [scenarios]
-default = "eleven"
+default = "mixed"
 [scenarios.disturbances]
+none = []
 sine = [{ type = "sine", amplitude = 0.2, omega = 1.0 }]
-[[scenarios.sets.eleven]]
-x1_deg = [-30.0, -24.0, -18.0, -12.0, -6.0, 3.0, 9.0, 15.0, 21.0, 27.0, 33.0]
-[[scenarios.sets.eleven]]
-disturbance = ["sine"]
+noise = [{ type = "noise", rms = 0.1, omega_c = 10.0, components = 8 }]
+[[scenarios.sets.mixed]]
+x1_deg = [-30.0, 9.0, 27.0]
+[[scenarios.sets.mixed]]
+disturbance = ["none", "sine", "noise"]
+[[scenarios.sets.mixed]]
+m1 = { relative = 0.2 }
 [[scenarios.sets.one]]
 x1_deg = [20.0]
 [[scenarios.sets.one]]
@@ -125,19 +132,27 @@ TEST_CASE("lanes across candidates: a generation fills a partial batch's free la
           "[evaluator][many][lanes]") {
   const Study study = lanes_study();
   for (int width : available_batch_widths()) {
-    for (const std::string set : {"one", "eleven"}) {
+    for (const std::string set : {"one", "mixed"}) {
       EvaluationInputs inputs = evaluation_inputs(study);
       inputs.scenario_set = set;
       inputs.backend = {EvaluatorBackend::batch, width};
       const Evaluator evaluator(inputs);
       const std::size_t n = evaluator.scenario_set().scenarios.size(), W = static_cast<std::size_t>(width);
-      REQUIRE(n == (set == "one" ? 1u : 11u));
+      REQUIRE(n == (set == "one" ? 1u : 18u));
       const std::size_t full = n / W, partial = n % W;  // batches per candidate; the partial one's scenarios
       for (std::size_t m : {1u, 2u, 3u, 9u, 12u}) {
         std::vector<ControllerSpec> cs;
         for (std::size_t j = 0; j < m; ++j) cs.push_back(test::controller_variant(evaluator.baseline_controller(), j));
+        if (m >= 3) {  // a candidate whose sampled loop is unstable (k Ts >> 2), beside ones that hold
+          ReachingGains& g = cs[1].gains;
+          g.k *= 1e4, g.k1 *= 1e4, g.k2 *= 1e4, g.eps1 *= 1e4, g.eps2 *= 1e4;
+        }
         std::vector<Evaluation> one;
         for (const ControllerSpec& c : cs) one.push_back(evaluator.evaluate(c, LawKind::pdprl));
+        if (m >= 3) {
+          CHECK(one[1].failures > 0);
+          CHECK(one[0].failures < n);
+        }
         for (std::size_t threads : {1u, 2u}) {
           tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
           // The runs: each candidate's full batches, and the partial batch's scenarios

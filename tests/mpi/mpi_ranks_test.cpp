@@ -446,16 +446,23 @@ TEST_CASE("mpirun tune: SIGUSR1 to mpirun is forwarded, rank 0 stops as on SIGIN
 // A generation pool (Evaluator::evaluate_many) over ranks: whole candidates per rank on a
 // set of 4 scenarios (fewer than 8 per rank), scenario blocks of every candidate on one
 // of 24 (3 ranks: 8 each) and for a generation of fewer candidates than ranks.
+// "wide": 24 scenarios, full batches only; "single": one scenario, whose generations of
+// 7 run their candidates side by side in a batch's lanes (2 units over 2 cores, 3 over 3
+// ranks; docs/batch-backend.md "Lanes across candidates").
 const std::string kGenerationSets = R"([[scenarios.sets.wide]]
 x1_deg = [-40.0, -30.0, -20.0, -10.0, 10.0, 20.0, 30.0, 40.0]
 [[scenarios.sets.wide]]
 disturbance = ["none", "sine", "noisy"]
+[[scenarios.sets.single]]
+x1_deg = [20.0]
+[[scenarios.sets.single]]
+disturbance = ["noisy"]
 )";
 
 TEST_CASE("mpirun tune (cmaes) and pareto (nsga2): whole generations over 2 and 3 ranks give one process's bytes",
           "[mpi][tune][pareto][generation]") {
   const std::string dir = test::temporary_directory("mpi-generation");
-  for (const std::string set : {"four", "wide"}) {
+  for (const std::string set : {"four", "wide", "single"}) {
     INFO("tuning set " << set);
     // 23 = 7 + 7 + 7 + 2: the last generation, cut by the cap, has fewer candidates than 3 ranks.
     std::string study = kStudy + kGenerationSets + "[[tune.stage]]\nalgorithm = \"cmaes\"\nmax_evaluations = 23\n";

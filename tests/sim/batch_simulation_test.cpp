@@ -416,6 +416,12 @@ void check_lane_controllers(int width, const std::vector<LaneCase>& cases, const
     const ScenarioBatch batch(width, specs);
     std::vector<SimulationResult> per_lane(W);
     simulate_batch(batch, controllers, model, options, per_lane);
+    // Not a vacuous comparison: the lanes run to the horizon and their controllers show.
+    CHECK(std::count_if(per_lane.begin(), per_lane.end(), [](const SimulationResult& r) {
+            return r.status == SimulationStatus::completed;
+          }) >= 1);
+    if (one_scenario)
+      for (std::size_t l = 1; l < W; ++l) CHECK_FALSE(same_bits(per_lane[l].metrics, per_lane[0].metrics));
     for (std::size_t l = 0; l < W; ++l) {
       std::vector<SimulationResult> shared(W);
       simulate_batch(batch, controllers[l], model, options, shared);
