@@ -1,10 +1,11 @@
 #pragma once
-// The batch backend (docs/batch-backend.md): W scenarios that share the controller, the
-// controller's model, Ts, horizon and metric settings are simulated in lock-step, one
+// The batch backend (docs/batch-backend.md): W scenarios that share the controller's
+// choices and model, Ts, horizon and metric settings are simulated in lock-step, one
 // per lane of a SIMD register (W = 8 with AVX-512, 4 with AVX2 + FMA, 2 with SSE2),
 // by the same loop as one scenario (sim/closed_loop.hpp run_closed_loop, instantiated
 // with an xsimd batch). Per lane: the true plant's parameters, x(0) and
-// the disturbance's terms, in structure-of-arrays form (ScenarioBatch).
+// the disturbance's terms, in structure-of-arrays form (ScenarioBatch), and, when given
+// one controller per lane, the controller's tunable parameters ("Lanes across candidates").
 //
 // The vector width is chosen at run time from the CPU (and the OS's saved register
 // state), so one binary runs on any x86-64 and uses AVX-512 where it exists: each width
