@@ -163,14 +163,13 @@ struct Evaluator::Impl {
   // packed; then the packed ones, scenario by scenario, chunk by chunk.
   std::vector<GenerationUnit> generation_units(const std::vector<ControllerSpec>& cs, std::size_t cores) const {
     const std::size_t m = cs.size(), W = static_cast<std::size_t>(width);
-    std::vector<bool> packed(unit_scenarios.size(), false);
-    const bool shareable = std::all_of(cs.begin(), cs.end(), [&](const ControllerSpec& c) {
-      return lanes_can_share_batch(cs.front(), c);
-    });
-    const std::size_t chunks = W == 0 ? m : std::max((m + W - 1) / W, std::min(m, std::max<std::size_t>(cores, 1)));
-    if (W > 0 && shareable)
-      for (std::size_t k = 0; k < batches.size(); ++k)
-        packed[k] = first_replica[k] != no_replica && unit_scenarios[k].size() * chunks < m;
+    std::vector<bool> packed(unit_scenarios.size(), false);  // batch units only (scalar ones never are)
+    const bool shareable = W > 0 && std::all_of(cs.begin(), cs.end(), [&](const ControllerSpec& c) {
+                             return lanes_can_share_batch(cs.front(), c);
+                           });
+    const std::size_t chunks = shareable ? std::max((m + W - 1) / W, std::min(m, std::max<std::size_t>(cores, 1))) : 0;
+    for (std::size_t k = 0; shareable && k < batches.size(); ++k)
+      packed[k] = first_replica[k] != no_replica && unit_scenarios[k].size() * chunks < m;
     std::vector<GenerationUnit> units;
     for (std::size_t j = 0; j < m; ++j)
       for (std::size_t k = 0; k < unit_scenarios.size(); ++k)
@@ -358,9 +357,15 @@ struct Evaluator::Impl {
   // exchange whose units every rank claims while it runs (evaluate/rank_distribution.hpp),
   // placed by rank 0 by unit index. Slot i of candidate j is the same bits as
   // run(cs[j], law)'s slot i, whichever rank, thread or lane ran it.
-  std::vector<std::vector<ScenarioOutcome>> run_many(const std::vector<ControllerSpec>& given, LawKind law) const {
+  // The controllers of a generation as the set runs them, with their law set.
+  std::vector<ControllerSpec> generation_controllers(const std::vector<ControllerSpec>& given, LawKind law) const {
     std::vector<ControllerSpec> cs;
     for (const ControllerSpec& c : given) cs.push_back(with_law(as_run(c), law));
+    return cs;
+  }
+
+  std::vector<std::vector<ScenarioOutcome>> run_many(const std::vector<ControllerSpec>& given, LawKind law) const {
+    const std::vector<ControllerSpec> cs = generation_controllers(given, law);
     const std::size_t n = set.scenarios.size(), m = cs.size();
     const std::size_t cores = generation_cores();
     const std::vector<GenerationUnit> units = generation_units(cs, cores);
@@ -616,9 +621,7 @@ std::vector<Evaluation> Evaluator::evaluate_many(const std::vector<ControllerSpe
 }
 
 std::size_t Evaluator::generation_run_count(const std::vector<ControllerSpec>& controllers, LawKind law) const {
-  std::vector<ControllerSpec> cs;
-  for (const ControllerSpec& c : controllers) cs.push_back(Impl::with_law(impl_->as_run(c), law));
-  return impl_->generation_units(cs, impl_->generation_cores()).size();
+  return impl_->generation_units(impl_->generation_controllers(controllers, law), impl_->generation_cores()).size();
 }
 
 Evaluation Evaluator::evaluate_baseline(LawKind law) const {

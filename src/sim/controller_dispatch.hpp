@@ -23,8 +23,8 @@
 
 namespace smctune {
 
-/// f(controller, observer) for the choices of `c` with gains, surfaces and observer gains
-/// of type G (double: c's own; a batch: with_lane_controller's).
+/// f(controller, observer) for the choices of `c` with gains, surfaces, observer gains and
+/// velocity estimator values of type G (double: c's own; a batch: with_lane_controller's).
 template <class G, class F>
 decltype(auto) with_controller_choices(const ControllerSpec& c, const BasicReachingGains<G>& gains,
                                        const BasicSurfaceParams<G>& surfaces,
@@ -67,43 +67,39 @@ T controller_lanes(std::span<const ControllerSpec> controllers, Field field) {
 /// controllers: 1 to lane_count<T>() specs that lanes_can_share_batch with the first.
 template <class T, class F>
 decltype(auto) with_lane_controller(std::span<const ControllerSpec> controllers, F&& f) {
-  const auto gain = [&](double ReachingGains::*g) {
-    return controller_lanes<T>(controllers, [g](const ControllerSpec& c) { return c.gains.*g; });
+  // Lane l of field `field` of member `part` (gains, surfaces, ...) of each controller.
+  const auto lanes = [&](auto part, auto field) {
+    return controller_lanes<T>(controllers, [part, field](const ControllerSpec& c) { return (c.*part).*field; });
   };
-  const auto surface = [&](double SurfaceParams::*p) {
-    return controller_lanes<T>(controllers, [p](const ControllerSpec& c) { return c.surfaces.*p; });
-  };
-  const auto observer_gain = [&](double ObserverGains::*o) {
-    return controller_lanes<T>(controllers, [o](const ControllerSpec& c) { return c.observer_gains.*o; });
-  };
-  const BasicReachingGains<T> gains{.k = gain(&ReachingGains::k),
-                                    .k1 = gain(&ReachingGains::k1),
-                                    .k2 = gain(&ReachingGains::k2),
-                                    .eps1 = gain(&ReachingGains::eps1),
-                                    .eps2 = gain(&ReachingGains::eps2),
-                                    .alpha1 = gain(&ReachingGains::alpha1),
-                                    .alpha2 = gain(&ReachingGains::alpha2),
-                                    .beta1 = gain(&ReachingGains::beta1),
-                                    .beta2 = gain(&ReachingGains::beta2),
-                                    .r = gain(&ReachingGains::r),
-                                    .r1 = gain(&ReachingGains::r1)};
-  const BasicSurfaceParams<T> surfaces{.lambda1 = surface(&SurfaceParams::lambda1),
-                                       .lambda2 = surface(&SurfaceParams::lambda2),
-                                       .gamma1 = surface(&SurfaceParams::gamma1),
-                                       .gamma2 = surface(&SurfaceParams::gamma2),
-                                       .p = surface(&SurfaceParams::p),
-                                       .phi_s = surface(&SurfaceParams::phi_s)};
-  const BasicObserverGains<T> observer_gains{.obs_a = observer_gain(&ObserverGains::obs_a),
-                                             .obs_b = observer_gain(&ObserverGains::obs_b)};
-  const auto velocity_value = [&](double VelocityEstimatorSettings::*v) {
-    return controller_lanes<T>(controllers, [v](const ControllerSpec& c) { return c.velocity.*v; });
-  };
+  constexpr auto g = &ControllerSpec::gains;
+  constexpr auto s = &ControllerSpec::surfaces;
+  constexpr auto o = &ControllerSpec::observer_gains;
+  constexpr auto v = &ControllerSpec::velocity;
+  const BasicReachingGains<T> gains{.k = lanes(g, &ReachingGains::k),
+                                    .k1 = lanes(g, &ReachingGains::k1),
+                                    .k2 = lanes(g, &ReachingGains::k2),
+                                    .eps1 = lanes(g, &ReachingGains::eps1),
+                                    .eps2 = lanes(g, &ReachingGains::eps2),
+                                    .alpha1 = lanes(g, &ReachingGains::alpha1),
+                                    .alpha2 = lanes(g, &ReachingGains::alpha2),
+                                    .beta1 = lanes(g, &ReachingGains::beta1),
+                                    .beta2 = lanes(g, &ReachingGains::beta2),
+                                    .r = lanes(g, &ReachingGains::r),
+                                    .r1 = lanes(g, &ReachingGains::r1)};
+  const BasicSurfaceParams<T> surfaces{.lambda1 = lanes(s, &SurfaceParams::lambda1),
+                                       .lambda2 = lanes(s, &SurfaceParams::lambda2),
+                                       .gamma1 = lanes(s, &SurfaceParams::gamma1),
+                                       .gamma2 = lanes(s, &SurfaceParams::gamma2),
+                                       .p = lanes(s, &SurfaceParams::p),
+                                       .phi_s = lanes(s, &SurfaceParams::phi_s)};
+  const BasicObserverGains<T> observer_gains{.obs_a = lanes(o, &ObserverGains::obs_a),
+                                             .obs_b = lanes(o, &ObserverGains::obs_b)};
   const BasicVelocityEstimatorSettings<T> velocity{.kind = controllers.front().velocity.kind,
-                                                   .tau = velocity_value(&VelocityEstimatorSettings::tau),
-                                                   .levant_lambda0 = velocity_value(&VelocityEstimatorSettings::levant_lambda0),
-                                                   .levant_lambda1 = velocity_value(&VelocityEstimatorSettings::levant_lambda1),
-                                                   .levant_L1 = velocity_value(&VelocityEstimatorSettings::levant_L1),
-                                                   .levant_L3 = velocity_value(&VelocityEstimatorSettings::levant_L3)};
+                                                   .tau = lanes(v, &VelocityEstimatorSettings::tau),
+                                                   .levant_lambda0 = lanes(v, &VelocityEstimatorSettings::levant_lambda0),
+                                                   .levant_lambda1 = lanes(v, &VelocityEstimatorSettings::levant_lambda1),
+                                                   .levant_L1 = lanes(v, &VelocityEstimatorSettings::levant_L1),
+                                                   .levant_L3 = lanes(v, &VelocityEstimatorSettings::levant_L3)};
   return with_controller_choices<T>(controllers.front(), gains, surfaces, observer_gains, velocity, std::forward<F>(f));
 }
 
