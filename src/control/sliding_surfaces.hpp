@@ -59,8 +59,8 @@ template <bool with_s2_drift, class T, class G>
 inline BasicSurfaceValues<T> evaluate_surfaces(const BasicSurfaceParams<G>& sp, const PlantState<T>& x, const T& f2) {
   using std::abs;
   using std::copysign;
-  BasicSurfaceValues<T> v{};
   const T zero(0.0);
+  BasicSurfaceValues<T> v;  // every field set below (not value-initialised: 6 vectors per sample)
   const T ax3 = abs(x[2]);
   const T pow_x3 = select(ax3 > zero, T(PowersOf<T>(ax3)(sp.gamma2)), zero);
   v.s2 = sp.lambda2 * copysign(pow_x3, x[2]) + x[3];
@@ -78,6 +78,8 @@ inline BasicSurfaceValues<T> evaluate_surfaces(const BasicSurfaceParams<G>& sp, 
   if constexpr (with_s2_drift) {
     const T pow_x3_m1 = select(ax3 > zero, T(pow_x3 / ax3), zero);
     v.g2 = sp.lambda2 * sp.gamma2 * pow_x3_m1 * x[3] + f2;
+  } else {
+    v.g2 = zero;
   }
   return v;
 }

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "sim/batch_simulation.hpp"
@@ -51,7 +52,7 @@ template <class A>
 }
 
 template <class A, class Plant, class Model, class Controller, class Observer>
-[[gnu::always_inline]] inline void run_lanes(const ScenarioBatch& b, const Plant& plant, const Model& model, bool mismatch,
+inline void run_lanes(const ScenarioBatch& b, const Plant& plant, const Model& model, bool mismatch,
                                              const Controller& controller, const Observer& observer,
                                              const BatchDisturbance<A>& disturbance, const SimulationOptions& options,
                                              std::span<SimulationResult> out) {
@@ -82,6 +83,26 @@ template <class A, class Plant, class Model, class Controller, class Observer>
     });
     o.metrics = m;
   }
+}
+
+/// run_lanes with everything it calls inlined into one function: the plant terms, the RK4
+/// stages, the controller, the observer and the metrics (each of them an out-of-line call
+/// otherwise, whose vector arguments pass through memory). Measured in `smctune bench`
+/// (paper scenario, 8 lanes): about 24 % more simulations per second, the same bits (no
+/// operation changes, the kernels fuse no multiply-add either way). It costs compile time
+/// (every instantiation flattened: a width-8 kernel file 16.8 s -> 66 s), so only the
+/// instantiations the studies' full batches run are: one controller with its gains as
+/// doubles, the standard observer (either z' mode, every law), at widths 8 and 4 (width 2,
+/// SSE2, is the sanitized build's and the fallback of CPUs without AVX2): a width-8 kernel
+/// file 19 s -> 24 s. The rig's sample period stays out of line (sim/closed_loop.hpp
+/// integrate_rig_period; flattening it too: make run's tune about 5 % faster, the kernel
+/// files another 12 s each). docs/batch-backend.md "One function per loop".
+template <class A, class Plant, class Model, class Controller, class Observer>
+SMCTUNE_FLATTEN SMCTUNE_NOINLINE void run_lanes_flattened(const ScenarioBatch& b, const Plant& plant, const Model& model, bool mismatch,
+                                         const Controller& controller, const Observer& observer,
+                                         const BatchDisturbance<A>& disturbance, const SimulationOptions& options,
+                                         std::span<SimulationResult> out) {
+  run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
 }
 
 /// simulate_batch for plant type P and instruction set A (b.width == the batch size of A).
@@ -123,7 +144,13 @@ void simulate_batch_kernel(const ScenarioBatch& b, std::span<const ControllerSpe
   const auto run = [&](const auto& controller, const auto& observer) {
     run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
   };
-  if (c.size() == 1) with_static_controller(c.front(), run);
+  const auto run_flattened = [&](const auto& controller, const auto& observer) {
+    using Observer = std::decay_t<decltype(observer)>;
+    if constexpr (W >= 4 && std::is_same_v<Observer, SuperTwistingObserver>)
+      run_lanes_flattened<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
+    else run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
+  };
+  if (c.size() == 1) with_static_controller(c.front(), run_flattened);
   else with_lane_controller<T>(c, run);
 }
 
