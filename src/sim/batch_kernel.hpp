@@ -53,9 +53,8 @@ template <class A>
 
 template <class A, class Plant, class Model, class Controller, class Observer>
 inline void run_lanes(const ScenarioBatch& b, const Plant& plant, const Model& model, bool mismatch,
-                                             const Controller& controller, const Observer& observer,
-                                             const BatchDisturbance<A>& disturbance, const SimulationOptions& options,
-                                             std::span<SimulationResult> out) {
+                      const Controller& controller, const Observer& observer, const BatchDisturbance<A>& disturbance,
+                      const SimulationOptions& options, std::span<SimulationResult> out) {
   using T = Lanes<A>;
   constexpr std::size_t W = T::size;
   const PlantState<T> x0{load<A>(b.x0[0]), load<A>(b.x0[1]), load<A>(b.x0[2]), load<A>(b.x0[3])};
@@ -98,10 +97,12 @@ inline void run_lanes(const ScenarioBatch& b, const Plant& plant, const Model& m
 /// integrate_rig_period; flattening it too: make run's tune about 5 % faster, the kernel
 /// files another 12 s each). docs/batch-backend.md "One function per loop".
 template <class A, class Plant, class Model, class Controller, class Observer>
-SMCTUNE_FLATTEN SMCTUNE_NOINLINE void run_lanes_flattened(const ScenarioBatch& b, const Plant& plant, const Model& model, bool mismatch,
-                                         const Controller& controller, const Observer& observer,
-                                         const BatchDisturbance<A>& disturbance, const SimulationOptions& options,
-                                         std::span<SimulationResult> out) {
+SMCTUNE_FLATTEN SMCTUNE_NOINLINE void run_lanes_flattened(const ScenarioBatch& b, const Plant& plant, const Model& model,
+                                                          bool mismatch, const Controller& controller,
+                                                          const Observer& observer,
+                                                          const BatchDisturbance<A>& disturbance,
+                                                          const SimulationOptions& options,
+                                                          std::span<SimulationResult> out) {
   run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
 }
 
@@ -144,11 +145,12 @@ void simulate_batch_kernel(const ScenarioBatch& b, std::span<const ControllerSpe
   const auto run = [&](const auto& controller, const auto& observer) {
     run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
   };
+  // One shared controller: its hottest choices run flattened (run_lanes_flattened).
   const auto run_flattened = [&](const auto& controller, const auto& observer) {
     using Observer = std::decay_t<decltype(observer)>;
     if constexpr (W >= 4 && std::is_same_v<Observer, SuperTwistingObserver>)
       run_lanes_flattened<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
-    else run_lanes<A>(b, plant, model, mismatch, controller, observer, disturbance, options, out);
+    else run(controller, observer);
   };
   if (c.size() == 1) with_static_controller(c.front(), run_flattened);
   else with_lane_controller<T>(c, run);
