@@ -208,8 +208,8 @@ smctune_module(sim DEPENDS control objectives PUBLIC Boost::boost)
 target_include_directories(smctune_sim PRIVATE ${XSIMD_INCLUDE_DIR})
 # The batch widths compiled in (default all three; `make sanitize` builds one, SSE2's,
 # since each kernel takes minutes under AddressSanitizer and the kernels share one source).
-set(SMCTUNE_BATCH_WIDTHS "8;4;2" CACHE STRING "batch kernel widths to compile (subset of 8;4;2)")
-foreach(width 8 4 2)
+set(SMCTUNE_BATCH_WIDTHS "16;8;4;2" CACHE STRING "batch kernel widths to compile (subset of 16;8;4;2)")
+foreach(width 16 8 4 2)
   if(NOT width IN_LIST SMCTUNE_BATCH_WIDTHS)
     target_compile_definitions(smctune_sim PRIVATE SMCTUNE_WITHOUT_WIDTH_${width}=1)
   endif()

@@ -1,11 +1,12 @@
-// smctune bench [--json] [--min-time SECONDS]
+// smctune bench [--json] [--min-time SECONDS] [--batch-width W]
 // Times one simulation of the paper scenario (cart-pendulum, PDPRL, standard observer,
 // z' neglected, d = 0.2 sin t, 10 s, substeps = 1) at Ts = 1e-3 and 1e-4 on one thread,
 // and the hand-written loop of cli/tight_loop.cpp on the same model, in the same
 // run, interleaved; reports ns per RK4 step, simulations per second and the ratio
 // library / tight loop (best of repeated runs, so background load inflates neither).
 // Next to them, the batch backend (docs/batch-backend.md): W copies of the same scenario
-// in one batch of the widest width this CPU runs, as simulations per second on one core.
+// in one batch of the widest width this CPU runs (or --batch-width), as simulations per
+// second on one core.
 // Then evaluates studies/robust-pendulum.toml (--robust-study) with the evaluator at 1
 // and 2 threads: simulations per second, the 2-thread speed-up, and the cost of one
 // simulation inside the evaluator relative to simulate() of the same scenarios one by
@@ -50,6 +51,7 @@ struct BenchOptions {
   std::string robust_study = "studies/robust-pendulum.toml";
   bool evaluator_only = false;  // skip the single-simulation figures
   int threads = 1;              // under mpirun: threads per rank
+  int batch_width = 0;          // lanes of the batch figures: 0 = the widest this CPU runs
 };
 
 
@@ -89,7 +91,7 @@ nlohmann::json bench_evaluator(const BenchOptions& o) {
   EvaluationInputs inputs = evaluation_inputs(study);
   inputs.backend = {EvaluatorBackend::scalar, 0};
   const Evaluator evaluator(inputs);
-  inputs.backend = {EvaluatorBackend::batch, 0};
+  inputs.backend = {EvaluatorBackend::batch, o.batch_width};
   const Evaluator batched(inputs);
   const ScenarioSet& set = evaluator.scenario_set();
   const double sims = static_cast<double>(set.scenarios.size() * study.laws.size());
@@ -226,7 +228,7 @@ nlohmann::json rig_cost(const BenchOptions& o) {
   rig.options.rig.measurement.x1.resolution = 2.0 * 3.141592653589793 / 4096.0;
   rig.options.rig.measurement.x3.resolution = 5e-5;
   rig.controller.velocity.kind = VelocityEstimate::filtered_difference;
-  const int width = native_batch_width();
+  const int width = o.batch_width > 0 ? resolved_batch_width(o.batch_width) : native_batch_width();
   nlohmann::json out = {{"scenario", "paper: pdprl + standard observer, d = 0.2 sin t, 10 s, Ts = 1e-3"},
                         {"batch_width", width}};
   for (const auto& [name, spec] : {std::pair<const char*, const ClosedLoopSpec*>{"ideal", &ideal}, {"rig", &rig}}) {
@@ -272,7 +274,7 @@ nlohmann::json bench_simulation(const BenchOptions& o) {
     const bench::TightLoopParams tp = tight_params(spec);
     long steps = 0;
     // The batch: W lanes of the same scenario (every lane does the full work).
-    const int width = native_batch_width();
+    const int width = o.batch_width > 0 ? resolved_batch_width(o.batch_width) : native_batch_width();
     std::optional<ScenarioBatch> batch;
     std::vector<SimulationResult> batch_out(static_cast<std::size_t>(std::max(width, 1)));
     if (width > 0) {
@@ -414,6 +416,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--robust-study", options->robust_study, "study whose default scenario set the evaluator bench runs");
   cmd->add_flag("--evaluator-only", options->evaluator_only, "only the evaluator figures (no single-simulation timing)");
   cmd->add_option("--threads", options->threads, "under mpirun: threads per rank (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--batch-width", options->batch_width,
+                  "lanes of the batch figures: 0 (default) the widest this CPU runs, or 16, 8, 4, 2")
+      ->check(CLI::IsMember({0, 2, 4, 8, 16}));
   cmd->callback([options] { run_bench(*options); });
 }
 

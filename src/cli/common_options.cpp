@@ -105,8 +105,9 @@ void add_backend_option(CLI::App& command, BackendChoice& backend) {
       ->default_val("batch");
   command
       .add_option("--batch-width", backend.width,
-                  "lanes per batch: 0 (default) the widest this CPU runs, or 8 (AVX-512), 4 (AVX2), 2 (SSE2)")
-      ->check(CLI::IsMember({0, 2, 4, 8}))
+                  "lanes per batch: 0 (default) the widest this CPU runs, or 16 (two AVX-512 registers), "
+                  "8 (AVX-512), 4 (AVX2), 2 (SSE2); every width gives the same bits")
+      ->check(CLI::IsMember({0, 2, 4, 8, 16}))
       ->default_val(0);
 }
 

@@ -105,6 +105,8 @@ struct Evaluator::Impl {
   // controller (sim/batch_simulation.hpp), so every slot is the bits of the candidate's
   // own run whatever the chunks (P only changes the speed).
   static constexpr std::size_t no_replica = static_cast<std::size_t>(-1);
+  // The replicas' width: at most 8, since a chunk of a generation rarely fills 16 lanes.
+  int replica_width() const { return std::min(width, 8); }
   std::vector<ScenarioBatch> replicas;
   std::vector<std::size_t> replica_scenario;
   std::vector<std::size_t> first_replica;  // per batch unit: its first scenario's replica (no_replica: full unit)
@@ -151,7 +153,7 @@ struct Evaluator::Impl {
       run_one(c, members.front(), out[0]);
       return;
     }
-    std::array<SimulationResult, 8> results;  // widest batch; no allocation (no trajectory)
+    std::array<SimulationResult, max_batch_width> results;  // widest batch; no allocation (no trajectory)
     const SimulationOptions& o = options[members.front()];  // shared by the batch (same Ts)
     simulate_batch(batches[k], c, nominal, o, std::span<SimulationResult>(results.data(), members.size()));
     for (std::size_t lane = 0; lane < members.size(); ++lane) finish_slot(results[lane], o, out[lane]);
@@ -162,7 +164,7 @@ struct Evaluator::Impl {
   // unit) order, j * units + k as before, but for the batch units whose scenarios run
   // packed; then the packed ones, scenario by scenario, chunk by chunk.
   std::vector<GenerationUnit> generation_units(const std::vector<ControllerSpec>& cs, std::size_t cores) const {
-    const std::size_t m = cs.size(), W = static_cast<std::size_t>(width);
+    const std::size_t m = cs.size(), W = static_cast<std::size_t>(replica_width());
     std::vector<bool> packed(unit_scenarios.size(), false);  // batch units only (scalar ones never are)
     const bool shareable = W > 0 && std::all_of(cs.begin(), cs.end(), [&](const ControllerSpec& c) {
                              return lanes_can_share_batch(cs.front(), c);
@@ -198,11 +200,11 @@ struct Evaluator::Impl {
       run_unit(cs[g.candidate], g.index, out);
       return;
     }
-    std::array<ControllerSpec, 8> lanes;  // padding lanes repeat the chunk's first candidate
-    for (std::size_t l = 0; l < static_cast<std::size_t>(width); ++l) lanes[l] = cs[g.candidate + (l < g.candidates ? l : 0)];
-    std::array<SimulationResult, 8> results;
+    const std::size_t W = static_cast<std::size_t>(replica_width());
+    std::array<ControllerSpec, max_batch_width> lanes;  // padding lanes repeat the chunk's first candidate
+    for (std::size_t l = 0; l < W; ++l) lanes[l] = cs[g.candidate + (l < g.candidates ? l : 0)];
+    std::array<SimulationResult, max_batch_width> results;
     const SimulationOptions& o = options[replica_scenario[g.index]];
-    const std::size_t W = static_cast<std::size_t>(width);
     simulate_batch(replicas[g.index], std::span<const ControllerSpec>(lanes.data(), W), nominal, o,
                    std::span<SimulationResult>(results.data(), W));
     for (std::size_t j = 0; j < g.candidates; ++j) finish_slot(results[j], o, out[j]);
@@ -220,7 +222,7 @@ struct Evaluator::Impl {
 
   // Unit k into the slots of the whole set (slots[i]: scenario i).
   void run_unit_into_set(const ControllerSpec& c, std::size_t k, std::span<ScenarioOutcome> slots) const {
-    std::array<ScenarioOutcome, 8> out;
+    std::array<ScenarioOutcome, max_batch_width> out;
     const std::vector<std::size_t>& members = unit_scenarios[k];
     run_unit(c, k, std::span(out.data(), members.size()));
     for (std::size_t l = 0; l < members.size(); ++l) slots[members[l]] = out[l];
@@ -257,7 +259,8 @@ struct Evaluator::Impl {
       for (std::size_t i = 0; i < set.scenarios.size(); ++i) unit_scenarios.push_back({i});
       return;
     }
-    if (width > 8) throw std::logic_error("evaluator: batch widths above 8 lanes are not supported");  // slot arrays of 8
+    if (width > static_cast<int>(max_batch_width))  // the slot arrays hold max_batch_width
+      throw std::logic_error("evaluator: batch widths above " + std::to_string(max_batch_width) + " lanes are not supported");
     std::vector<std::size_t> order, scalar_only;
     std::vector<std::size_t> group_of(set.scenarios.size());
     std::vector<std::tuple<double, std::uint32_t, RigSettings>> groups;
@@ -278,23 +281,28 @@ struct Evaluator::Impl {
       };
       return key(a) < key(b);
     });
+    // Width 16 (two AVX-512 registers per lane type, docs/batch-backend.md "Two registers
+    // per lane type") costs about 1.9 times a batch of 8 whatever its lanes hold, so only a
+    // group's full sixteens run at 16; the rest of the group, and the replicas of the
+    // packed generations, run at 8 (replica_width): the same bits at either width.
+    const int tail_width = std::min(width, 8);
     std::vector<BatchLane> lanes;
     for (std::size_t start = 0; start < order.size();) {
-      std::size_t end = start;
-      while (end < order.size() && end - start < static_cast<std::size_t>(width) &&
-             group_of[order[end]] == group_of[order[start]])
-        ++end;
+      std::size_t group_end = start;
+      while (group_end < order.size() && group_of[order[group_end]] == group_of[order[start]]) ++group_end;
+      const int w = group_end - start >= static_cast<std::size_t>(width) ? width : tail_width;
+      const std::size_t end = std::min(group_end, start + static_cast<std::size_t>(w));
       lanes.clear();
       std::vector<std::size_t> members(order.begin() + static_cast<std::ptrdiff_t>(start),
                                        order.begin() + static_cast<std::ptrdiff_t>(end));
       for (std::size_t i : members)
         lanes.push_back({set.scenarios[i].plant, set.scenarios[i].x0, &disturbances[i], options[i].measurement_stream});
-      batches.emplace_back(width, lanes);
+      batches.emplace_back(w, lanes);
       first_replica.push_back(no_replica);
-      if (members.size() < static_cast<std::size_t>(width)) {  // a partial batch: its scenarios' replicas
+      if (members.size() < static_cast<std::size_t>(w)) {  // a partial batch: its scenarios' replicas
         first_replica.back() = replicas.size();
         for (std::size_t l = 0; l < members.size(); ++l) {
-          replicas.emplace_back(width, std::vector<BatchLane>(static_cast<std::size_t>(width), lanes[l]));
+          replicas.emplace_back(replica_width(), std::vector<BatchLane>(static_cast<std::size_t>(replica_width()), lanes[l]));
           replica_scenario.push_back(members[l]);
         }
       }
@@ -337,7 +345,7 @@ struct Evaluator::Impl {
                  claimed = claims.claim())
               for (std::size_t u = claimed.begin; u != claimed.end; ++u) {
                 if (u >= units.size()) throw std::runtime_error("rank message: unit outside the request");
-                std::array<ScenarioOutcome, 8> out;
+                std::array<ScenarioOutcome, max_batch_width> out;
                 const std::span<ScenarioOutcome> slots(out.data(), slot_count(units[u]));
                 run_generation_unit(cs, units[u], slots);
                 parts[p].put<std::uint64_t>(u);
@@ -375,7 +383,7 @@ struct Evaluator::Impl {
           tbb::blocked_range<std::size_t>(0, units.size(), 1),
           [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t u = r.begin(); u != r.end(); ++u) {
-              std::array<ScenarioOutcome, 8> out;
+              std::array<ScenarioOutcome, max_batch_width> out;
               const std::span<ScenarioOutcome> unit_slots(out.data(), slot_count(units[u]));
               run_generation_unit(cs, units[u], unit_slots);
               place(units[u], unit_slots, slots);
@@ -401,7 +409,7 @@ struct Evaluator::Impl {
         const auto u = reply.get<std::uint64_t>();
         if (u >= placed.size() || placed[u]) refuse("unit " + std::to_string(u) + " unknown or returned twice");
         placed[u] = true;
-        std::array<ScenarioOutcome, 8> out;
+        std::array<ScenarioOutcome, max_batch_width> out;
         const std::span<ScenarioOutcome> unit_slots(out.data(), slot_count(units[u]));
         for (ScenarioOutcome& o : unit_slots) o = reply.get<ScenarioOutcome>();
         place(units[u], unit_slots, slots);
@@ -585,10 +593,17 @@ Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Im
                        ", got " + broken->got + " in scenario " + std::to_string(s.id));
     m.options.push_back(o);
   }
+  // The width left to the evaluator (0): the widest this CPU runs, or with several ranks
+  // the widest every rank runs (common_batch_width); then 16 only for a set of at least two
+  // full batches of 16 per core (threads times ranks), since a batch of 16 costs about 1.9
+  // batches of 8 and fewer batches than cores leave cores idle: 8 otherwise. Every width
+  // gives the same bits, so the choice changes the speed only.
   BackendOptions backend = inputs.backend;
-  if (rank_count() > 1 && backend.backend == EvaluatorBackend::batch && backend.batch_width == 0) {
-    const int common = common_batch_width();
-    backend = common > 0 ? BackendOptions{EvaluatorBackend::batch, common} : BackendOptions{EvaluatorBackend::scalar, 0};
+  if (backend.backend == EvaluatorBackend::batch && backend.batch_width == 0) {
+    int widest = rank_count() > 1 ? common_batch_width() : native_batch_width();
+    const std::size_t cores = static_cast<std::size_t>(rank_count()) * thread_limit();
+    if (widest == 16 && m.set.scenarios.size() < 2 * 16 * cores) widest = 8;
+    backend = widest > 0 ? BackendOptions{EvaluatorBackend::batch, widest} : BackendOptions{EvaluatorBackend::scalar, 0};
   }
   m.build_units(backend);
   m.share_with_ranks();  // before the baseline runs below, which are distributed too

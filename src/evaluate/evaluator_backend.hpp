@@ -15,7 +15,10 @@ std::string_view to_string(EvaluatorBackend backend);
 
 struct BackendOptions {
   EvaluatorBackend backend = EvaluatorBackend::batch;
-  int batch_width = 0;  // lanes per batch: 0 = the widest this CPU runs (8 AVX-512, 4 AVX2, 2 SSE2)
+  // Lanes per batch: 0 = chosen by the evaluator (the widest this CPU runs, 16 with AVX-512
+  // for a set with at least 32 scenarios per core and 8 otherwise, 4 with AVX2, 2 with SSE2;
+  // Evaluator::automatic_batch_width), or 16, 8, 4, 2. Widths 16, 8 and 4 give the same bits.
+  int batch_width = 0;
 };
 
 }  // namespace smctune

@@ -225,7 +225,7 @@ void bind_cli_verbs(py::module_& m) {
 study: the study file; out: the run folder (default results/<study name>, relative to the
 working directory, as the command line); set: "name=value" overrides; seed: --seed;
 scenario_seed: --scenario-seed; threads: 0 = every core; backend "batch" | "scalar";
-batch_width 0 | 2 | 4 | 8; resume: --resume; repeats: --repeats R; report=False:
+batch_width 0 | 2 | 4 | 8 | 16; resume: --resume; repeats: --repeats R; report=False:
 --no-report; quiet=False: progress on stderr. The verb's own printout goes to stdout.
 Raises smctune.StudyError (exit code 2, the command line's message), RuntimeError (1),
 KeyboardInterrupt (130, the partial result written).)";

@@ -109,8 +109,8 @@ std::shared_ptr<CostFunction> make_cost(const LoadedStudy& s, const std::string&
                                         int threads, const std::string& value) {
   if (backend != "batch" && backend != "scalar")
     throw py::value_error("backend: rule batch or scalar, got '" + backend + "'");
-  if (batch_width != 0 && batch_width != 2 && batch_width != 4 && batch_width != 8)
-    throw py::value_error("batch_width: rule 0, 2, 4 or 8, got " + std::to_string(batch_width));
+  if (batch_width != 0 && batch_width != 2 && batch_width != 4 && batch_width != 8 && batch_width != 16)
+    throw py::value_error("batch_width: rule 0, 2, 4, 8 or 16, got " + std::to_string(batch_width));
   if (threads < 0) throw py::value_error("threads: rule an integer >= 0 (0: every core), got " + std::to_string(threads));
   if (value != "cost" && value != "phi") throw py::value_error("value: rule cost or phi, got '" + value + "'");
   auto f = std::make_shared<CostFunction>();

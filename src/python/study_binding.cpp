@@ -187,8 +187,8 @@ py::dict evaluate_study(const LoadedStudy& s, const std::string& scenario_set,
   const Study study = with_laws(s.study, laws);
   if (backend != "batch" && backend != "scalar")
     throw py::value_error("backend: rule batch or scalar, got '" + backend + "'");
-  if (batch_width != 0 && batch_width != 2 && batch_width != 4 && batch_width != 8)
-    throw py::value_error("batch_width: rule 0, 2, 4 or 8, got " + std::to_string(batch_width));
+  if (batch_width != 0 && batch_width != 2 && batch_width != 4 && batch_width != 8 && batch_width != 16)
+    throw py::value_error("batch_width: rule 0, 2, 4, 8 or 16, got " + std::to_string(batch_width));
   EvaluationInputs inputs = evaluation_inputs(study, scenario_set);
   inputs.backend = cli::backend_options(cli::BackendChoice{backend, batch_width});
   // As `smctune evaluate` (cli/evaluate_command.cpp): one Evaluator, each law's baseline.

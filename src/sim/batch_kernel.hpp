@@ -21,12 +21,26 @@
 #include "sim/closed_loop.hpp"
 #include "sim/controller_dispatch.hpp"
 #include "sim/register_plant.hpp"
+#include "util/lane_pair.hpp"
 #include "util/vector_math.hpp"
 
 namespace smctune::batch_detail {
 
+/// Width 16: two AVX-512 registers per lane type (util/lane_pair.hpp), an "instruction
+/// set" of its own for the templates below.
+struct avx512bw_pair {};
+
+/// The lane type of instruction set A: an xsimd batch, or a pair of them.
 template <class A>
-using Lanes = xsimd::batch<double, A>;
+struct LaneTypeOf {
+  using type = xsimd::batch<double, A>;
+};
+template <>
+struct LaneTypeOf<avx512bw_pair> {
+  using type = LanePair<xsimd::batch<double, xsimd::avx512bw>>;
+};
+template <class A>
+using Lanes = typename LaneTypeOf<A>::type;
 
 /// The disturbance of every lane as a sum of SoA terms (same order as each lane's own).
 template <class A>
@@ -159,6 +173,10 @@ void simulate_batch_kernel(const ScenarioBatch& b, std::span<const ControllerSpe
 /// The instruction set of each width (the widths of sim/batch_simulation.hpp).
 template <int W>
 struct ArchOfWidth;
+template <>
+struct ArchOfWidth<16> {
+  using type = avx512bw_pair;
+};
 template <>
 struct ArchOfWidth<8> {
   using type = xsimd::avx512bw;

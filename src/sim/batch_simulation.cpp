@@ -12,6 +12,9 @@ namespace {
 // GCC's and Clang's cpu-feature test also checks that the OS saves the wide registers
 // (XCR0), which xsimd 8.1's own detection does not.
 bool cpu_runs(int width) {
+#ifdef SMCTUNE_WITHOUT_WIDTH_16
+  if (width == 16) return false;
+#endif
 #ifdef SMCTUNE_WITHOUT_WIDTH_8
   if (width == 8) return false;  // not compiled in (CMake SMCTUNE_BATCH_WIDTHS)
 #endif
@@ -24,6 +27,7 @@ bool cpu_runs(int width) {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
   switch (width) {
+    case 16:  // two AVX-512 registers per lane type
     case 8:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
              __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
@@ -41,7 +45,7 @@ bool cpu_runs(int width) {
 
 std::vector<int> available_batch_widths() {
   std::vector<int> widths;
-  for (int w : {8, 4, 2})
+  for (int w : {16, 8, 4, 2})
     if (cpu_runs(w)) widths.push_back(w);
   return widths;
 }
@@ -54,13 +58,13 @@ int native_batch_width() {
   return width;
 }
 
-bool batch_width_available(int width) { return (width == 8 || width == 4 || width == 2) && cpu_runs(width); }
+bool batch_width_available(int width) { return (width == 16 || width == 8 || width == 4 || width == 2) && cpu_runs(width); }
 
 int resolved_batch_width(int requested) {
   if (requested <= 0) return native_batch_width();
   if (!batch_width_available(requested))
     throw std::invalid_argument("batch width " + std::to_string(requested) +
-                                ": not available on this CPU (available: 8, 4, 2 where supported)");
+                                ": not available on this CPU (available: 16, 8, 4, 2 where supported)");
   return requested;
 }
 
@@ -137,9 +141,10 @@ void simulate_batch(const ScenarioBatch& batch, std::span<const ControllerSpec> 
   if (model.type != batch.type) throw std::invalid_argument("model: expected the plant's type, got another plant type");
   const RegisteredPlant& plant = registered_plant(batch.type);
   switch (batch.width) {
-    case 8: plant.batch[0](batch, controllers, model, options, out); return;
-    case 4: plant.batch[1](batch, controllers, model, options, out); return;
-    case 2: plant.batch[2](batch, controllers, model, options, out); return;
+    case 16: plant.batch[0](batch, controllers, model, options, out); return;
+    case 8: plant.batch[1](batch, controllers, model, options, out); return;
+    case 4: plant.batch[2](batch, controllers, model, options, out); return;
+    case 2: plant.batch[3](batch, controllers, model, options, out); return;
     default: throw std::invalid_argument("simulate_batch: unsupported width " + std::to_string(batch.width));
   }
 }

@@ -1,9 +1,10 @@
 #pragma once
 // The batch backend (docs/batch-backend.md): W scenarios that share the controller's
 // choices and model, Ts, horizon and metric settings are simulated in lock-step, one
-// per lane of a SIMD register (W = 8 with AVX-512, 4 with AVX2 + FMA, 2 with SSE2),
-// by the same loop as one scenario (sim/closed_loop.hpp run_closed_loop, instantiated
-// with an xsimd batch). Per lane: the true plant's parameters, x(0) and
+// per lane of a SIMD register (W = 8 with AVX-512, 4 with AVX2 + FMA, 2 with SSE2; W = 16
+// is two AVX-512 registers, util/lane_pair.hpp, the 8-lane kernel's bits), by the same
+// loop as one scenario (sim/closed_loop.hpp run_closed_loop, instantiated with an xsimd
+// batch or a pair of them). Per lane: the true plant's parameters, x(0) and
 // the disturbance's terms, in structure-of-arrays form (ScenarioBatch), and, when given
 // one controller per lane, the controller's tunable parameters ("Lanes across candidates").
 //
@@ -44,6 +45,8 @@ bool batch_width_available(int width);
 /// Throws std::invalid_argument for a requested width this CPU does not run.
 int resolved_batch_width(int requested);
 
+/// The most lanes a batch has (width 16: two AVX-512 registers).
+inline constexpr std::size_t max_batch_width = 16;
 /// Most disturbance terms a batch lane may have (the batch loop keeps them on the stack:
 /// it allocates nothing); a scenario with more is simulated by the scalar path.
 inline constexpr std::size_t max_batch_steps = 32;

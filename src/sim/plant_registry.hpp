@@ -47,7 +47,7 @@ struct RegisteredPlant {
   Validation (*validate)(std::span<const double> values) = nullptr;  // the type's own rules
   ScalarPlantKernel simulate = nullptr;
   std::string c_terms;                         // the model's terms in C (export; empty: none)
-  std::array<BatchPlantKernel, 3> batch{};     // widths 8, 4, 2
+  std::array<BatchPlantKernel, 4> batch{};     // widths 16, 8, 4, 2
 
   /// Position of the parameter `name`, nothing when the type has none of that name.
   std::optional<std::size_t> parameter_index(std::string_view parameter) const;

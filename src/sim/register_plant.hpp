@@ -77,7 +77,7 @@ RegisteredPlant make_registered_plant(std::string name) {
   };
   r.simulate = &simulate_plant<P>;
   if constexpr (requires { Plant::c_terms; }) r.c_terms = Plant::c_terms;
-  r.batch = {&plant_batch_kernel<P, 8>, &plant_batch_kernel<P, 4>, &plant_batch_kernel<P, 2>};
+  r.batch = {&plant_batch_kernel<P, 16>, &plant_batch_kernel<P, 8>, &plant_batch_kernel<P, 4>, &plant_batch_kernel<P, 2>};
   return r;
 }
 

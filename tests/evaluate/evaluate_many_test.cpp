@@ -139,7 +139,11 @@ TEST_CASE("lanes across candidates: a generation fills a partial batch's free la
       const Evaluator evaluator(inputs);
       const std::size_t n = evaluator.scenario_set().scenarios.size(), W = static_cast<std::size_t>(width);
       REQUIRE(n == (set == "one" ? 1u : 18u));
-      const std::size_t full = n / W, partial = n % W;  // batches per candidate; the partial one's scenarios
+      // Full batches per candidate and the partial one's scenarios: at width 16 a group's
+      // full sixteens run at 16, the rest in batches of 8, and the replicas (chunks of
+      // candidates) have 8 lanes (Wr).
+      const std::size_t Wr = std::min<std::size_t>(W, 8);
+      const std::size_t full = n / W + (n % W) / Wr, partial = (n % W) % Wr;
       for (std::size_t m : {1u, 2u, 3u, 9u, 12u}) {
         std::vector<ControllerSpec> cs;
         for (std::size_t j = 0; j < m; ++j) cs.push_back(test::controller_variant(evaluator.baseline_controller(), j));
@@ -159,7 +163,7 @@ TEST_CASE("lanes across candidates: a generation fills a partial batch's free la
           // once per chunk of candidates (at least ceil(m / W) chunks, at least one per
           // thread while there are candidates) where that takes fewer runs than one per candidate.
           const std::size_t cores = std::min<std::size_t>(threads, static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
-          const std::size_t chunks = std::max(ceil_div(m, W), std::min(m, cores));
+          const std::size_t chunks = std::max(ceil_div(m, Wr), std::min(m, cores));
           const bool packs = partial > 0 && partial * chunks < m;
           const std::size_t expected = m * full + (partial == 0 ? 0 : packs ? partial * chunks : m);
           INFO("width " << width << ", set " << set << ", " << m << " candidates, " << threads << " threads");

@@ -139,7 +139,9 @@ TEST_CASE("the batch backend is available on x86-64 and reports its widths", "[b
 #endif
   for (int w : widths) CHECK(batch_width_available(w));
   CHECK_FALSE(batch_width_available(3));
-  CHECK_FALSE(batch_width_available(16));
+  CHECK_FALSE(batch_width_available(32));
+  // Width 16 is two AVX-512 registers per lane type: available exactly where 8 is.
+  CHECK(batch_width_available(16) == batch_width_available(8));
   if (!widths.empty()) CHECK(native_batch_width() == widths.front());
 }
 
@@ -367,12 +369,14 @@ TEST_CASE("every vector width gives the same statuses and agrees to the toleranc
       }
 }
 
-// Widths 8 and 4 give the same bits (util/vector_math.hpp: the 8-lane kernel's log is the
-// AVX2 log on each half, its sin, cos and exp agree with AVX2's), so a result made on an
-// AVX2 machine regenerates bit for bit on an AVX-512 one: every law on the robust set, on
-// the ideal model and on tune-pendulum's reference rig (filtered-difference velocities; the
-// PDPRL's and the observer's powers take logs of every sample's surfaces).
-TEST_CASE("widths 8 and 4 give bit-identical evaluations", "[batch][width]") {
+// Widths 16, 8 and 4 give the same bits (util/vector_math.hpp: the 8-lane kernel's log is
+// the AVX2 log on each half, its sin, cos and exp agree with AVX2's; width 16 is the 8-lane
+// kernel's operations on two registers, util/lane_pair.hpp), so a result made on an AVX2
+// machine regenerates bit for bit on an AVX-512 one: every law on the robust set, on the
+// ideal model and on tune-pendulum's reference rig (filtered-difference velocities; the
+// PDPRL's and the observer's powers take logs of every sample's surfaces). At width 16 the
+// evaluator runs a group's full sixteens at 16 and the rest at 8, so both kernels are in it.
+TEST_CASE("widths 16, 8 and 4 give bit-identical evaluations", "[batch][width]") {
   const std::vector<int> widths = available_batch_widths();
   const bool both = std::count(widths.begin(), widths.end(), 8) == 1 && std::count(widths.begin(), widths.end(), 4) == 1;
   if (!both) {
@@ -387,13 +391,15 @@ TEST_CASE("widths 8 and 4 give bit-identical evaluations", "[batch][width]") {
     }
     INFO((rig ? "reference rig" : "ideal model"));
     std::vector<std::string> prints;
-    for (const int width : {8, 4}) {
+    for (const int width : {16, 8, 4}) {
+      if (!batch_width_available(width)) continue;  // 16 where SMCTUNE_BATCH_WIDTHS leaves it out
       const Evaluator evaluator = make_evaluator(study, {EvaluatorBackend::batch, width});
       std::vector<Evaluation> e;
       for (LawKind law : study.laws) e.push_back(evaluator.evaluate(evaluator.baseline_controller(), law));
       prints.push_back(fingerprint(evaluator, e));
     }
-    CHECK(prints[0] == prints[1]);
+    REQUIRE(prints.size() >= 2);
+    for (std::size_t w = 1; w < prints.size(); ++w) CHECK(prints[w] == prints[0]);
   }
 }
 

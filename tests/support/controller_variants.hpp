@@ -9,12 +9,13 @@
 namespace smctune::test {
 
 /// Variant l of `base`: each tunable parameter moved by its own amount, inside its
-/// admissible range (docs/parameters.md), so that any two of variants 0 ... 7 differ in
-/// all of them.
+/// admissible range (docs/parameters.md), so that any two of variants 0 ... 15 (the widest
+/// batch) differ in all of them.
 inline ControllerSpec controller_variant(const ControllerSpec& base, std::size_t l) {
   ControllerSpec c = base;
-  const double f = 0.8 + 0.07 * static_cast<double>((l * 3) % 8);  // 0.8 ... 1.29, distinct for l = 0 ... 7
-  const double x = static_cast<double>(l % 8);
+  // 0.8 ... 1.325 and 0 ... 7.5, distinct for l = 0 ... 15 (the widest batch); l < 8 as before.
+  const double f = 0.8 + 0.07 * static_cast<double>((l * 3) % 8) + 0.035 * static_cast<double>((l / 8) % 2);
+  const double x = static_cast<double>(l % 8) + 0.5 * static_cast<double>((l / 8) % 2);
   ReachingGains& g = c.gains;
   g.k *= f, g.k1 *= 2.0 - f, g.k2 *= f, g.eps1 *= f, g.eps2 *= 2.0 - f;
   g.alpha1 = 0.2 + 0.05 * x, g.alpha2 = 1.3 + 0.06 * x, g.beta1 = 1.2 + 0.07 * x, g.beta2 = 0.2 + 0.06 * x;
