@@ -206,9 +206,13 @@ smctune_module(sim DEPENDS control objectives PUBLIC Boost::boost)
 # default build runs on any x86-64. -ffp-contract=off: the compiler fuses no
 # multiply-add, so every width runs the same per-lane arithmetic.
 target_include_directories(smctune_sim PRIVATE ${XSIMD_INCLUDE_DIR})
-# The batch widths compiled in (default all three; `make sanitize` builds one, SSE2's,
+# The batch widths compiled in (default all four; `make sanitize` builds one, SSE2's,
 # since each kernel takes minutes under AddressSanitizer and the kernels share one source).
-set(SMCTUNE_BATCH_WIDTHS "16;8;4;2" CACHE STRING "batch kernel widths to compile (subset of 16;8;4;2)")
+# Width 16 needs 8: the evaluator runs a width-16 set's partial batches at 8 lanes.
+set(SMCTUNE_BATCH_WIDTHS "16;8;4;2" CACHE STRING "batch kernel widths to compile (subset of 16;8;4;2; 16 needs 8)")
+if("16" IN_LIST SMCTUNE_BATCH_WIDTHS AND NOT "8" IN_LIST SMCTUNE_BATCH_WIDTHS)
+  message(FATAL_ERROR "SMCTUNE_BATCH_WIDTHS=${SMCTUNE_BATCH_WIDTHS}: width 16 needs width 8 (a width-16 set runs its partial batches at 8 lanes)")
+endif()
 foreach(width 16 8 4 2)
   if(NOT width IN_LIST SMCTUNE_BATCH_WIDTHS)
     target_compile_definitions(smctune_sim PRIVATE SMCTUNE_WITHOUT_WIDTH_${width}=1)

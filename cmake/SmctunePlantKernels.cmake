@@ -1,7 +1,8 @@
 # smctune_add_plant_kernels(<target> HEADER <header> PLANT <class template>)
 #
 # The batch backend of a plant type (docs/user-plants.md): adds to <target> one generated
-# translation unit per vector width (8: AVX-512, 4: AVX2 + FMA, 2: SSE2), each compiled
+# translation unit per vector width (16: two AVX-512 registers, 8: AVX-512, 4: AVX2 + FMA,
+# 2: SSE2), each compiled
 # with its own instruction-set flags and defining smctune::plant_batch_kernel<PLANT, W>,
 # the kernels register_plant<PLANT> (sim/register_plant.hpp) links to. HEADER is the file
 # that defines PLANT (a path, relative to the calling directory, or an include name);

@@ -417,7 +417,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("--evaluator-only", options->evaluator_only, "only the evaluator figures (no single-simulation timing)");
   cmd->add_option("--threads", options->threads, "under mpirun: threads per rank (default 1)")->check(CLI::PositiveNumber);
   cmd->add_option("--batch-width", options->batch_width,
-                  "lanes of the batch figures: 0 (default) the widest this CPU runs, or 16, 8, 4, 2")
+                  "lanes of the batch figures: 0 (default) the widest this CPU runs (the evaluator figure: "
+                  "the evaluator's own choice), or 16, 8, 4, 2")
       ->check(CLI::IsMember({0, 2, 4, 8, 16}));
   cmd->callback([options] { run_bench(*options); });
 }

@@ -126,7 +126,7 @@ ParetoOutcome run_pareto_once(const ParetoOptions& o, ParetoPrint print) {
   if (!result->interrupted)
     finish_run_folder("pareto", o.common, study, folder.staging().string(), nlohmann::json::object(),
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-                      simulator_json(backend_options(o.backend)));
+                      nlohmann::json{{"backend", std::string(to_string(result->backend))}, {"batch_width", result->batch_width}});
   folder.commit({"pareto.json"});
   if (print == ParetoPrint::summary && o.common.json) std::cout << doc.dump(2) << '\n';
   else if (print == ParetoPrint::summary) print_summary(doc, out_dir);

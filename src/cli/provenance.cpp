@@ -136,11 +136,6 @@ nlohmann::json tune_provenance_json(const Provenance& provenance, const TuneSumm
   return j;
 }
 
-nlohmann::json simulator_json(const BackendOptions& backend) {
-  const int width = backend.backend == EvaluatorBackend::batch ? resolved_batch_width(backend.batch_width) : 0;
-  return {{"backend", width > 0 ? "batch" : "scalar"}, {"batch_width", width}};
-}
-
 nlohmann::json simulator_json(const Evaluator& evaluator) {
   return {{"backend", std::string(to_string(evaluator.backend()))}, {"batch_width", evaluator.batch_width()}};
 }

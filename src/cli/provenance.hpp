@@ -62,10 +62,8 @@ nlohmann::json rig_json(const RigSettings& rig, const VelocityEstimatorSettings&
 /// tuned.json's: provenance_json and the run's wall time and replayed evaluations.
 nlohmann::json tune_provenance_json(const Provenance& provenance, const TuneSummary& summary);
 
-/// {"backend", "batch_width"} of an evaluator built with `backend`: batch at the width it
-/// resolves to on this CPU (0 = the widest), or scalar where no width is available.
-nlohmann::json simulator_json(const BackendOptions& backend);
-/// The same of a built evaluator.
+/// {"backend", "batch_width"} of a built evaluator: as it runs its set (the width it chose
+/// for width 0 depends on the set and the cores, docs/batch-backend.md).
 nlohmann::json simulator_json(const Evaluator& evaluator);
 
 /// simulate.json's, evaluate.json's and validate.json's: what was run (the study's files:

@@ -85,7 +85,8 @@ struct Evaluator::Impl {
 
   // The work units of one controller over the set, built once: a unit is one batch of
   // the batch backend (docs/batch-backend.md: scenarios that share Ts, the plant type and
-  // the rig, `width` lanes at a time), one scenario whose disturbance does not fit a lane,
+  // the rig, `width` lanes at a time, at width 16 a group's rest 8 at a time: build_units),
+  // one scenario whose disturbance does not fit a lane,
   // or, with the scalar backend, one scenario. unit_scenarios[k]: the scenario ids of unit
   // k, in lane order; every scenario is in exactly one unit. Every rank builds the same
   // units (same scenarios, same width), so a unit's index names the same work anywhere.
@@ -93,13 +94,13 @@ struct Evaluator::Impl {
   std::vector<ScenarioBatch> batches;                   // units 0 .. batches.size() - 1
   std::vector<std::vector<std::size_t>> unit_scenarios;  // every unit
 
-  // Lanes across candidates (a generation, run_many). A batch unit of r < width scenarios
-  // leaves width - r lanes idle in each of the m candidates' runs of it (a one-scenario
-  // study: 7 of 8). When the m candidates share what a batch shares (lanes_can_share_batch:
-  // they differ in tunable parameters only) each of its scenarios runs instead
-  // `width` candidates at a time, on a batch whose every lane is that scenario
-  // (replicas[p], scenario replica_scenario[p]): the m candidates cut into c balanced
-  // chunks, c = max(ceil(m / width), min(m, P)) for P cores (threads times ranks), so
+  // Lanes across candidates (a generation, run_many). A batch unit of r < W scenarios
+  // (W its lanes) leaves W - r lanes idle in each of the m candidates' runs of it (a
+  // one-scenario study: 7 of 8). When the m candidates share what a batch shares
+  // (lanes_can_share_batch: they differ in tunable parameters only) each of its scenarios
+  // runs instead R = replica_width() candidates at a time, on a batch whose every lane is
+  // that scenario (replicas[p], scenario replica_scenario[p]): the m candidates cut into c
+  // balanced chunks, c = max(ceil(m / R), min(m, P)) for P cores (threads times ranks), so
   // that no core that had a unit before is left without one; r c batches instead of m,
   // done where that is fewer. A lane's result depends only on its own scenario and
   // controller (sim/batch_simulation.hpp), so every slot is the bits of the candidate's
@@ -111,8 +112,8 @@ struct Evaluator::Impl {
   std::vector<std::size_t> replica_scenario;
   std::vector<std::size_t> first_replica;  // per batch unit: its first scenario's replica (no_replica: full unit)
 
-  // One unit of a generation: a candidate's unit, or one replica with up to `width`
-  // consecutive candidates (packed).
+  // One unit of a generation: a candidate's unit, or one replica with up to
+  // replica_width() consecutive candidates (packed).
   struct GenerationUnit {
     std::size_t index = 0;       // not packed: the unit k; packed: the replica p
     std::size_t candidate = 0;   // the first candidate

@@ -15,9 +15,10 @@ std::string_view to_string(EvaluatorBackend backend);
 
 struct BackendOptions {
   EvaluatorBackend backend = EvaluatorBackend::batch;
-  // Lanes per batch: 0 = chosen by the evaluator (the widest this CPU runs, 16 with AVX-512
-  // for a set with at least 32 scenarios per core and 8 otherwise, 4 with AVX2, 2 with SSE2;
-  // Evaluator::automatic_batch_width), or 16, 8, 4, 2. Widths 16, 8 and 4 give the same bits.
+  // Lanes per batch: 0 = chosen when the Evaluator is built (the widest this CPU runs, or
+  // every MPI rank runs: 16 with AVX-512 for a set of at least 32 scenarios per core,
+  // threads times ranks, and 8 otherwise; 4 with AVX2, 2 with SSE2), or 16, 8, 4, 2.
+  // Widths 16, 8 and 4 give the same bits.
   int batch_width = 0;
 };
 

@@ -105,7 +105,7 @@ inline void run_lanes(const ScenarioBatch& b, const Plant& plant, const Model& m
 /// operation changes, the kernels fuse no multiply-add either way). It costs compile time
 /// (every instantiation flattened: a width-8 kernel file 16.8 s -> 66 s), so only the
 /// instantiations the studies' full batches run are: one controller with its gains as
-/// doubles, the standard observer (either z' mode, every law), at widths 8 and 4 (width 2,
+/// doubles, the standard observer (either z' mode, every law), at widths 16, 8 and 4 (width 2,
 /// SSE2, is the sanitized build's and the fallback of CPUs without AVX2): a width-8 kernel
 /// file 19 s -> 24 s. The rig's sample period stays out of line (sim/closed_loop.hpp
 /// integrate_rig_period; flattening it too: make run's tune about 5 % faster, the kernel

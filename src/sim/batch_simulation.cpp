@@ -12,8 +12,8 @@ namespace {
 // GCC's and Clang's cpu-feature test also checks that the OS saves the wide registers
 // (XCR0), which xsimd 8.1's own detection does not.
 bool cpu_runs(int width) {
-#ifdef SMCTUNE_WITHOUT_WIDTH_16
-  if (width == 16) return false;
+#if defined(SMCTUNE_WITHOUT_WIDTH_16) || defined(SMCTUNE_WITHOUT_WIDTH_8)
+  if (width == 16) return false;  // not compiled in, or without the 8 lanes its partial batches run at
 #endif
 #ifdef SMCTUNE_WITHOUT_WIDTH_8
   if (width == 8) return false;  // not compiled in (CMake SMCTUNE_BATCH_WIDTHS)

@@ -324,7 +324,7 @@ LaneRunResult<T> run_closed_loop(const Plant& plant, const Model& model, bool mi
 // (measured with callgrind: the out-of-line plant terms alone cost ~10 % of the
 // instructions). The batch kernels flatten their hottest instantiation the same way
 // (sim/batch_kernel.hpp run_lanes_flattened: one shared controller, the standard observer,
-// widths 8 and 4), the others keep the compiler's own inlining. Not under
+// widths 16, 8 and 4), the others keep the compiler's own inlining. Not under
 // AddressSanitizer either: flattening the instrumented call tree makes gcc spend minutes
 // on each instantiation (`make sanitize`), and speed is not what a sanitized build is for.
 #if defined(__has_feature)

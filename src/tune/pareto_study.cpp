@@ -262,6 +262,8 @@ ParetoResult pareto_study(const ParetoProblem& problem, const std::atomic<bool>*
   result.seed = problem.seed;
   result.settings = settings;
   result.has_heldout = heldout != nullptr;
+  result.backend = tuning->backend();
+  result.batch_width = tuning->batch_width();
   resolve_limits(problem, *tuning, heldout.get(), result);
   for (auto& lp : law_problems) lp.limits = result.limits;
   const std::vector<std::string> logged = pareto_logged_names(settings.speed, settings.chattering, constraint_names(result.limits));

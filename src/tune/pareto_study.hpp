@@ -149,6 +149,8 @@ struct ParetoResult {
   std::vector<FrontSegment> segments;
   ParetoVerdict verdict;
   bool interrupted = false;
+  EvaluatorBackend backend = EvaluatorBackend::batch;  // as the tuning set's evaluator ran it
+  int batch_width = 0;                                 // its lanes (0: the scalar backend)
 };
 
 struct ParetoHooks {

@@ -12,6 +12,7 @@
 // Included only by the batch kernels (sim/batch_kernel.hpp), after xsimd. The free
 // functions below are found by argument-dependent lookup, as xsimd's are for B.
 #include <cstddef>
+#include <type_traits>
 
 #include "util/lane_math.hpp"
 
@@ -151,6 +152,15 @@ SMCTUNE_LANE_PAIR_UNARY(fabs)
 SMCTUNE_LANE_PAIR_UNARY(floor)
 SMCTUNE_LANE_PAIR_UNARY(ceil)
 SMCTUNE_LANE_PAIR_UNARY(trunc)
+SMCTUNE_LANE_PAIR_UNARY(log10)
+SMCTUNE_LANE_PAIR_UNARY(log2)
+SMCTUNE_LANE_PAIR_UNARY(exp2)
+SMCTUNE_LANE_PAIR_UNARY(asinh)
+SMCTUNE_LANE_PAIR_UNARY(acosh)
+SMCTUNE_LANE_PAIR_UNARY(atanh)
+SMCTUNE_LANE_PAIR_UNARY(erf)
+SMCTUNE_LANE_PAIR_UNARY(erfc)
+SMCTUNE_LANE_PAIR_UNARY(sign)
 #undef SMCTUNE_LANE_PAIR_UNARY
 
 #define SMCTUNE_LANE_PAIR_BINARY_FUNCTION(F)                                                       \
@@ -169,7 +179,29 @@ SMCTUNE_LANE_PAIR_BINARY_FUNCTION(fmin)
 SMCTUNE_LANE_PAIR_BINARY_FUNCTION(fmax)
 SMCTUNE_LANE_PAIR_BINARY_FUNCTION(min)
 SMCTUNE_LANE_PAIR_BINARY_FUNCTION(max)
+SMCTUNE_LANE_PAIR_BINARY_FUNCTION(fmod)
+SMCTUNE_LANE_PAIR_BINARY_FUNCTION(remainder)
+SMCTUNE_LANE_PAIR_BINARY_FUNCTION(fdim)
 #undef SMCTUNE_LANE_PAIR_BINARY_FUNCTION
+
+/// pow with a whole exponent: B's integer power on each half (xsimd's pow(batch, int) is
+/// its own routine, by repeated multiplication, with other roundings than pow(batch,
+/// double)), as at width 8.
+template <class B, class I>
+  requires std::is_integral_v<I>
+inline LanePair<B> pow(const LanePair<B>& a, I n) {
+  return {pow(a.lo, n), pow(a.hi, n)};
+}
+
+/// fma and clip as B's on each half (fma rounds once, as B's fma does).
+template <class B>
+inline LanePair<B> fma(const LanePair<B>& a, const LanePair<B>& b, const LanePair<B>& c) {
+  return {fma(a.lo, b.lo, c.lo), fma(a.hi, b.hi, c.hi)};
+}
+template <class B>
+inline LanePair<B> clip(const LanePair<B>& x, const LanePair<B>& lo, const LanePair<B>& hi) {
+  return {clip(x.lo, lo.lo, hi.lo), clip(x.hi, lo.hi, hi.hi)};
+}
 
 /// VectorMath (util/lane_math.hpp) of a pair: B's functions on each half.
 template <class B>

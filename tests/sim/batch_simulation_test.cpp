@@ -374,8 +374,9 @@ TEST_CASE("every vector width gives the same statuses and agrees to the toleranc
 // kernel's operations on two registers, util/lane_pair.hpp), so a result made on an AVX2
 // machine regenerates bit for bit on an AVX-512 one: every law on the robust set, on the
 // ideal model and on tune-pendulum's reference rig (filtered-difference velocities; the
-// PDPRL's and the observer's powers take logs of every sample's surfaces). At width 16 the
-// evaluator runs a group's full sixteens at 16 and the rest at 8, so both kernels are in it.
+// PDPRL's and the observer's powers take logs of every sample's surfaces). The robust set's
+// 64 scenarios are four full batches at width 16 (a group's rest would run at 8, the
+// 8-lane kernel itself: tests/evaluate/evaluate_many_test.cpp's 18-scenario set).
 TEST_CASE("widths 16, 8 and 4 give bit-identical evaluations", "[batch][width]") {
   const std::vector<int> widths = available_batch_widths();
   const bool both = std::count(widths.begin(), widths.end(), 8) == 1 && std::count(widths.begin(), widths.end(), 4) == 1;
