@@ -107,7 +107,7 @@ void add_backend_option(CLI::App& command, BackendChoice& backend) {
       .add_option("--batch-width", backend.width,
                   "lanes per batch: 0 (default) the widest this CPU runs (on AVX-512 16 for a set of at least "
                   "32 scenarios per core, else 8), or 16 (two AVX-512 registers), 8 (AVX-512), 4 (AVX2), "
-                  "2 (SSE2); 16, 8 and 4 give the same bits")
+                  "2 (SSE2); 16 and 8 give the same bits, and 4 too for the built-in plants")
       ->check(CLI::IsMember({0, 2, 4, 8, 16}))
       ->default_val(0);
 }

@@ -1,7 +1,8 @@
 # ctest `user_plant_example` (CMakeLists.txt): installs smctune into a fresh prefix, builds
 # examples/user_plant/ (a plant defined only there) against it with find_package(smctune)
 # alone, tunes its study end to end on both backends (feasible tuned.json, report.md with
-# figures) and evaluates it on both, which must give every scenario the same status.
+# figures) and evaluates it on both, which must give every scenario the same status; and
+# at widths 16 and 8 (where the CPU runs them), which must give the same metrics.csv.
 # Arguments (-D): BUILD_DIR, SOURCE_DIR, WORK_DIR, and optionally LAUNCHER, CXX_FLAGS,
 # LINKER_FLAGS (as install_example.cmake).
 include(${CMAKE_CURRENT_LIST_DIR}/../support/script_steps.cmake)
@@ -63,4 +64,31 @@ if(n LESS 17 OR NOT statuses_scalar STREQUAL statuses_batch)
   message(FATAL_ERROR "scalar and batch statuses differ (or too few rows: ${n}):\n${statuses_scalar}\n${statuses_batch}")
 endif()
 message(STATUS "user plant: feasible tunes and reports on both backends, ${n} status rows equal on both")
+
+# Width 16 (two AVX-512 registers) gives width 8's bits (docs/batch-backend.md "Two
+# registers per lane type"), for a plant defined outside the library too: the user plant's
+# metrics.csv byte for byte, where the CPU runs both. Not width 4: the example's terms call
+# xsimd's sin, whose AVX2 and AVX-512 versions differ in the last bits (docs/user-plants.md);
+# the built-in plants' libmvec functions agree at 8 and 4.
+set(first_width "")
+foreach(width 16 8)
+  set(dir "${WORK_DIR}/evaluate-width-${width}")
+  execute_process(COMMAND "${program}" evaluate "${example}/study.toml" --batch-width ${width} --no-report --quiet
+                          --out "${dir}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    if(err MATCHES "not available on this CPU")
+      message(STATUS "user plant: width ${width} not run (this CPU or build has no such kernel)")
+      continue()
+    endif()
+    message(FATAL_ERROR "user_plant evaluate --batch-width ${width} failed (${rc}):\n${out}\n${err}")
+  endif()
+  file(READ "${dir}/metrics.csv" metrics_${width})
+  if(first_width STREQUAL "")
+    set(first_width ${width})
+  elseif(NOT metrics_${width} STREQUAL metrics_${first_width})
+    message(FATAL_ERROR "the user plant's metrics.csv differs between --batch-width ${first_width} and ${width}")
+  else()
+    message(STATUS "user plant: metrics.csv at width ${width} identical to width ${first_width}")
+  endif()
+endforeach()
 file(REMOVE_RECURSE "${WORK_DIR}")
