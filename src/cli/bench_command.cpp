@@ -228,7 +228,7 @@ nlohmann::json rig_cost(const BenchOptions& o) {
   rig.options.rig.measurement.x1.resolution = 2.0 * 3.141592653589793 / 4096.0;
   rig.options.rig.measurement.x3.resolution = 5e-5;
   rig.controller.velocity.kind = VelocityEstimate::filtered_difference;
-  const int width = o.batch_width > 0 ? resolved_batch_width(o.batch_width) : native_batch_width();
+  const int width = resolved_batch_width(o.batch_width);
   nlohmann::json out = {{"scenario", "paper: pdprl + standard observer, d = 0.2 sin t, 10 s, Ts = 1e-3"},
                         {"batch_width", width}};
   for (const auto& [name, spec] : {std::pair<const char*, const ClosedLoopSpec*>{"ideal", &ideal}, {"rig", &rig}}) {
@@ -274,7 +274,7 @@ nlohmann::json bench_simulation(const BenchOptions& o) {
     const bench::TightLoopParams tp = tight_params(spec);
     long steps = 0;
     // The batch: W lanes of the same scenario (every lane does the full work).
-    const int width = o.batch_width > 0 ? resolved_batch_width(o.batch_width) : native_batch_width();
+    const int width = resolved_batch_width(o.batch_width);
     std::optional<ScenarioBatch> batch;
     std::vector<SimulationResult> batch_out(static_cast<std::size_t>(std::max(width, 1)));
     if (width > 0) {

@@ -98,7 +98,7 @@ struct Evaluator::Impl {
   // (W its lanes) leaves W - r lanes idle in each of the m candidates' runs of it (a
   // one-scenario study: 7 of 8). When the m candidates share what a batch shares
   // (lanes_can_share_batch: they differ in tunable parameters only) each of its scenarios
-  // runs instead R = replica_width() candidates at a time, on a batch whose every lane is
+  // runs instead R = partial_width() candidates at a time, on a batch whose every lane is
   // that scenario (replicas[p], scenario replica_scenario[p]): the m candidates cut into c
   // balanced chunks, c = max(ceil(m / R), min(m, P)) for P cores (threads times ranks), so
   // that no core that had a unit before is left without one; r c batches instead of m,
@@ -106,14 +106,15 @@ struct Evaluator::Impl {
   // controller (sim/batch_simulation.hpp), so every slot is the bits of the candidate's
   // own run whatever the chunks (P only changes the speed).
   static constexpr std::size_t no_replica = static_cast<std::size_t>(-1);
-  // The replicas' width: at most 8, since a chunk of a generation rarely fills 16 lanes.
-  int replica_width() const { return std::min(width, 8); }
+  // The width of partial batches: a group's rest after its full batches, and the replicas
+  // (a chunk of a generation rarely fills 16 lanes). At most 8, whose bits are 16's.
+  int partial_width() const { return std::min(width, 8); }
   std::vector<ScenarioBatch> replicas;
   std::vector<std::size_t> replica_scenario;
   std::vector<std::size_t> first_replica;  // per batch unit: its first scenario's replica (no_replica: full unit)
 
   // One unit of a generation: a candidate's unit, or one replica with up to
-  // replica_width() consecutive candidates (packed).
+  // partial_width() consecutive candidates (packed).
   struct GenerationUnit {
     std::size_t index = 0;       // not packed: the unit k; packed: the replica p
     std::size_t candidate = 0;   // the first candidate
@@ -165,7 +166,7 @@ struct Evaluator::Impl {
   // unit) order, j * units + k as before, but for the batch units whose scenarios run
   // packed; then the packed ones, scenario by scenario, chunk by chunk.
   std::vector<GenerationUnit> generation_units(const std::vector<ControllerSpec>& cs, std::size_t cores) const {
-    const std::size_t m = cs.size(), W = static_cast<std::size_t>(replica_width());
+    const std::size_t m = cs.size(), W = static_cast<std::size_t>(partial_width());
     std::vector<bool> packed(unit_scenarios.size(), false);  // batch units only (scalar ones never are)
     const bool shareable = W > 0 && std::all_of(cs.begin(), cs.end(), [&](const ControllerSpec& c) {
                              return lanes_can_share_batch(cs.front(), c);
@@ -201,7 +202,7 @@ struct Evaluator::Impl {
       run_unit(cs[g.candidate], g.index, out);
       return;
     }
-    const std::size_t W = static_cast<std::size_t>(replica_width());
+    const std::size_t W = static_cast<std::size_t>(partial_width());
     std::array<ControllerSpec, max_batch_width> lanes;  // padding lanes repeat the chunk's first candidate
     for (std::size_t l = 0; l < W; ++l) lanes[l] = cs[g.candidate + (l < g.candidates ? l : 0)];
     std::array<SimulationResult, max_batch_width> results;
@@ -285,13 +286,12 @@ struct Evaluator::Impl {
     // Width 16 (two AVX-512 registers per lane type, docs/batch-backend.md "Two registers
     // per lane type") costs about 1.9 times a batch of 8 whatever its lanes hold, so only a
     // group's full sixteens run at 16; the rest of the group, and the replicas of the
-    // packed generations, run at 8 (replica_width): the same bits at either width.
-    const int tail_width = std::min(width, 8);
+    // packed generations, run at 8 (partial_width): the same bits at either width.
     std::vector<BatchLane> lanes;
     for (std::size_t start = 0; start < order.size();) {
       std::size_t group_end = start;
       while (group_end < order.size() && group_of[order[group_end]] == group_of[order[start]]) ++group_end;
-      const int w = group_end - start >= static_cast<std::size_t>(width) ? width : tail_width;
+      const int w = group_end - start >= static_cast<std::size_t>(width) ? width : partial_width();
       const std::size_t end = std::min(group_end, start + static_cast<std::size_t>(w));
       lanes.clear();
       std::vector<std::size_t> members(order.begin() + static_cast<std::ptrdiff_t>(start),
@@ -303,7 +303,7 @@ struct Evaluator::Impl {
       if (members.size() < static_cast<std::size_t>(w)) {  // a partial batch: its scenarios' replicas
         first_replica.back() = replicas.size();
         for (std::size_t l = 0; l < members.size(); ++l) {
-          replicas.emplace_back(replica_width(), std::vector<BatchLane>(static_cast<std::size_t>(replica_width()), lanes[l]));
+          replicas.emplace_back(partial_width(), std::vector<BatchLane>(static_cast<std::size_t>(partial_width()), lanes[l]));
           replica_scenario.push_back(members[l]);
         }
       }
@@ -597,8 +597,8 @@ Evaluator::Evaluator(const EvaluationInputs& inputs) : impl_(std::make_unique<Im
   // The width left to the evaluator (0): the widest this CPU runs, or with several ranks
   // the widest every rank runs (common_batch_width); then 16 only for a set of at least two
   // full batches of 16 per core (threads times ranks), since a batch of 16 costs about 1.9
-  // batches of 8 and fewer batches than cores leave cores idle: 8 otherwise. Every width
-  // gives the same bits, so the choice changes the speed only.
+  // batches of 8 and fewer batches than cores leave cores idle: 8 otherwise. 16 and 8 give
+  // the same bits, so the choice changes the speed only.
   BackendOptions backend = inputs.backend;
   if (backend.backend == EvaluatorBackend::batch && backend.batch_width == 0) {
     int widest = rank_count() > 1 ? common_batch_width() : native_batch_width();

@@ -18,7 +18,7 @@ struct BackendOptions {
   // Lanes per batch: 0 = chosen when the Evaluator is built (the widest this CPU runs, or
   // every MPI rank runs: 16 with AVX-512 for a set of at least 32 scenarios per core,
   // threads times ranks, and 8 otherwise; 4 with AVX2, 2 with SSE2), or 16, 8, 4, 2.
-  // Widths 16, 8 and 4 give the same bits.
+  // Widths 16 and 8 give the same bits, and 4 too for the built-in plants.
   int batch_width = 0;
 };
 
